@@ -1,0 +1,98 @@
+#include "trajectory/spline.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace compliant {
+
+const char* toString(SplineKind kind) {
+  switch (kind) {
+    case SplineKind::kLinear:
+      return "linear";
+    case SplineKind::kCubic:
+      return "cubic";
+    case SplineKind::kQuintic:
+      return "quintic";
+  }
+  return "unknown";
+}
+
+KnotState Polynomial::evaluate(double tau) const {
+  const double t = std::min(std::max(tau, 0.0), duration);
+  // Horner's scheme for p, v and a.
+  KnotState s;
+  s.p = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+  s.v = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])));
+  s.a = 2.0 * c[2] + t * (6.0 * c[3] + t * (12.0 * c[4] + t * 20.0 * c[5]));
+  return s;
+}
+
+KnotState Polynomial::evaluateHeld(double tau) const {
+  if (tau < duration) return evaluate(tau);
+  KnotState s = evaluate(duration);
+  s.v = 0.0;
+  s.a = 0.0;
+  return s;
+}
+
+Polynomial holdPolynomial(double p) {
+  Polynomial poly;
+  poly.c[0] = p;
+  return poly;
+}
+
+Polynomial fitSegment(SplineKind kind, const KnotState& s0, const KnotState& s1, double T) {
+  if (!(T > 0.0)) return holdPolynomial(s1.p);
+  Polynomial poly;
+  poly.duration = T;
+  auto& c = poly.c;
+  const double dp = s1.p - s0.p;
+  switch (kind) {
+    case SplineKind::kLinear:
+      c[0] = s0.p;
+      c[1] = dp / T;
+      break;
+    case SplineKind::kCubic: {
+      const double T2 = T * T;
+      c[0] = s0.p;
+      c[1] = s0.v;
+      c[2] = (3.0 * dp - (2.0 * s0.v + s1.v) * T) / T2;
+      c[3] = (-2.0 * dp + (s0.v + s1.v) * T) / (T2 * T);
+      break;
+    }
+    case SplineKind::kQuintic: {
+      const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
+      c[0] = s0.p;
+      c[1] = s0.v;
+      c[2] = 0.5 * s0.a;
+      c[3] = (20.0 * dp - (8.0 * s1.v + 12.0 * s0.v) * T - (3.0 * s0.a - s1.a) * T2) / (2.0 * T3);
+      c[4] = (-30.0 * dp + (14.0 * s1.v + 16.0 * s0.v) * T + (3.0 * s0.a - 2.0 * s1.a) * T2) / (2.0 * T4);
+      c[5] = (12.0 * dp - 6.0 * (s1.v + s0.v) * T - (s0.a - s1.a) * T2) / (2.0 * T5);
+      break;
+    }
+  }
+  return poly;
+}
+
+Polynomial fitStopToRest(const KnotState& s0, double T) {
+  if (!(T > 0.0)) return holdPolynomial(s0.p);
+  // v(τ) = v0 + a0 τ + b2 τ² + b3 τ³ with v(T) = 0, v'(T) = 0; p = ∫v.
+  const double T2 = T * T;
+  const double b2 = (-3.0 * s0.v - 2.0 * s0.a * T) / T2;
+  const double b3 = (2.0 * s0.v + s0.a * T) / (T2 * T);
+  Polynomial poly;
+  poly.duration = T;
+  poly.c[0] = s0.p;
+  poly.c[1] = s0.v;
+  poly.c[2] = 0.5 * s0.a;
+  poly.c[3] = b2 / 3.0;
+  poly.c[4] = b3 / 4.0;
+  return poly;
+}
+
+double stopDuration(const KnotState& s0, double a_max, double min_duration) {
+  const double a_avail = std::max(a_max - std::abs(s0.a), 0.5 * a_max);
+  return std::max(min_duration, 1.5 * std::abs(s0.v) / a_avail);
+}
+
+}  // namespace compliant

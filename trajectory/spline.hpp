@@ -1,0 +1,61 @@
+// Scalar polynomial segments for one joint: linear, cubic (Hermite) and quintic, chosen by what the
+// trajectory points carry (positions only / + velocities / + accelerations), as the ROS
+// JointTrajectoryController does. All functions here are pure, real-time safe (no allocation, no throw).
+//
+// Continuity promised at the knots of a trajectory built from these segments:
+//   linear  -> C0 (position continuous, velocity steps at the knots),
+//   cubic   -> C1 (position and velocity continuous, acceleration steps),
+//   quintic -> C2 (position, velocity and acceleration continuous).
+#pragma once
+
+#include <array>
+
+namespace compliant {
+
+enum class SplineKind { kLinear, kCubic, kQuintic };
+
+const char* toString(SplineKind kind);
+
+// State of one joint at one instant: position [rad or m], velocity [rad/s or m/s], acceleration
+// [rad/s² or m/s²].
+struct KnotState {
+  double p = 0.0;
+  double v = 0.0;
+  double a = 0.0;
+};
+
+// p(τ) = c[0] + c[1] τ + … + c[5] τ⁵ for local time τ ∈ [0, duration] [s].
+struct Polynomial {
+  std::array<double, 6> c{};
+  double duration = 0.0;  // [s], ≥ 0
+
+  // Evaluates at local time tau [s]. tau is clamped to [0, duration]; past the end the position is
+  // p(duration) with the end velocity and acceleration of the polynomial (callers that need rest
+  // beyond the end ask for it explicitly, see evaluateHeld).
+  KnotState evaluate(double tau) const;
+  // Like evaluate, but for tau ≥ duration returns {p(duration), 0, 0}: a hold at the end position.
+  KnotState evaluateHeld(double tau) const;
+};
+
+// A constant polynomial holding position p (duration 0).
+Polynomial holdPolynomial(double p);
+
+// Fits the segment from `start` to `end` over `duration` [s] by kind:
+//   kLinear:  matches start.p and end.p (velocity is the constant slope, acceleration 0);
+//   kCubic:   matches p and v at both ends;
+//   kQuintic: matches p, v and a at both ends.
+// duration ≤ 0 (a degenerate segment) yields a hold at end.p.
+Polynomial fitSegment(SplineKind kind, const KnotState& start, const KnotState& end, double duration);
+
+// A stop to rest over `duration` [s] from `start`, continuous in p, v and a at τ = 0 and ending with
+// v = a = 0. The velocity follows the cubic Hermite curve from (start.v, start.a) to (0, 0), so the
+// position is a quartic ending at start.p + start.v·T/2 + start.a·T²/12. duration ≤ 0 yields a hold at
+// start.p.
+Polynomial fitStopToRest(const KnotState& start, double duration);
+
+// The shortest duration [s] of fitStopToRest(start, T) whose peak |acceleration| stays within
+// max(max_acceleration, |start.a| + max_acceleration/2) and that is at least min_duration:
+// T = max(min_duration, 1.5·|v| / max(a_max − |a|, a_max/2)). max_acceleration [rad/s²] must be > 0.
+double stopDuration(const KnotState& start, double max_acceleration, double min_duration);
+
+}  // namespace compliant
