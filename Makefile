@@ -1,0 +1,53 @@
+# compliant_control — top-level entry points.
+#   make demo    set up a fresh Debian 12 machine, build, run the simulated Frank pin insertion
+#   make test    set up, build, run every test (unit, scenario, sanitizer build of the unit tests)
+#   make bench   build and run the Google Benchmark suite
+SHELL := /bin/bash
+BUILD ?= build
+ASAN_BUILD ?= build-asan
+JOBS ?= 2
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3
+
+# Debian packages the build, the tests and the demo need.
+DEB_PACKAGES := build-essential cmake pkg-config libeigen3-dev liborocos-kdl-dev liburdfdom-dev \
+  libkdl-parser-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev libqhull-dev \
+  libegl-dev libegl-mesa0 libgl1-mesa-dri libopengl-dev libpng-dev python3-numpy python3-matplotlib
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: deps configure build test unit-test asan-test bench demo clean
+
+deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing:" $$missing; \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get update -qq && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
+	else echo "All Debian packages present."; fi
+
+configure:
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD) -j$(JOBS)
+
+unit-test: build
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 600
+
+# ASan + UBSan build of the unit tests (label "unit"); no benchmarks, no simulator scenarios.
+asan-test:
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOMPLIANT_SANITIZE=ON \
+	  -DCOMPLIANT_BUILD_BENCH=OFF -DPython3_EXECUTABLE=/usr/bin/python3
+	cmake --build $(ASAN_BUILD) -j$(JOBS)
+	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j$(JOBS) -L unit --timeout 600
+
+test: deps
+	$(MAKE) unit-test
+	$(MAKE) asan-test
+
+bench: build
+	./$(BUILD)/compliant_bench --benchmark_counters_tabular=true
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD)

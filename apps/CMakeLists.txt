@@ -1,0 +1,1 @@
+# apps/: command-line executables.

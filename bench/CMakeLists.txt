@@ -1,0 +1,1 @@
+add_executable(compliant_bench bench_main.cpp)

@@ -1,0 +1,334 @@
+#include "control/compliant_controller.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "control/angles.hpp"
+
+namespace compliant {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void requireSize(const Eigen::VectorXd& v, Eigen::Index n, const std::string& name) {
+  if (v.size() != n) {
+    throw std::invalid_argument(name + ": expected " + std::to_string(n) + " entries (one per joint), got " +
+                                std::to_string(v.size()));
+  }
+}
+
+void requirePositive(const Eigen::VectorXd& v, const std::string& name, bool allow_zero = false) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!(allow_zero ? v[i] >= 0.0 : v[i] > 0.0)) {  // also rejects NaN
+      throw std::invalid_argument(name + "[" + std::to_string(i) + "]: expected a " +
+                                  (allow_zero ? "non-negative" : "positive") + " value, got " +
+                                  std::to_string(v[i]));
+    }
+  }
+}
+
+void fillDefault(Eigen::VectorXd& v, Eigen::Index n, double value) {
+  if (v.size() == 0) v = Eigen::VectorXd::Constant(n, value);
+}
+
+ControllerOptions completed(ControllerOptions o, const RobotModel& model) {
+  const auto n = static_cast<Eigen::Index>(model.dof());
+  requireSize(o.rotor_inertia, n, "rotor_inertia");
+  requirePositive(o.rotor_inertia, "rotor_inertia");
+  if (o.torque_limit.size() == 0) o.torque_limit = model.effortLimits();
+  requireSize(o.torque_limit, n, "torque_limit");
+  requirePositive(o.torque_limit, "torque_limit");
+  fillDefault(o.max_joint_damping_torque, n, kInf);
+  requireSize(o.max_joint_damping_torque, n, "max_joint_damping_torque");
+  requirePositive(o.max_joint_damping_torque, "max_joint_damping_torque");
+  fillDefault(o.fault_damping, n, 2.0);
+  requireSize(o.fault_damping, n, "fault_damping");
+  requirePositive(o.fault_damping, "fault_damping", true);
+  if (o.flexible_joint_offset) {
+    requireSize(o.joint_stiffness, n, "joint_stiffness");
+    requirePositive(o.joint_stiffness, "joint_stiffness");
+  }
+  if (o.torque_sensor_sign != 1.0 && o.torque_sensor_sign != -1.0) {
+    throw std::invalid_argument("torque_sensor_sign: expected +1 or -1, got " + std::to_string(o.torque_sensor_sign));
+  }
+  if (!(o.torque_rate_limit > 0.0)) throw std::invalid_argument("torque_rate_limit: expected > 0");
+  if (!(o.nominal_period > 0.0 && std::isfinite(o.nominal_period))) {
+    throw std::invalid_argument("nominal_period: expected a positive period in seconds");
+  }
+  if (!(o.max_period >= o.nominal_period)) throw std::invalid_argument("max_period: expected >= nominal_period");
+  if (!(o.observer_window >= 0.0 && o.observer_window <= 60.0)) {
+    throw std::invalid_argument("observer_window: expected 0..60 s");
+  }
+  if (!(o.observer_integral_clamp >= 0.0)) throw std::invalid_argument("observer_integral_clamp: expected >= 0");
+  if (!(o.null_space_regularization > 0.0)) throw std::invalid_argument("null_space_regularization: expected > 0");
+  if (!(o.ramp_time >= 0.0 && std::isfinite(o.ramp_time))) throw std::invalid_argument("ramp_time: expected >= 0");
+  for (int i = 0; i < 6; ++i) {
+    if (!(o.max_task_damping_wrench[i] > 0.0)) throw std::invalid_argument("max_task_damping_wrench: expected > 0");
+  }
+  return o;
+}
+
+std::vector<bool> continuousMask(const RobotModel& model) {
+  std::vector<bool> mask(model.dof());
+  for (std::size_t i = 0; i < model.dof(); ++i) mask[i] = model.isContinuous(i);
+  return mask;
+}
+
+bool finiteGains(const GainSet& g) {
+  return g.joint_stiffness.allFinite() && g.joint_damping.allFinite() && g.task_stiffness.allFinite() &&
+         g.task_damping.allFinite() && g.observer_gain.allFinite() && g.observer_proportional.allFinite() &&
+         g.observer_integral.allFinite();
+}
+
+const GainSet& checkedGains(const GainSet& g, const RobotModel& model) {
+  const auto n = static_cast<Eigen::Index>(model.dof());
+  if (g.dof() != n || !g.sameShape(g)) {
+    throw std::invalid_argument("gains: expected " + std::to_string(n) + " entries per joint vector, got " +
+                                std::to_string(g.dof()));
+  }
+  if (!finiteGains(g)) throw std::invalid_argument("gains: every gain must be finite");
+  return g;
+}
+
+}  // namespace
+
+const char* toString(ControlStatus status) {
+  switch (status) {
+    case ControlStatus::kOk: return "ok";
+    case ControlStatus::kRestarted: return "restarted after a long period";
+    case ControlStatus::kBadSize: return "state or target has the wrong number of joints";
+    case ControlStatus::kNonFiniteInput: return "NaN or Inf in the state or target";
+    case ControlStatus::kBadPeriod: return "period dt is not positive and finite";
+    case ControlStatus::kNonFiniteOutput: return "the control law produced NaN or Inf";
+  }
+  return "unknown";
+}
+
+CompliantController::CompliantController(const RobotModel& model, ControllerOptions options,
+                                         const GainSet& initial_gains)
+    : model_(&model),
+      options_(completed(std::move(options), model)),
+      observer_(options_.rotor_inertia, continuousMask(model), options_.observer_window,
+                options_.observer_integral_clamp, options_.nominal_period),
+      schedule_(checkedGains(initial_gains, model)),
+      limiter_(options_.torque_limit, options_.torque_rate_limit),
+      joint_profile_(initial_gains),
+      task_profile_(initial_gains),
+      blend_scratch_(initial_gains),
+      kin_fb_(model),
+      kin_des_(model),
+      kin_gravity_(model) {
+  const auto n = static_cast<Eigen::Index>(model.dof());
+  motor_torque_ = tau_link_ = last_valid_q_ = Eigen::VectorXd::Zero(n);
+  out_.tau = out_.tau_joint = out_.tau_task = out_.tau_friction = out_.gravity = Eigen::VectorXd::Zero(n);
+}
+
+void CompliantController::setBlendProfiles(const GainSet& joint_profile, const GainSet& task_profile) {
+  joint_profile_ = checkedGains(joint_profile, *model_);
+  task_profile_ = checkedGains(task_profile, *model_);
+}
+
+bool CompliantController::setGains(const GainSet& gains, double ramp_time) {
+  if (!finiteGains(gains)) return false;
+  return schedule_.setTarget(gains, ramp_time < 0.0 ? options_.ramp_time : ramp_time);
+}
+
+bool CompliantController::setBlend(double blend, double ramp_time) {
+  if (!std::isfinite(blend)) return false;
+  interpolate(joint_profile_, task_profile_, std::clamp(blend, 0.0, 1.0), blend_scratch_);
+  return setGains(blend_scratch_, ramp_time);
+}
+
+void CompliantController::start(const JointState& state) {
+  observer_.reset(state.q, state.dq);
+  last_valid_q_ = state.q;
+  tau_link_ = options_.torque_sensor_sign * state.tau_J;
+  motor_torque_ = tau_link_;  // no information about the past: zero nominal acceleration
+  out_.tau_friction.setZero();
+  // The rate limiter continues from the command in force: gravity compensation, which a robot holds
+  // while no controller runs (or the last command, after a fault).
+  if (!limiter_primed_) {
+    kin_gravity_.compute(state.q, KinematicsData::kGravity);
+    limiter_.reset(options_.gravity_source == GravitySource::kController ? kin_gravity_.gravityTorque()
+                                                                         : Eigen::VectorXd::Zero(state.q.size()));
+  }
+  started_ = limiter_primed_ = true;
+  integrate_next_ = false;
+}
+
+bool CompliantController::inputsValid(const JointState& state, const JointTarget& target, double dt) {
+  const auto n = static_cast<Eigen::Index>(model_->dof());
+  if (state.q.size() != n || state.dq.size() != n || state.tau_J.size() != n || target.q.size() != n ||
+      target.dq.size() != n) {
+    out_.status = ControlStatus::kBadSize;
+  } else if (!state.q.allFinite() || !state.dq.allFinite() || !state.tau_J.allFinite() ||
+             !target.q.allFinite() || !target.dq.allFinite()) {
+    out_.status = ControlStatus::kNonFiniteInput;
+  } else if (!(dt > 0.0) || !std::isfinite(dt)) {
+    out_.status = ControlStatus::kBadPeriod;
+  } else {
+    return true;
+  }
+  return false;
+}
+
+const ControlOutput& CompliantController::update(const JointState& state, const JointTarget& target, double dt) {
+  out_.status = ControlStatus::kOk;
+  if (!inputsValid(state, target, dt)) {
+    const bool q_usable = state.q.size() == last_valid_q_.size() && state.q.allFinite();
+    safeCommand(state, q_usable, std::isfinite(dt) && dt > 0.0 ? dt : options_.nominal_period);
+    return out_;
+  }
+  if (!started_) start(state);
+  if (dt > options_.max_period) {
+    start(state);
+    out_.status = ControlStatus::kRestarted;
+  }
+  last_valid_q_ = state.q;
+  tau_link_ = options_.torque_sensor_sign * state.tau_J;
+
+  // 2–3. Friction observer.
+  const GainSet& gains = schedule_.active();
+  const bool observe = options_.observer_enabled;
+  if (observe) {
+    if (integrate_next_) observer_.integrate(motor_torque_, tau_link_, dt);
+    observer_.update(state.q, state.dq, gains, dt);
+    out_.tau_friction = observer_.compensation();
+  } else {
+    out_.tau_friction.setZero();
+  }
+  integrate_next_ = true;
+
+  // 4. Gains and kinematics.
+  schedule_.advance(dt);
+  const bool nominal = observe && options_.feedback == Feedback::kNominal;
+  const Eigen::VectorXd& q_fb = nominal ? observer_.nominalPosition() : state.q;
+  const Eigen::VectorXd& dq_fb = nominal ? observer_.nominalVelocity() : state.dq;
+  const bool task_active = (gains.task_stiffness.array() != 0.0).any() || (gains.task_damping.array() != 0.0).any();
+  const bool fb_needed = task_active || options_.null_space_projection;
+  const Eigen::VectorXd& q_g = options_.gravity_at == GravityConfiguration::kMeasured ? state.q : target.q;
+  if (fb_needed) kin_fb_.compute(q_fb, KinematicsData::kPose | KinematicsData::kJacobian |
+                                           (&q_g == &q_fb ? KinematicsData::kGravity : 0u));
+  const bool desired_jacobian = task_active && options_.velocity_feedforward;
+  if (task_active) kin_des_.compute(target.q, (desired_jacobian ? KinematicsData::kJacobian : 0u) |
+                                                  (&q_g == &target.q ? KinematicsData::kGravity : 0u));
+  computeGravity(q_g, q_fb, target.q, fb_needed, task_active);
+
+  // 5. The law.
+  jointImpedance(q_fb, dq_fb, target);
+  if (options_.null_space_projection) projectIntoNullSpace();
+  if (task_active) {
+    taskImpedance(dq_fb, target, desired_jacobian);
+  } else {
+    out_.tau_task.setZero();
+  }
+  const bool add_gravity = options_.gravity_source == GravitySource::kController;
+  out_.tau = out_.tau_joint + out_.tau_task + out_.tau_friction;
+  if (add_gravity) out_.tau += out_.gravity;
+
+  // 6. Safety pipeline.
+  if (!out_.tau.allFinite()) {
+    out_.status = ControlStatus::kNonFiniteOutput;
+    safeCommand(state, true, dt);
+    return out_;
+  }
+  finish(dt);
+  return out_;
+}
+
+void CompliantController::computeGravity(const Eigen::VectorXd& q_g, const Eigen::VectorXd& q_fb,
+                                         const Eigen::VectorXd& q_des, bool fb_evaluated, bool des_evaluated) {
+  if (options_.gravity_source == GravitySource::kNone) {
+    out_.gravity.setZero();
+  } else if (fb_evaluated && &q_g == &q_fb) {
+    out_.gravity = kin_fb_.gravityTorque();
+  } else if (des_evaluated && &q_g == &q_des) {
+    out_.gravity = kin_des_.gravityTorque();
+  } else {
+    kin_gravity_.compute(q_g, KinematicsData::kGravity);
+    out_.gravity = kin_gravity_.gravityTorque();
+  }
+}
+
+void CompliantController::jointImpedance(const Eigen::VectorXd& q_fb, const Eigen::VectorXd& dq_fb,
+                                         const JointTarget& target) {
+  const GainSet& gains = schedule_.active();
+  for (Eigen::Index i = 0; i < q_fb.size(); ++i) {
+    double e = q_fb[i] - target.q[i];
+    if (model_->isContinuous(static_cast<std::size_t>(i))) e = wrapToPi(e);
+    if (options_.flexible_joint_offset) e -= out_.gravity[i] / options_.joint_stiffness[i];
+    const double dq_des = options_.velocity_feedforward ? target.dq[i] : 0.0;
+    const double bound = options_.max_joint_damping_torque[i];
+    const double damping = std::clamp(gains.joint_damping[i] * (dq_fb[i] - dq_des), -bound, bound);
+    out_.tau_joint[i] = -gains.joint_stiffness[i] * e - damping;
+  }
+}
+
+void CompliantController::taskImpedance(const Eigen::VectorXd& dq_fb, const JointTarget& target,
+                                        bool desired_jacobian) {
+  const GainSet& gains = schedule_.active();
+  const Jacobian& J = kin_fb_.jacobian();
+  const Vector6d e = poseError(kin_fb_.tipPose(), kin_des_.tipPose(), options_.orientation_error);
+  Vector6d velocity_error = J.lazyProduct(dq_fb);
+  if (desired_jacobian) velocity_error -= kin_des_.jacobian().lazyProduct(target.dq);
+  const Vector6d damping = (gains.task_damping * velocity_error)
+                               .cwiseMin(options_.max_task_damping_wrench)
+                               .cwiseMax(-options_.max_task_damping_wrench);
+  const Vector6d wrench = -gains.task_stiffness * e - damping;
+  out_.tau_task.noalias() = J.transpose().lazyProduct(wrench);
+}
+
+void CompliantController::projectIntoNullSpace() {
+  // τ_q ← (I − Jᵀ (J Jᵀ + λ²I)⁻¹ J) τ_q: the joint term no longer pushes the tip.
+  const Jacobian& J = kin_fb_.jacobian();
+  const double lambda = options_.null_space_regularization;
+  Matrix6d JJt = J.lazyProduct(J.transpose());
+  JJt.diagonal().array() += lambda * lambda;
+  const Vector6d y = JJt.ldlt().solve(J.lazyProduct(out_.tau_joint).eval());
+  out_.tau_joint.noalias() -= J.transpose().lazyProduct(y);
+}
+
+void CompliantController::finish(double dt) {
+  const LimiterReport report = limiter_.apply(out_.tau, dt);
+  out_.saturated = report.saturated;
+  out_.rate_limited = report.rate_limited;
+  // What the motor actually received, minus the friction compensation: the nominal plant's input.
+  motor_torque_ = out_.tau - out_.tau_friction;
+  if (options_.gravity_source == GravitySource::kDriver) motor_torque_ += out_.gravity;
+}
+
+void CompliantController::safeCommand(const JointState& state, bool state_usable, double dt) {
+  ++fault_count_;
+  const ControlStatus status = out_.status;
+  const Eigen::VectorXd& q = state_usable ? state.q : last_valid_q_;
+  if (options_.gravity_source == GravitySource::kNone) {
+    out_.gravity.setZero();
+  } else {
+    kin_gravity_.compute(q, KinematicsData::kGravity);
+    out_.gravity = kin_gravity_.gravityTorque();
+  }
+  out_.tau_joint.setZero();
+  out_.tau_task.setZero();
+  out_.tau_friction.setZero();
+  const bool dq_usable = state_usable && state.dq.size() == q.size() && state.dq.allFinite();
+  if (dq_usable) {
+    out_.tau = -options_.fault_damping.cwiseProduct(state.dq);
+  } else {
+    out_.tau.setZero();
+  }
+  if (options_.gravity_source == GravitySource::kController) out_.tau += out_.gravity;
+  if (!out_.tau.allFinite()) out_.tau.setZero();
+  if (!limiter_primed_) {
+    limiter_.reset(out_.tau);
+    limiter_primed_ = true;
+  }
+  finish(dt);
+  out_.status = status;
+  // The nominal state is stale after a fault: the next good cycle starts afresh from the measurement,
+  // while the rate limiter carries on from this command.
+  started_ = false;
+}
+
+}  // namespace compliant

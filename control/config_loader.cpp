@@ -1,0 +1,307 @@
+#include "control/config_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace compliant {
+namespace {
+
+// Carries the file name and the dotted key path so every error says where it is.
+class Reader {
+ public:
+  Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& what) const {
+    std::ostringstream msg;
+    msg << source_;
+    if (node.IsDefined() && node.Mark().line >= 0) msg << ":" << node.Mark().line + 1;
+    msg << ": " << key << ": " << what;
+    throw ConfigError(msg.str());
+  }
+
+  YAML::Node child(const YAML::Node& parent, const std::string& parent_key, const std::string& name,
+                   bool required) const {
+    if (parent.IsDefined() && !parent.IsNull() && !parent.IsMap()) fail(parent, parent_key, "expected a mapping");
+    YAML::Node node = parent.IsMap() ? parent[name] : YAML::Node();
+    if (required && !node.IsDefined()) fail(parent, join(parent_key, name), "required key is missing");
+    return node;
+  }
+
+  static std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
+
+  double number(const YAML::Node& node, const std::string& key, double lo, double hi) const {
+    if (!node.IsScalar()) fail(node, key, "expected a number");
+    double value;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(node, key, "expected a number, got '" + node.Scalar() + "'");
+    }
+    if (!(value >= lo && value <= hi)) {
+      std::ostringstream msg;
+      msg << "expected a value in [" << lo << ", " << hi << "], got " << value;
+      fail(node, key, msg.str());
+    }
+    return value;
+  }
+
+  std::string text(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(node, key, "expected a string");
+    return node.Scalar();
+  }
+
+  bool flag(const YAML::Node& node, const std::string& key) const {
+    try {
+      return node.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(node, key, "expected true or false");
+    }
+  }
+
+  template <typename Enum>
+  Enum choice(const YAML::Node& node, const std::string& key, const std::map<std::string, Enum>& options) const {
+    const std::string value = text(node, key);
+    const auto it = options.find(value);
+    if (it != options.end()) return it->second;
+    std::string names;
+    for (const auto& [name, e] : options) names += (names.empty() ? "" : ", ") + name;
+    fail(node, key, "expected one of " + names + ", got '" + value + "'");
+  }
+
+  // A list of n numbers, or one number meaning n copies.
+  Eigen::VectorXd vector(const YAML::Node& node, const std::string& key, Eigen::Index n, double lo,
+                         double hi) const {
+    if (node.IsScalar()) return Eigen::VectorXd::Constant(n, number(node, key, lo, hi));
+    if (!node.IsSequence()) fail(node, key, "expected a number or a list of " + std::to_string(n) + " numbers");
+    if (static_cast<Eigen::Index>(node.size()) != n) {
+      fail(node, key, "expected " + std::to_string(n) + " values, got " + std::to_string(node.size()));
+    }
+    Eigen::VectorXd v(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      v[i] = number(node[static_cast<std::size_t>(i)], key + "[" + std::to_string(i) + "]", lo, hi);
+    }
+    return v;
+  }
+
+  Matrix6d matrix6(const YAML::Node& node, const std::string& key, double lo, double hi) const {
+    if (node.IsSequence() && node.size() == 36) {
+      Matrix6d m;
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c)
+          m(r, c) = number(node[static_cast<std::size_t>(6 * r + c)], key, -hi, hi);
+      if (!m.isApprox(m.transpose(), 1e-12)) fail(node, key, "a full 6x6 gain must be symmetric");
+      return m;
+    }
+    if (node.IsSequence() && node.size() != 6) {
+      fail(node, key, "expected 6 values (the diagonal) or 36 (row-major 6x6), got " + std::to_string(node.size()));
+    }
+    return vector(node, key, 6, lo, hi).asDiagonal();
+  }
+
+ private:
+  std::string source_;
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::Index n) {
+  ControllerOptions o;
+  const std::string k = "options";
+  auto get = [&](const char* name) { return r.child(node, k, name, false); };
+  auto key = [&](const char* name) { return Reader::join(k, name); };
+  o.rotor_inertia = r.vector(r.child(node, k, "rotor_inertia", true), key("rotor_inertia"), n, 1e-4, 100.0);
+  if (auto v = get("torque_sensor_sign"); v.IsDefined()) {
+    o.torque_sensor_sign = r.number(v, key("torque_sensor_sign"), -1, 1);
+    if (o.torque_sensor_sign != 1.0 && o.torque_sensor_sign != -1.0) {
+      r.fail(v, key("torque_sensor_sign"), "expected 1 or -1");
+    }
+  }
+  if (auto v = get("torque_limit"); v.IsDefined()) o.torque_limit = r.vector(v, key("torque_limit"), n, 1e-3, 1e4);
+  if (auto v = get("torque_rate_limit"); v.IsDefined()) {
+    o.torque_rate_limit = r.number(v, key("torque_rate_limit"), 1e-3, kInf);
+  }
+  if (auto v = get("gravity_source"); v.IsDefined()) {
+    o.gravity_source = r.choice<GravitySource>(v, key("gravity_source"), {{"controller", GravitySource::kController},
+                                                                         {"driver", GravitySource::kDriver},
+                                                                         {"none", GravitySource::kNone}});
+  }
+  if (auto v = get("gravity_at"); v.IsDefined()) {
+    o.gravity_at = r.choice<GravityConfiguration>(
+        v, key("gravity_at"), {{"measured", GravityConfiguration::kMeasured}, {"desired", GravityConfiguration::kDesired}});
+  }
+  if (auto v = get("feedback"); v.IsDefined()) {
+    o.feedback = r.choice<Feedback>(v, key("feedback"), {{"nominal", Feedback::kNominal}, {"measured", Feedback::kMeasured}});
+  }
+  if (auto obs = get("observer"); obs.IsDefined()) {
+    const std::string ok = key("observer");
+    if (auto v = r.child(obs, ok, "enabled", false); v.IsDefined()) o.observer_enabled = r.flag(v, ok + ".enabled");
+    if (auto v = r.child(obs, ok, "window", false); v.IsDefined()) o.observer_window = r.number(v, ok + ".window", 0, 60);
+    if (auto v = r.child(obs, ok, "integral_clamp", false); v.IsDefined()) {
+      o.observer_integral_clamp = r.number(v, ok + ".integral_clamp", 0, 10);
+    }
+  }
+  if (auto v = get("flexible_joint_offset"); v.IsDefined()) o.flexible_joint_offset = r.flag(v, key("flexible_joint_offset"));
+  if (auto v = get("joint_stiffness"); v.IsDefined()) o.joint_stiffness = r.vector(v, key("joint_stiffness"), n, 1.0, 1e7);
+  if (o.flexible_joint_offset && o.joint_stiffness.size() == 0) {
+    r.fail(node, key("joint_stiffness"), "required when flexible_joint_offset is true");
+  }
+  if (auto v = get("orientation_error"); v.IsDefined()) {
+    o.orientation_error = r.choice<OrientationError>(
+        v, key("orientation_error"),
+        {{"rotation_vector", OrientationError::kRotationVector}, {"quaternion", OrientationError::kQuaternion}});
+  }
+  if (auto v = get("velocity_feedforward"); v.IsDefined()) o.velocity_feedforward = r.flag(v, key("velocity_feedforward"));
+  if (auto v = get("max_joint_damping_torque"); v.IsDefined()) {
+    o.max_joint_damping_torque = r.vector(v, key("max_joint_damping_torque"), n, 1e-6, kInf);
+  }
+  if (auto v = get("max_task_damping_wrench"); v.IsDefined()) {
+    o.max_task_damping_wrench = r.vector(v, key("max_task_damping_wrench"), 6, 1e-6, kInf);
+  }
+  if (auto v = get("null_space_projection"); v.IsDefined()) o.null_space_projection = r.flag(v, key("null_space_projection"));
+  if (auto v = get("null_space_regularization"); v.IsDefined()) {
+    o.null_space_regularization = r.number(v, key("null_space_regularization"), 1e-6, 10);
+  }
+  if (auto v = get("nominal_period"); v.IsDefined()) o.nominal_period = r.number(v, key("nominal_period"), 1e-5, 0.1);
+  if (auto v = get("max_period"); v.IsDefined()) o.max_period = r.number(v, key("max_period"), o.nominal_period, 10);
+  if (auto v = get("fault_damping"); v.IsDefined()) o.fault_damping = r.vector(v, key("fault_damping"), n, 0, 1e3);
+  if (auto v = get("ramp_time"); v.IsDefined()) o.ramp_time = r.number(v, key("ramp_time"), 0, 60);
+  std::set<std::string> known = {"rotor_inertia", "torque_sensor_sign", "torque_limit", "torque_rate_limit",
+                                 "gravity_source", "gravity_at", "feedback", "observer", "flexible_joint_offset",
+                                 "joint_stiffness", "orientation_error", "velocity_feedforward",
+                                 "max_joint_damping_torque", "max_task_damping_wrench", "null_space_projection",
+                                 "null_space_regularization", "nominal_period", "max_period", "fault_damping",
+                                 "ramp_time"};
+  for (const auto& entry : node) {
+    const std::string name = entry.first.Scalar();
+    if (!known.count(name)) r.fail(entry.first, key(name.c_str()), "unknown option");
+  }
+  return o;
+}
+
+void readObserverGains(const Reader& r, const YAML::Node& node, const std::string& k, GainSet& g, Eigen::Index n,
+                       bool required) {
+  if (auto v = r.child(node, k, "L", required); v.IsDefined()) g.observer_gain = r.vector(v, k + ".L", n, 0, 1e4);
+  if (auto v = r.child(node, k, "Lp", required); v.IsDefined()) {
+    g.observer_proportional = r.vector(v, k + ".Lp", n, 0, 1e4);
+  }
+  if (auto v = r.child(node, k, "Li", required); v.IsDefined()) g.observer_integral = r.vector(v, k + ".Li", n, 0, 1e6);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    // Kim et al.'s PID observer is stable for L_i < L_p² / 2 (also the paper's note on its Li range).
+    if (g.observer_integral[i] >= 0.5 * g.observer_proportional[i] * g.observer_proportional[i] &&
+        g.observer_integral[i] > 0) {
+      r.fail(node, k + ".Li[" + std::to_string(i) + "]", "must be below Lp²/2 = " +
+                                                          std::to_string(0.5 * g.observer_proportional[i] *
+                                                                         g.observer_proportional[i]));
+    }
+  }
+}
+
+GainSet readProfile(const Reader& r, const YAML::Node& node, const std::string& k, const GainSet& observer,
+                    Eigen::Index n) {
+  GainSet g = observer;
+  g.joint_stiffness = r.vector(r.child(node, k, "joint_stiffness", true), k + ".joint_stiffness", n, 0, 1e5);
+  g.joint_damping = r.vector(r.child(node, k, "joint_damping", true), k + ".joint_damping", n, 0, 1e4);
+  g.task_stiffness = r.matrix6(r.child(node, k, "task_stiffness", true), k + ".task_stiffness", 0, 1e6);
+  g.task_damping = r.matrix6(r.child(node, k, "task_damping", true), k + ".task_damping", 0, 1e5);
+  readObserverGains(r, node, k, g, n, false);
+  return g;
+}
+
+}  // namespace
+
+const GainSet& ArmSetup::profile(const std::string& profile_name) const {
+  const auto it = profiles.find(profile_name);
+  if (it != profiles.end()) return it->second;
+  std::string names;
+  for (const auto& [known, g] : profiles) names += (names.empty() ? "" : ", ") + known;
+  throw ConfigError("arm '" + name + "' has no gain profile '" + profile_name + "'; profiles are: " + names);
+}
+
+const ArmSetup& ControllerSetup::arm(const std::string& name) const {
+  std::string names;
+  for (const ArmSetup& a : arms) {
+    if (a.name == name) return a;
+    names += (names.empty() ? "" : ", ") + a.name;
+  }
+  throw ConfigError(source + ": no arm '" + name + "'; arms are: " + names);
+}
+
+ControllerSetup loadControllerSetupFromString(const std::string& yaml_text, const std::string& base_dir,
+                                              const std::string& source_name) {
+  Reader r(source_name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) r.fail(root, "<document>", "expected a mapping at the top level");
+
+  ControllerSetup setup;
+  setup.source = source_name;
+  const std::filesystem::path urdf = r.text(r.child(root, "", "urdf", true), "urdf");
+  setup.urdf_path = (urdf.is_absolute() ? urdf : std::filesystem::path(base_dir) / urdf).lexically_normal().string();
+  std::ifstream urdf_file(setup.urdf_path);
+  if (!urdf_file) r.fail(root["urdf"], "urdf", "cannot open '" + setup.urdf_path + "'");
+  std::stringstream urdf_xml;
+  urdf_xml << urdf_file.rdbuf();
+
+  const YAML::Node arms = r.child(root, "", "arms", true);
+  if (!arms.IsMap() || arms.size() == 0) r.fail(arms, "arms", "expected a mapping of arm names");
+  for (const auto& entry : arms) {
+    const std::string name = entry.first.Scalar();
+    const std::string k = "arms." + name;
+    const YAML::Node arm = entry.second;
+    const std::string base = r.text(r.child(arm, k, "base_link", true), k + ".base_link");
+    const std::string tip = r.text(r.child(arm, k, "tip_link", true), k + ".tip_link");
+    RobotModel model = [&] {
+      try {
+        return RobotModel::fromUrdfString(urdf_xml.str(), base, tip);
+      } catch (const ModelError& e) {
+        r.fail(arm, k, std::string(setup.urdf_path) + ": " + e.what());
+      }
+    }();
+    const auto n = static_cast<Eigen::Index>(model.dof());
+    ControllerOptions options = readOptions(r, r.child(root, "", "options", true), n);
+    GainSet observer(n);
+    readObserverGains(r, r.child(root, "", "observer_gains", true), "observer_gains", observer, n, true);
+
+    std::map<std::string, GainSet> profiles;
+    const YAML::Node profile_nodes = r.child(root, "", "profiles", true);
+    if (!profile_nodes.IsMap() || profile_nodes.size() == 0) r.fail(profile_nodes, "profiles", "expected a mapping");
+    for (const auto& p : profile_nodes) {
+      const std::string pname = p.first.Scalar();
+      profiles.emplace(pname, readProfile(r, p.second, "profiles." + pname, observer, n));
+    }
+    auto profile_name = [&](const YAML::Node& node, const std::string& key) {
+      const std::string value = r.text(node, key);
+      if (!profiles.count(value)) r.fail(node, key, "no profile named '" + value + "'");
+      return value;
+    };
+    ArmSetup a{name, std::move(model), std::move(options), std::move(profiles), "", "", ""};
+    a.initial_profile = profile_name(r.child(root, "", "initial_profile", true), "initial_profile");
+    const YAML::Node blend = r.child(root, "", "blend", false);
+    a.blend_joint_profile = blend.IsDefined() ? profile_name(r.child(blend, "blend", "joint", true), "blend.joint")
+                                              : a.initial_profile;
+    a.blend_task_profile = blend.IsDefined() ? profile_name(r.child(blend, "blend", "task", true), "blend.task")
+                                             : a.initial_profile;
+    setup.arms.push_back(std::move(a));
+  }
+  return setup;
+}
+
+ControllerSetup loadControllerSetup(const std::string& yaml_path) {
+  std::ifstream file(yaml_path);
+  if (!file) throw ConfigError("cannot open controller configuration '" + yaml_path + "'");
+  std::stringstream text;
+  text << file.rdbuf();
+  return loadControllerSetupFromString(text.str(), std::filesystem::path(yaml_path).parent_path().string(),
+                                       yaml_path);
+}
+
+}  // namespace compliant

@@ -1,0 +1,53 @@
+// ControllerOptions: the structural settings of one arm's compliant law — what the robot is like and which
+// variant of the law runs. Gains live in GainSet (gains.hpp) and change at runtime; these do not.
+// Vectors are per joint (n) in the model's joint order; an empty vector means "use the default" given
+// below, filled in by CompliantController's constructor.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+
+#include "control/pose_error.hpp"
+
+namespace compliant {
+
+enum class GravitySource {
+  kController,  // the controller adds g to its command (e.g. a simulation, a bare torque interface)
+  kDriver,      // the robot's driver adds g itself (Kinova's driver in the paper's set-up); the observer
+                // still accounts for it as part of the motor torque
+  kNone,        // nobody compensates gravity (a plant with gravity switched off)
+};
+enum class GravityConfiguration { kMeasured, kDesired };  // g(q) (default) or g(q*) as the paper writes it
+enum class Feedback { kNominal, kMeasured };              // q_fb = θn (default, Kim et al.) or q
+
+struct ControllerOptions {
+  // The robot.
+  Eigen::VectorXd rotor_inertia;     // B, reflected to the link side (n) [kg·m²]; required
+  double torque_sensor_sign = 1.0;   // τ_link = sign · τ_J as read; −1 for Kinova's convention
+  Eigen::VectorXd torque_limit;      // |τ| bound (n) [N·m]; default: the URDF effort limits
+  double torque_rate_limit = std::numeric_limits<double>::infinity();  // |dτ/dt| [N·m/s]; inf = off
+
+  // The law.
+  GravitySource gravity_source = GravitySource::kController;
+  GravityConfiguration gravity_at = GravityConfiguration::kMeasured;
+  Feedback feedback = Feedback::kNominal;
+  bool observer_enabled = true;              // false: τ̂f = 0 and q_fb = q (the "observer off" ablation)
+  double observer_window = 1.0;              // T of ∫_{t−T}^{t} [s]
+  double observer_integral_clamp = 0.005;    // bound on the window integral [rad·s]
+  bool flexible_joint_offset = false;        // τ_q uses q* + K_s⁻¹·g (motor-side equilibrium)
+  Eigen::VectorXd joint_stiffness;           // K_s (n) [N·m/rad]; required when flexible_joint_offset
+  OrientationError orientation_error = OrientationError::kRotationVector;
+  bool velocity_feedforward = true;          // false: q̇* = ẋ* = 0 in the damping terms (passive)
+  Eigen::VectorXd max_joint_damping_torque;  // |D_q (q̇_fb − q̇*)| bound (n) [N·m]; default: none
+  Vector6d max_task_damping_wrench = Vector6d::Constant(std::numeric_limits<double>::infinity());
+  bool null_space_projection = false;        // project τ_q into the task null space
+  double null_space_regularization = 0.05;   // λ of the damped pseudo-inverse (JJᵀ + λ²I)⁻¹
+
+  // Timing and faults.
+  double nominal_period = 0.001;  // expected dt [s]
+  double max_period = 0.05;       // a larger dt restarts the observer instead of integrating it [s]
+  Eigen::VectorXd fault_damping;  // D of the safe command g − D·q̇ (n) [N·m·s/rad]; default 2
+  double ramp_time = 0.5;         // default ramp for gain and blend changes [s]
+};
+
+}  // namespace compliant

@@ -1,0 +1,50 @@
+#include "control/friction_observer.hpp"
+
+#include "control/angles.hpp"
+
+namespace compliant {
+
+FrictionObserver::FrictionObserver(const Eigen::VectorXd& rotor_inertia, const std::vector<bool>& continuous,
+                                   double window, double integral_clamp, double nominal_dt)
+    : rotor_inertia_(rotor_inertia),
+      continuous_(continuous),
+      integral_clamp_(integral_clamp),
+      integral_(rotor_inertia.size(), window, nominal_dt),
+      theta_n_(Eigen::VectorXd::Zero(rotor_inertia.size())),
+      dtheta_n_(theta_n_),
+      error_(theta_n_),
+      clamped_integral_(theta_n_),
+      tau_f_(theta_n_) {}
+
+void FrictionObserver::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
+  theta_n_ = q;
+  dtheta_n_ = dq;
+  error_.setZero();
+  tau_f_.setZero();
+  integral_.reset();
+}
+
+void FrictionObserver::integrate(const Eigen::VectorXd& u, const Eigen::VectorXd& tau_link, double dt) {
+  dtheta_n_.array() += dt * (u - tau_link).array() / rotor_inertia_.array();
+  theta_n_ += dt * dtheta_n_;
+}
+
+const Eigen::VectorXd& FrictionObserver::update(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                                                const GainSet& gains, double dt) {
+  error_ = theta_n_ - q;
+  for (Eigen::Index i = 0; i < error_.size(); ++i) {
+    if (!continuous_[static_cast<std::size_t>(i)]) continue;
+    // Keep θn on the measured angle's branch, so that many turns never grow the numbers.
+    error_[i] = wrapToPi(error_[i]);
+    theta_n_[i] = q[i] + error_[i];
+  }
+  integral_.push(error_, dt);
+  clamped_integral_ = integral_.value().cwiseMin(integral_clamp_).cwiseMax(-integral_clamp_);
+  tau_f_ = (rotor_inertia_.array() * gains.observer_gain.array() *
+            ((dtheta_n_ - dq).array() + gains.observer_proportional.array() * error_.array() +
+             gains.observer_integral.array() * clamped_integral_.array()))
+               .matrix();
+  return tau_f_;
+}
+
+}  // namespace compliant

@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <random>
+
+#include "model/kinematics.hpp"
+#include "support/planar_arm.hpp"
+
+namespace compliant {
+namespace {
+
+Eigen::VectorXd randomConfiguration(const RobotModel& m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd q(m.dof());
+  for (std::size_t i = 0; i < m.dof(); ++i) {
+    const double lo = std::isfinite(m.lowerLimits()[i]) ? m.lowerLimits()[i] : -M_PI;
+    const double hi = std::isfinite(m.upperLimits()[i]) ? m.upperLimits()[i] : M_PI;
+    q[i] = 0.5 * (lo + hi) + 0.5 * (hi - lo) * u(rng);
+  }
+  return q;
+}
+
+// 6-D difference of two poses for finite differences: linear part, then the small rotation vector.
+Eigen::Matrix<double, 6, 1> poseDelta(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  Eigen::Matrix<double, 6, 1> d;
+  d.head<3>() = a.translation() - b.translation();
+  const Eigen::AngleAxisd aa(a.linear() * b.linear().transpose());
+  d.tail<3>() = aa.angle() * aa.axis();
+  return d;
+}
+
+class Gen3Kinematics : public ::testing::Test {
+ protected:
+  RobotModel model = RobotModel::fromUrdfFile(test::repoPath("models/gen3_2f85.urdf"), "base_link", "tool_frame");
+  std::mt19937 rng{42};
+};
+
+TEST_F(Gen3Kinematics, JacobianMatchesFiniteDifferencesOfFk) {
+  KinematicsData data(model), probe(model);
+  const double h = 1e-7;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd q = randomConfiguration(model, rng);
+    data.compute(q);
+    for (Eigen::Index j = 0; j < q.size(); ++j) {
+      Eigen::VectorXd qp = q, qm = q;
+      qp[j] += h;
+      qm[j] -= h;
+      probe.compute(qp, KinematicsData::kPose);
+      const Eigen::Isometry3d plus = probe.tipPose();
+      probe.compute(qm, KinematicsData::kPose);
+      const Eigen::Matrix<double, 6, 1> column = poseDelta(plus, probe.tipPose()) / (2 * h);
+      EXPECT_LT((column - data.jacobian().col(j)).norm(), std::sqrt(h)) << "trial " << trial << " joint " << j;
+    }
+  }
+}
+
+TEST_F(Gen3Kinematics, AgreesWithKdlsOwnSolvers) {
+  KinematicsData data(model);
+  KDL::ChainFkSolverPos_recursive fk(model.chain());
+  KDL::ChainJntToJacSolver jac(model.chain());
+  const KDL::Vector g(model.gravity().x(), model.gravity().y(), model.gravity().z());
+  KDL::ChainDynParam dyn(model.chain(), g);
+  KDL::JntArray q_kdl(model.dof()), g_kdl(model.dof());
+  KDL::Jacobian J_kdl(model.dof());
+  KDL::Frame frame;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::VectorXd q = randomConfiguration(model, rng);
+    q_kdl.data = q;
+    fk.JntToCart(q_kdl, frame);
+    jac.JntToJac(q_kdl, J_kdl);
+    dyn.JntToGravity(q_kdl, g_kdl);
+    data.compute(q);
+    EXPECT_LT((data.tipPose().translation() - Eigen::Vector3d(frame.p.x(), frame.p.y(), frame.p.z())).norm(), 1e-12);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(data.tipPose().linear()(r, c), frame.M(r, c), 1e-12);
+    EXPECT_LT((data.jacobian() - J_kdl.data).norm(), 1e-12);
+    // KDL's RNE gives the torque gravity exerts as an inverse-dynamics term: the holding torque.
+    EXPECT_LT((data.gravityTorque() - g_kdl.data).norm(), 1e-9) << data.gravityTorque().transpose() << "\n"
+                                                                << g_kdl.data.transpose();
+  }
+}
+
+TEST(Kinematics, GravityMatchesAnalyticPlanarTwoLink) {
+  const double l1 = 0.7, l2 = 0.4, m1 = 2.0, m2 = 1.5, g = 9.81;
+  const RobotModel model = RobotModel::fromUrdfString(test::planarTwoLinkUrdf(l1, l2, m1, m2), "base", "tip");
+  KinematicsData data(model);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2.5, 2.5);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Vector2d q(u(rng), u(rng));
+    data.compute(q);
+    // Rotation about +y by q takes +x to (cos q, 0, −sin q): heights z1 = −l1 sin q1, z2 = z1 − l2 sin(q1+q2).
+    // Holding torque = ∂V/∂q with V = g Σ m z.
+    const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
+    const double tau1 = -g * ((m1 + m2) * l1 * c1 + m2 * l2 * c12);
+    const double tau2 = -g * m2 * l2 * c12;
+    EXPECT_NEAR(data.gravityTorque()[0], tau1, 1e-9);
+    EXPECT_NEAR(data.gravityTorque()[1], tau2, 1e-9);
+    EXPECT_NEAR(data.tipPose().translation().z(), -l1 * std::sin(q[0]) - l2 * std::sin(q[0] + q[1]), 1e-12);
+  }
+}
+
+TEST(Kinematics, PrismaticGravityCarriesTheMassAbove) {
+  const RobotModel model = RobotModel::fromUrdfString(test::continuousAndPrismaticUrdf(), "base", "slider");
+  KinematicsData data(model);
+  data.compute(Eigen::Vector2d(0.3, 0.1));
+  EXPECT_NEAR(data.gravityTorque()[1], 2.0 * 9.81, 1e-9);  // holds the 2 kg slider up
+  EXPECT_NEAR(data.gravityTorque()[0], 0.0, 1e-9);         // vertical axis: gravity does no work
+  EXPECT_NEAR(data.jacobian()(2, 1), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace compliant
