@@ -14,9 +14,6 @@ constexpr double kTwoPi = 6.283185307179586476925;
 // Points closer than this to the time a trajectory takes effect count as "in the past" [s]: a join
 // segment shorter than this would be a step.
 constexpr double kTimeEpsilon = 1e-9;
-// Peak |q̇| and |q̈| of a rest-to-rest quintic over T covering distance d: 1.875·d/T and 5.7735·d/T².
-constexpr double kQuinticPeakVelocity = 1.875;
-constexpr double kQuinticPeakAcceleration = 5.773502691896258;
 
 bool finite(double x) { return std::isfinite(x); }
 
@@ -535,6 +532,44 @@ CommandStatus TrajectoryFollower::setTrajectory(const TrajectoryBuffer& traj, do
   return CommandStatus::kAccepted;
 }
 
+// Horizon of a streamed setpoint: the shortest T on a geometric grid (factor kHorizonGrowth) from
+// max(time_from_start, stream_min_horizon, max_j |Δq_j| / v_max_j) whose quintic join (from the current
+// desired state to the setpoint, end acceleration 0) keeps every joint within its velocity and
+// acceleration limits (checked at kHorizonSamples points; limits are relaxed to the boundary values when
+// those already exceed them). Unlike a rest-to-rest estimate, this does not slow down a joint that is
+// already moving towards the target, so re-sending the same target does not stretch the motion.
+double TrajectoryFollower::streamHorizon(const StreamSetpoint& sp, const DesiredJointState& from) const {
+  constexpr double kHorizonGrowth = 1.15;
+  constexpr int kHorizonSamples = 16;
+  constexpr int kMaxIterations = 60;
+  double T = std::max(sp.time_from_start, cfg_.stream_min_horizon);
+  for (std::size_t j = 0; j < n_; ++j) {
+    const auto jj = static_cast<Eigen::Index>(j);
+    double d = sp.positions[jj] - from.q[jj];
+    if (continuous_[j]) d = std::remainder(d, kTwoPi);
+    T = std::max(T, std::abs(d) / cfg_.max_velocity[jj]);
+  }
+  for (int it = 0; it < kMaxIterations; ++it, T *= kHorizonGrowth) {
+    bool feasible = true;
+    for (std::size_t j = 0; j < n_ && feasible; ++j) {
+      const auto jj = static_cast<Eigen::Index>(j);
+      double target = sp.positions[jj];
+      if (continuous_[j]) target = from.q[jj] + std::remainder(target - from.q[jj], kTwoPi);
+      const KnotState s0{from.q[jj], from.dq[jj], from.ddq[jj]};
+      const KnotState s1{target, sp.has_velocities ? sp.velocities[jj] : 0.0, 0.0};
+      const double v_lim = std::max({cfg_.max_velocity[jj], std::abs(s0.v), std::abs(s1.v)}) * (1.0 + 1e-9);
+      const double a_lim = std::max(cfg_.max_acceleration[jj], std::abs(s0.a)) * (1.0 + 1e-9);
+      const Polynomial poly = fitSegment(SplineKind::kQuintic, s0, s1, T);
+      for (int k = 1; k < kHorizonSamples && feasible; ++k) {
+        const KnotState s = poly.evaluate(T * k / kHorizonSamples);
+        feasible = std::abs(s.v) <= v_lim && std::abs(s.a) <= a_lim;
+      }
+    }
+    if (feasible) break;
+  }
+  return T;
+}
+
 CommandStatus TrajectoryFollower::setSetpoint(const StreamSetpoint& sp, double t) {
   advance(t);
   if (static_cast<std::size_t>(sp.positions.size()) != n_ ||
@@ -567,18 +602,7 @@ CommandStatus TrajectoryFollower::setSetpoint(const StreamSetpoint& sp, double t
   }
 
   evaluate(t, scratch_);
-  // Horizon: the caller's time, the minimum horizon, and what the limits need (exact for rest-to-rest).
-  double T = std::max(sp.time_from_start, cfg_.stream_min_horizon);
-  for (std::size_t j = 0; j < n_; ++j) {
-    const auto jj = static_cast<Eigen::Index>(j);
-    double d = sp.positions[jj] - scratch_.q[jj];
-    if (continuous_[j]) d = std::remainder(d, kTwoPi);
-    d = std::abs(d);
-    const double dv = std::abs((sp.has_velocities ? sp.velocities[jj] : 0.0) - scratch_.dq[jj]);
-    T = std::max({T, kQuinticPeakVelocity * d / cfg_.max_velocity[jj],
-                  std::sqrt(kQuinticPeakAcceleration * d / cfg_.max_acceleration[jj]),
-                  1.5 * dv / cfg_.max_acceleration[jj]});
-  }
+  const double T = streamHorizon(sp, scratch_);
   // A one-point trajectory starting now (the join segment does all the work).
   active_.id = 0;
   active_.validated = true;

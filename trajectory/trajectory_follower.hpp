@@ -21,8 +21,9 @@
 //    shifted by a multiple of 2π so that its first remaining point lies within π of the current desired
 //    position (the join takes the short way). Streamed setpoints are wrapped the same way. Hence q* of a
 //    continuous joint is continuous, not wrapped to (−π, π]; compare angles modulo 2π downstream.
-//  * Streaming: each setpoint replans a quintic from the current desired state to the setpoint over
-//    max(time_from_start, stream_min_horizon, a duration from the velocity/acceleration limits). A
+//  * Streaming: each setpoint replans a quintic from the current desired state to the setpoint (its
+//    velocity if given, else rest; acceleration 0) over the shortest horizon ≥ max(time_from_start,
+//    stream_min_horizon) whose quintic respects the velocity/acceleration limits. A
 //    watchdog stops the arm smoothly when no setpoint arrives for longer than stream_timeout while
 //    streaming; streamStale() says so, and the next setpoint resumes from the current desired state.
 //
@@ -175,6 +176,7 @@ class TrajectoryFollower {
   void advance(double t);
   void planStop(double t, const DesiredJointState& from);
   void activate(const DesiredJointState& from, double t_eff, double start);
+  double streamHorizon(const StreamSetpoint& sp, const DesiredJointState& from) const;
   void reject(const char* fmt, ...);
 
   FollowerConfig cfg_;
