@@ -113,7 +113,7 @@ CompliantController::CompliantController(const RobotModel& model, ControllerOpti
       observer_(options_.rotor_inertia, continuousMask(model), options_.observer_window,
                 options_.observer_integral_clamp, options_.nominal_period),
       schedule_(checkedGains(initial_gains, model)),
-      limiter_(options_.torque_limit, options_.torque_rate_limit),
+      limiter_(options_.torque_limit, options_.torque_rate_limit, options_.nominal_period),
       joint_profile_(initial_gains),
       task_profile_(initial_gains),
       blend_scratch_(initial_gains),
@@ -151,8 +151,9 @@ void CompliantController::start(const JointState& state) {
   // while no controller runs (or the last command, after a fault).
   if (!limiter_primed_) {
     kin_gravity_.compute(state.q, KinematicsData::kGravity);
-    limiter_.reset(options_.gravity_source == GravitySource::kController ? kin_gravity_.gravityTorque()
-                                                                         : Eigen::VectorXd::Zero(state.q.size()));
+    out_.tau.setZero();
+    if (options_.gravity_source == GravitySource::kController) out_.tau = kin_gravity_.gravityTorque();
+    limiter_.reset(out_.tau);
   }
   started_ = limiter_primed_ = true;
   integrate_next_ = false;

@@ -278,12 +278,12 @@ ControllerSetup loadControllerSetupFromString(const std::string& yaml_text, cons
       const std::string pname = p.first.Scalar();
       profiles.emplace(pname, readProfile(r, p.second, "profiles." + pname, observer, n));
     }
+    ArmSetup a{name, std::move(model), std::move(options), std::move(profiles), "", "", ""};
     auto profile_name = [&](const YAML::Node& node, const std::string& key) {
       const std::string value = r.text(node, key);
-      if (!profiles.count(value)) r.fail(node, key, "no profile named '" + value + "'");
+      if (!a.profiles.count(value)) r.fail(node, key, "no profile named '" + value + "'");
       return value;
     };
-    ArmSetup a{name, std::move(model), std::move(options), std::move(profiles), "", "", ""};
     a.initial_profile = profile_name(r.child(root, "", "initial_profile", true), "initial_profile");
     const YAML::Node blend = r.child(root, "", "blend", false);
     a.blend_joint_profile = blend.IsDefined() ? profile_name(r.child(blend, "blend", "joint", true), "blend.joint")

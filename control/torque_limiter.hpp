@@ -14,8 +14,9 @@ struct LimiterReport {
 
 class TorqueLimiter {
  public:
-  // torque_limit: |τ| bound (n) [N·m]; rate_limit: |dτ/dt| bound [N·m/s] (infinity = off).
-  TorqueLimiter(const Eigen::VectorXd& torque_limit, double rate_limit);
+  // torque_limit: |τ| bound (n) [N·m]; rate_limit: |dτ/dt| bound [N·m/s] (infinity = off). The change
+  // per command is at most rate_limit · min(dt, nominal_period) [N·m].
+  TorqueLimiter(const Eigen::VectorXd& torque_limit, double rate_limit, double nominal_period);
 
   // Restarts the rate limiter from `previous` (the command in force when the controller starts).
   void reset(const Eigen::VectorXd& previous);
@@ -27,6 +28,7 @@ class TorqueLimiter {
  private:
   Eigen::VectorXd torque_limit_;
   double rate_limit_;
+  double nominal_period_;
   Eigen::VectorXd previous_;
 };
 

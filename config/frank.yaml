@@ -1,0 +1,54 @@
+# Compliant controllers for Frank's two Gen3 arms (one law per arm, the same gains on both).
+urdf: ../models/frank.urdf
+arms:
+  left: {base_link: left_base_link, tip_link: left_tool_frame}
+  right: {base_link: right_base_link, tip_link: right_tool_frame}
+options:
+  # Reflected rotor inertia B the observer's nominal motor uses: the paper's defaults (JointTaskSpaceParams.cfg,
+  # joints 1-4 / 5-7). The Gen3's own figure is 0.40 / 0.22 kg·m² (gen3_parameters.md §3.1); the simulated plant
+  # uses that one, so the controller sees a realistic model mismatch.
+  rotor_inertia: [0.3, 0.3, 0.3, 0.3, 0.18, 0.18, 0.18]
+  torque_sensor_sign: -1          # Kinova reports the joint torque with the opposite sign
+  torque_rate_limit: 1000         # N·m/s: at most 1 N·m per 1 ms cycle
+  gravity_source: controller      # "driver" on a real Gen3 whose driver adds gravity, as in the paper
+  gravity_at: measured
+  feedback: nominal               # q_fb = θn (Kim et al.)
+  observer: {enabled: true, window: 1.0, integral_clamp: 0.005}
+  flexible_joint_offset: false
+  joint_stiffness: [4000, 4000, 4000, 4000, 3500, 3500, 3500]   # K_s, used when flexible_joint_offset is true
+  orientation_error: rotation_vector
+  velocity_feedforward: true
+  null_space_projection: false
+  nominal_period: 0.001
+  max_period: 0.05
+  fault_damping: 2.0
+  ramp_time: 0.5
+
+# Friction observer (paper defaults). Li is a true time-integral gain [1/s²] here; the paper's code summed
+# samples without dt (and its clamp kept the sum at zero), so its "60" never acted. 60 satisfies Li < Lp²/2.
+observer_gains:
+  L: [75, 75, 75, 75, 40, 40, 40]
+  Lp: [20, 20, 20, 20, 15, 15, 15]
+  Li: [60, 60, 60, 60, 60, 60, 60]
+
+# The paper's three profiles (prior_art.md §1). Rotational task stiffness is in N·m/rad of a rotation
+# vector: the paper's code applied its gains to the quaternion vector part (about half the angle), so its
+# 45 / 25 / 25 and 100 are 22.5 / 12.5 / 12.5 and 50 here — the same spring.
+profiles:
+  combined:
+    joint_stiffness: [6.5, 5.6, 5.0, 3.9, 2.9, 1.8, 1.7]
+    joint_damping: 1.8
+    task_stiffness: [1000, 1000, 650, 22.5, 12.5, 12.5]
+    task_damping: [4.6, 4.6, 4.6, 2.0, 2.0, 2.0]
+  joint:
+    joint_stiffness: [120, 80, 80, 120, 25, 20, 15]
+    joint_damping: [8, 6, 6, 8, 3.5, 3.5, 3.0]
+    task_stiffness: 0
+    task_damping: 0
+  task:
+    joint_stiffness: 0
+    joint_damping: 2.3
+    task_stiffness: [330, 340, 450, 50, 50, 50]
+    task_damping: [8.2, 8.0, 7.8, 6.8, 6.8, 6.8]
+initial_profile: combined
+blend: {joint: joint, task: task}
