@@ -250,6 +250,9 @@ WHEEL_RADIUS, WHEEL_WIDTH = 0.0759, 0.079
 WHEEL_X, WHEEL_Y, AXLE_Z = 0.319, 0.2755, 0.05
 GROUND_Z = AXLE_Z - WHEEL_RADIUS       # -0.0259 in base_link (fact sheet 5.2, derived)
 
+# Kinova "home" keyframe (fact sheet 1.3, [MM]/[MCK])
+KINOVA_HOME = (0.0, 0.26179939, 3.14159265, -2.26892803, 0.0, 0.95993109, 1.57079633)
+
 COLORS = {"arm": (0.75, 0.75, 0.78, 1.0), "dark": (0.15, 0.15, 0.17, 1.0), "gripper": (0.1, 0.1, 0.1, 1.0),
           "platform": (0.25, 0.25, 0.28, 1.0), "lift": (0.6, 0.6, 0.62, 1.0), "wheel": (0.05, 0.05, 0.05, 1.0)}
 
@@ -576,8 +579,504 @@ def check_urdfs():
     return ok
 
 
-# Kinova "home" keyframe (fact sheet 1.3, [MM]/[MCK])
-KINOVA_HOME = (0.0, 0.26179939, 3.14159265, -2.26892803, 0.0, 0.95993109, 1.57079633)
+
+
+# ----------------------------------------------------------------------------------------------------------
+# Scene of the MuJoCo plant (made up for this project; not from any source)
+# ----------------------------------------------------------------------------------------------------------
+
+# Pin held by the right gripper (pin axis = gripper z = tool z). Pin frame origin = top face of the head.
+PIN_BODY_Z = 0.126            # head top face, along the gripper z axis (tool_frame is at 0.120)
+PIN_HEAD_HALF = (0.0145, 0.0145, 0.012)   # 29 x 29 x 24 mm head, gripped by the pads
+PIN_RADIUS = 0.004            # shaft diameter 8.0 mm
+PIN_SHAFT_LENGTH = 0.0302     # 30.2 mm below the head, chamfer included
+PIN_CHAMFER_LENGTH = 0.003    # chamfer: the last 3 mm narrow from r 4.0 mm to r 2.45 mm (a cone frustum)
+PIN_TIP_RADIUS = 0.00245
+PIN_TIP_IN_PIN = 2 * PIN_HEAD_HALF[2] + PIN_SHAFT_LENGTH       # 0.0542
+PIN_TIP_IN_TOOL = PIN_BODY_Z + PIN_TIP_IN_PIN - TOOL_OFFSET    # 0.0602: tip is 6 cm out along tool z
+CHAMFER_SIDES = 32
+
+# Hole block: through hole 8.4 mm, 33 mm deep, block 40 x 40 x 33 mm. Body frame = centre of the hole's
+# top face, z up (so body_pos IS the hole-top position and the simulator can move the block by editing it).
+HOLE_RADIUS = 0.0042
+HOLE_DEPTH = 0.033
+BLOCK_HALF = 0.020
+RING_BOXES = 24               # hole wall: 24 boxes, each with its inner face tangent to the r = 4.2 mm circle
+RING_OUTER = 0.0116           # ring boxes span r = 4.2 .. 11.6 mm (covers the 8 mm core square incl. corners)
+CORE_HALF = 0.008             # the outline boxes leave a 16 x 16 mm core square that the ring fills
+
+TABLE_TOP_Z = 0.50            # in base_link (0.526 m above the floor)
+HOLE_TOP = (0.32, -0.42, TABLE_TOP_Z + HOLE_DEPTH)   # right arm side (-y), in front (+x), below the shoulder
+TABLE_CENTRE = (0.40, -0.62)
+TABLE_HALF = (0.30, 0.28, 0.015)
+HOVER = 0.03                  # home keyframe: pin tip 3 cm above hole_top, pin pointing down
+
+# Contact parameters of the pin / hole pair (see the comment written into frank.xml).
+PINHOLE_FRICTION = "0.3 0.005 0.0001"
+PINHOLE_SOLREF = "0.002 1"
+PINHOLE_SOLIMP = "0.99 0.999 0.0005 0.5 2"
+
+
+def quat_fmt(q):
+    return fmtv(q)
+
+
+def look_at_xyaxes(pos, target, up=(0.0, 0.0, 1.0)):
+    f = sub(target, pos)
+    f = scale(f, 1 / norm(f))
+    x = cross(f, up)
+    x = scale(x, 1 / norm(x))
+    y = cross(x, f)
+    return tuple(x) + tuple(y)
+
+
+def inertia_tensor(t):
+    ixx, ixy, ixz, iyy, iyz, izz = [float(v) for v in t]
+    return [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]
+
+
+# ----------------------------------------------------------------------------------------------------------
+# Inverse kinematics for the home keyframe (damped least squares, random restarts with a fixed seed)
+# ----------------------------------------------------------------------------------------------------------
+
+JOINT_LIMIT = {i + 1: j[5] for i, j in enumerate(ARM_JOINTS)}
+
+
+def ik(tree, prefix, target, q0, iters=300):
+    names = [prefix + "joint_%d" % i for i in range(1, 8)]
+    Rd, pd = target
+    q = list(q0)
+    for _ in range(iters):
+        (R, p), axes = tree.fk("base_link", prefix + "tool_frame", dict(zip(names, q)))
+        ep = sub(pd, p)
+        ew = mat_log(mat_mul(Rd, transpose(R)))
+        if norm(ep) < 1e-13 and norm(ew) < 1e-13:
+            return q
+        J = [[0.0] * 7 for _ in range(6)]
+        for i, (_, o, z) in enumerate(axes):
+            v = cross(z, sub(p, o))
+            for k in range(3):
+                J[k][i], J[k + 3][i] = v[k], z[k]
+        A = [[sum(J[r][k] * J[c][k] for k in range(7)) + (1e-6 if r == c else 0.0) for c in range(6)] for r in range(6)]
+        y = solve(A, ep + ew)
+        dq = [sum(J[r][i] * y[r] for r in range(6)) for i in range(7)]
+        big = max(abs(d) for d in dq)
+        if big > 0.3:
+            dq = [d * 0.3 / big for d in dq]
+        for i in range(7):
+            q[i] += dq[i]
+            lim = JOINT_LIMIT[i + 1]
+            q[i] = math.atan2(math.sin(q[i]), math.cos(q[i])) if lim is None else max(-lim, min(lim, q[i]))
+    return None
+
+
+def pose_score(tree, prefix, q, outboard_sign):
+    """Larger is better: joint-limit margin of J2/J4/J6, distance from the wrist singularity (q6 = 0),
+    elbow outboard of the wrist (away from the robot's centre), small continuous-joint angles."""
+    names = [prefix + "joint_%d" % i for i in range(1, 8)]
+    qd = dict(zip(names, q))
+    elbow = tree.link_pose("base_link", prefix + "forearm_link", qd)[1]
+    wrist = tree.link_pose("base_link", prefix + "spherical_wrist_2_link", qd)[1]
+    margin = min(JOINT_LIMIT[i] - abs(q[i - 1]) for i in (2, 4, 6))
+    s = min(margin, abs(math.sin(q[5]))) - 0.02 * sum(abs(q[i]) for i in (0, 2, 4, 6))
+    if outboard_sign * (elbow[1] - wrist[1]) > 0.1:
+        s += 0.3
+    return s
+
+
+def tool_target(tip_world, yaw, mirror=False):
+    """Tool frame pose that puts the pin tip at tip_world with the pin (tool z) pointing straight down."""
+    x = [math.cos(yaw), math.sin(yaw), 0.0]
+    z = [0.0, 0.0, -1.0]
+    y = cross(z, x)
+    R = [[x[i], y[i], z[i]] for i in range(3)]
+    p = add(tip_world, scale(z, -PIN_TIP_IN_TOOL))    # tool_frame is PIN_TIP_IN_TOOL behind the tip
+    if mirror:   # reflect through the xz plane of base_link: p -> M p, R -> M R M
+        M = [[1.0, 0, 0], [0, -1.0, 0], [0, 0, 1.0]]
+        R = mat_mul(M, mat_mul(R, M))
+        p = [p[0], -p[1], p[2]]
+    return R, p
+
+
+def solve_home(tree):
+    rng = random.Random(20240601)
+
+    def best(prefix, yaws, mirror, outboard_sign):
+        cands = []
+        for yaw in yaws:
+            target = tool_target(add(list(HOLE_TOP), [0.0, 0.0, HOVER]), yaw, mirror)
+            for _ in range(40):
+                q0 = [rng.uniform(-PI, PI) if JOINT_LIMIT[i + 1] is None else rng.uniform(-JOINT_LIMIT[i + 1], JOINT_LIMIT[i + 1])
+                      for i in range(7)]
+                q = ik(tree, prefix, target, q0)
+                if q is not None:
+                    cands.append((pose_score(tree, prefix, q, outboard_sign), yaw, q))
+        cands.sort(key=lambda c: -c[0])
+        return cands[0]
+
+    yaws = [k * PI / 4 for k in range(-3, 5)]
+    _, yaw, q_right = best("right_", yaws, False, -1.0)
+    # Left arm: the mirror image. Reflecting through the base xz plane negates the angles of the joints whose
+    # axes lie in that plane at q = 0 (J1, J3, J5, J7) and keeps J2, J4, J6; the Gen3's small lateral offsets
+    # are not mirror-symmetric, so that guess only seeds an IK on the reflected target.
+    seed = [(-1.0 if i in (0, 2, 4, 6) else 1.0) * q_right[i] for i in range(7)]
+    q_left = ik(frank_tree_checked(tree), "left_", tool_target(add(list(HOLE_TOP), [0.0, 0.0, HOVER]), yaw, True), seed)
+    if q_left is None:
+        _, _, q_left = best("left_", [yaw], True, +1.0)
+    return q_right, q_left, yaw
+
+
+def frank_tree_checked(tree):
+    assert "left_tool_frame" in tree.links
+    return tree
+
+
+# ----------------------------------------------------------------------------------------------------------
+# MJCF writer (MuJoCo 2.2)
+# ----------------------------------------------------------------------------------------------------------
+
+
+def mjcf_geom(s, cls, name=None, ind=""):
+    q = rpy_to_quat(s["rpy"])
+    attrs = []
+    if name:
+        attrs.append('name="%s"' % name)
+    attrs.append('class="%s"' % cls)
+    if s["type"] == "box":
+        attrs.append('type="box" size="%s"' % fmtv([v / 2 for v in s["size"]]))
+    else:
+        attrs.append('type="cylinder" size="%s %s"' % (fmt(s["size"][0]), fmt(s["size"][1] / 2)))
+    attrs.append('pos="%s"' % fmtv(s["xyz"]))
+    if any(abs(v) > 0 for v in s["rpy"]):
+        attrs.append('quat="%s"' % quat_fmt(q))
+    attrs.append('material="%s"' % s["color"])
+    return ind + "<geom %s/>" % " ".join(attrs)
+
+
+def pin_xml(ind):
+    h = PIN_HEAD_HALF
+    shaft_len = PIN_SHAFT_LENGTH - PIN_CHAMFER_LENGTH
+    shaft_z0 = 2 * h[2]
+    out = [ind + '<body name="right_pin" pos="0 0 %s">' % fmt(PIN_BODY_Z),
+           ind + "  <!-- massless on purpose: the controller's URDF has no pin, so gravity of URDF and MJCF agree;"
+                 " a payload scenario can set body_mass/body_inertia of right_pin at load time -->",
+           ind + '  <geom name="right_pin_head" class="pinhole" type="box" size="%s" pos="0 0 %s" material="pin"/>'
+           % (fmtv(h), fmt(h[2])),
+           ind + '  <geom name="right_pin_shaft" class="pinhole" type="cylinder" size="%s %s" pos="0 0 %s" material="pin"/>'
+           % (fmt(PIN_RADIUS), fmt(shaft_len / 2), fmt(shaft_z0 + shaft_len / 2)),
+           ind + '  <geom name="right_pin_chamfer" class="pinhole" type="mesh" mesh="pin_chamfer" material="pin"/>',
+           ind + '  <site name="right_pin_tip" pos="0 0 %s" size="0.0015" rgba="1 0 0 1"/>' % fmt(PIN_TIP_IN_PIN),
+           ind + "</body>"]
+    return out
+
+
+def chamfer_vertices():
+    z0 = 2 * PIN_HEAD_HALF[2] + PIN_SHAFT_LENGTH - PIN_CHAMFER_LENGTH
+    z1 = z0 + PIN_CHAMFER_LENGTH
+    v = []
+    for r, z in ((PIN_RADIUS, z0), (PIN_TIP_RADIUS, z1)):
+        for k in range(CHAMFER_SIDES):
+            a = 2 * PI * k / CHAMFER_SIDES
+            # circumscribe the circle so the polygonal cone is never thinner than the round one
+            rr = r / math.cos(PI / CHAMFER_SIDES) if r == PIN_TIP_RADIUS else r
+            v += [rr * math.cos(a), rr * math.sin(a), z]
+    return v
+
+
+def chamfer_normals():
+    """Per-vertex normals of the cone side (for shading only; collision uses the convex hull)."""
+    slope = (PIN_RADIUS - PIN_TIP_RADIUS) / PIN_CHAMFER_LENGTH
+    n = []
+    for _ in range(2):
+        for k in range(CHAMFER_SIDES):
+            a = 2 * PI * k / CHAMFER_SIDES
+            v = [math.cos(a), math.sin(a), slope]
+            n += scale(v, 1 / norm(v))
+    return n
+
+
+def hole_block_xml(ind):
+    out = [ind + '<body name="hole_block" pos="%s">' % fmtv(HOLE_TOP),
+           ind + "  <!-- static body (no joint, no mocap): the simulator may move it by editing model->body_pos;"
+                 " the body frame is the centre of the hole's top face -->",
+           ind + '  <site name="hole_top" pos="0 0 0" size="0.002" rgba="0 1 0 1"/>']
+    zc = -HOLE_DEPTH / 2
+    hz = HOLE_DEPTH / 2
+    # outline: four boxes around a 16 x 16 mm core square
+    w = (BLOCK_HALF - CORE_HALF) / 2
+    c = (BLOCK_HALF + CORE_HALF) / 2
+    for i, (pos, half) in enumerate((((0, c, zc), (BLOCK_HALF, w, hz)), ((0, -c, zc), (BLOCK_HALF, w, hz)),
+                                     ((c, 0, zc), (w, CORE_HALF, hz)), ((-c, 0, zc), (w, CORE_HALF, hz)))):
+        out.append(ind + '  <geom name="hole_outline_%d" class="pinhole" type="box" size="%s" pos="%s" material="block"/>'
+                   % (i, fmtv(half), fmtv(pos)))
+    # ring: box k has its radial axis at angle 2 pi k / N, inner face at r = HOLE_RADIUS
+    t = (RING_OUTER - HOLE_RADIUS) / 2
+    half_w = RING_OUTER * math.tan(PI / RING_BOXES) * 1.05
+    for k in range(RING_BOXES):
+        a = 2 * PI * k / RING_BOXES
+        rc = HOLE_RADIUS + t
+        out.append(ind + '  <geom name="hole_ring_%d" class="pinhole" type="box" size="%s" pos="%s" quat="%s" material="block"/>'
+                   % (k, fmtv((t, half_w, hz)), fmtv((rc * math.cos(a), rc * math.sin(a), zc)),
+                      quat_fmt((math.cos(a / 2), 0.0, 0.0, math.sin(a / 2)))))
+    cam = (0.22, 0.05, 0.07)
+    out.append(ind + '  <camera name="insertion" pos="%s" xyaxes="%s" fovy="30"/>'
+               % (fmtv(cam), " ".join("%.6f" % v for v in look_at_xyaxes(cam, (0.0, 0.0, 0.02)))))
+    out.append(ind + "</body>")
+    return out
+
+
+def table_xml(ind):
+    x, y = TABLE_CENTRE
+    hx, hy, hz = TABLE_HALF
+    out = [ind + '<body name="table" pos="%s %s 0">' % (fmt(x), fmt(y)),
+           ind + '  <geom name="table_top" class="env" type="box" size="%s" pos="0 0 %s" material="table"/>'
+           % (fmtv(TABLE_HALF), fmt(TABLE_TOP_Z - hz))]
+    leg_top = TABLE_TOP_Z - 2 * hz
+    lh = (leg_top - GROUND_Z) / 2
+    for i, (lx, ly) in enumerate(((hx - 0.03, hy - 0.03), (hx - 0.03, -(hy - 0.03)), (-(hx - 0.03), hy - 0.03),
+                                  (-(hx - 0.03), -(hy - 0.03)))):
+        out.append(ind + '  <geom name="table_leg_%d" class="env" type="box" size="0.02 0.02 %s" pos="%s %s %s" material="table"/>'
+                   % (i, fmt(lh), fmt(lx), fmt(ly), fmt(GROUND_Z + lh)))
+    out.append(ind + "</body>")
+    return out
+
+
+MJCF_HEADER = """<!--
+  frank.xml: MuJoCo 2.2 plant of Frank (Ridgeback + locked Ewellix lift + two Kinova Gen3 with rigid Robotiq
+  2F-85), a table and a pin-in-hole task. Written to match models/frank.urdf: body names = URDF link names,
+  joint names = URDF joint names, body pos/quat computed exactly from the URDF origins (quat from rpy),
+  inertials = URDF tensors (fullinertia), so FK and gravity of the two files agree.
+  %s
+
+  Plant choices:
+  - Arm joints: armature 0.40 (J1-J4) / 0.22 (J5-J7) kg m^2 = reflected rotor inertia Ir*N^2 derived from
+    [MCK] (fact sheet 3.1); defaults the simulator may override per scenario. No damping / frictionloss
+    here: the simulator applies motor-side friction itself. One motor per joint, gear 1, not ctrllimited
+    (the sim layer saturates torques).
+  - Integrator "implicit" (implicitfast does not exist in 2.2), timestep 0.5 ms = 2 substeps per 1 kHz cycle.
+  - Only the grippers, the pin, the hole block, the table and the floor collide (contype/conaffinity 1);
+    arm links and the platform have contype = conaffinity = 0, so there are no self-collisions to exclude.
+  - Gripper: rigid, fingers are boxes welded to right_/left_robotiq_2f85 and frozen at a 29 mm opening;
+    the right one holds the pin rigidly (right_pin is a jointless child body). The pin is massless.
+  - Pin: head box 29 x 29 x 24 mm, shaft cylinder r 4.0 mm, %.1f mm long below the head including a 3 mm
+    chamfer that narrows to r 2.45 mm at the tip; the chamfer is an exact cone frustum (convex mesh with
+    inline vertices), not a stepped cylinder or a capsule. Tip site right_pin_tip, %.4f m out along tool z.
+  - Hole: MuJoCo has no boolean geometry, so the block is 4 outline boxes (40 x 40 x 33 mm) plus a ring of
+    %d boxes whose inner faces are tangent to the r = 4.2 mm circle: the hole is a regular %d-gon with
+    inradius 4.2 mm (circumradius %.4f mm), i.e. 0.2 mm radial clearance to the 8.0 mm shaft.
+  - Pin/hole contact (class "pinhole"): condim 3 (torsional friction about the radial contact normals does
+    not matter for insertion), friction 0.3 (MuJoCo uses the max of the two geoms, both are 0.3),
+    elliptic cone. solref "%s": 2 ms time constant, the smallest MuJoCo accepts at dt = 0.5 ms without
+    clamping it (timeconst >= 2 dt), critically damped; solimp "%s": impedance 0.99..0.999
+    reached within 0.5 mm of penetration. That makes the contact hard: under tens of newtons the
+    penetration stays around 10 micrometres, far below the 0.2 mm clearance, so a pin that is laterally off
+    by more than the chamfer capture (4.2 - 2.45 = 1.75 mm) lands on the block face and a tilted pin wedges
+    (jams) instead of being squeezed through, while an aligned pin slides in, resisted only by friction.
+    See models/README.md for the push test behind this.
+  - hole_block is a static body; the simulator can move it by editing model->body_pos at load time.
+  - Keyframe "home": IK (tools/generate_models.py) puts the right pin tip %.3f m above hole_top with the pin
+    pointing straight down; the left arm is the mirror image (target reflected through y = 0).
+  - base_link is the world origin; the floor plane is at z = %.4f (Ridgeback wheel radius below the axle [RB]).
+-->"""
+
+
+def write_mjcf(robot, path, q_home):
+    ind = "  "
+    out = ['<mujoco model="frank">']
+    out.append(MJCF_HEADER % ("\n  ".join(SOURCE_NOTE.split("\n")), PIN_SHAFT_LENGTH * 1000, PIN_TIP_IN_TOOL, RING_BOXES,
+                              RING_BOXES, HOLE_RADIUS * 1000 / math.cos(PI / RING_BOXES), PINHOLE_SOLREF, PINHOLE_SOLIMP,
+                              HOVER, GROUND_Z))
+    out.append(ind + '<compiler angle="radian" inertiafromgeom="false"/>')
+    out.append(ind + '<option timestep="0.0005" integrator="implicit" gravity="0 0 -9.81" cone="elliptic"/>')
+    out.append(ind + '<size njmax="4000" nconmax="1000"/>')
+    out.append(ind + "<visual>")
+    out.append(ind * 2 + '<global offwidth="1280" offheight="960"/>')
+    out.append(ind * 2 + '<headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>')
+    out.append(ind * 2 + '<map znear="0.01"/>')
+    out.append(ind + "</visual>")
+    out.append(ind + "<asset>")
+    out.append(ind * 2 + '<texture name="sky" type="skybox" builtin="gradient" rgb1="0.6 0.7 0.8" rgb2="0.1 0.1 0.15" width="256" height="256"/>')
+    out.append(ind * 2 + '<texture name="grid" type="2d" builtin="checker" rgb1="0.32 0.33 0.35" rgb2="0.26 0.27 0.29" width="512" height="512"/>')
+    out.append(ind * 2 + '<material name="floor" texture="grid" texrepeat="8 8" reflectance="0.05"/>')
+    for cname, rgba in COLORS.items():
+        out.append(ind * 2 + '<material name="%s" rgba="%s"/>' % (cname, fmtv(rgba)))
+    out.append(ind * 2 + '<material name="pin" rgba="0.85 0.65 0.2 1" specular="0.8"/>')
+    out.append(ind * 2 + '<material name="block" rgba="0.2 0.45 0.8 1"/>')
+    out.append(ind * 2 + '<material name="table" rgba="0.55 0.42 0.3 1"/>')
+    out.append(ind * 2 + '<mesh name="pin_chamfer" vertex="%s" normal="%s"/>'
+               % (" ".join("%.9g" % v for v in chamfer_vertices()), " ".join("%.6f" % v for v in chamfer_normals())))
+    out.append(ind + "</asset>")
+    out.append(ind + "<default>")
+    out.append(ind * 2 + '<geom contype="0" conaffinity="0" condim="3"/>')
+    out.append(ind * 2 + '<default class="visual"><geom contype="0" conaffinity="0"/></default>')
+    out.append(ind * 2 + '<default class="env"><geom contype="1" conaffinity="1" friction="0.6 0.005 0.0001"/></default>')
+    out.append(ind * 2 + '<default class="gripper"><geom contype="1" conaffinity="1" friction="0.6 0.005 0.0001"/></default>')
+    out.append(ind * 2 + '<default class="pinhole"><geom contype="1" conaffinity="1" condim="3" friction="%s" solref="%s" solimp="%s"/></default>'
+               % (PINHOLE_FRICTION, PINHOLE_SOLREF, PINHOLE_SOLIMP))
+    for cls, arm in ARMATURE.items():
+        out.append(ind * 2 + '<default class="%s"><joint type="hinge" axis="0 0 1" armature="%s" damping="0" frictionloss="0"/></default>'
+                   % (cls, fmt(arm)))
+    out.append(ind + "</default>")
+    out.append("")
+    out.append(ind + "<worldbody>")
+    w = ind * 2
+    # no light casts shadows: MuJoCo's shadow maps give shadow acne on the millimetre-sized pin/hole geometry
+    out.append(w + '<light name="sun" directional="true" pos="0 0 4" dir="-0.3 0.25 -1" diffuse="0.45 0.45 0.45" specular="0.2 0.2 0.2" castshadow="false"/>')
+    out.append(w + '<light name="key" pos="0.9 -0.5 2.6" dir="-0.3 0.05 -1" cutoff="50" exponent="2" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1" castshadow="false"/>')
+    out.append(w + '<light name="fill" pos="1.8 -1.6 2.2" dir="-0.6 0.5 -0.6" diffuse="0.2 0.2 0.2" specular="0 0 0" castshadow="false"/>')
+    out.append(w + '<geom name="floor" class="env" type="plane" size="4 4 0.05" pos="0 0 %s" material="floor"/>' % fmt(GROUND_Z))
+    cam = (2.4, -0.9, 1.7)
+    out.append(w + '<camera name="overview" pos="%s" xyaxes="%s" fovy="50"/>'
+               % (fmtv(cam), " ".join("%.6f" % v for v in look_at_xyaxes(cam, (0.15, -0.1, 0.75)))))
+    joint_order = []
+
+    def body(link, pos, quat, depth):
+        b = ind * depth
+        L = robot.links[link]
+        attrs = 'name="%s"' % link
+        if pos is not None:
+            attrs += ' pos="%s"' % fmtv(pos)
+            if quat is not None and not (quat[0] == 1.0 and quat[1:] == (0.0, 0.0, 0.0)):
+                attrs += ' quat="%s"' % quat_fmt(quat)
+        out.append(b + "<body %s>" % attrs)
+        j = robot.joint_to(link)
+        if j is not None and j.comment:
+            out.append(b + ind + "<!-- %s: %s -->" % (j.name, j.comment))
+        if j is not None and j.type != "fixed":
+            if j.type == "revolute":
+                out.append(b + ind + '<joint name="%s" class="%s" limited="true" range="%s %s"/>' % (j.name, j.cls, fmt(-j.limit), fmt(j.limit)))
+            else:
+                out.append(b + ind + '<joint name="%s" class="%s" limited="false"/>' % (j.name, j.cls))
+            joint_order.append(j.name)
+        if L.inertial:
+            m, com, t = L.inertial
+            I = inertia_tensor(t)
+            if getattr(L, "inertial_rpy", None):
+                R = rpy_to_mat(L.inertial_rpy)
+                I = mat_mul(R, mat_mul(I, transpose(R)))
+            out.append(b + ind + '<inertial pos="%s" mass="%s" fullinertia="%s"/>'
+                       % (" ".join(com), m, fmtv((I[0][0], I[1][1], I[2][2], I[0][1], I[0][2], I[1][2]))))
+        for s in L.shapes:
+            out.append(mjcf_geom(s, "gripper" if L.collide else "visual",
+                                 (link + "_" + s["name"]) if "name" in s else None, b + ind))
+        if link.endswith("tool_frame"):
+            out.append(b + ind + '<site name="%s" size="0.005" rgba="0 0.6 1 0.8"/>' % link.replace("tool_frame", "tool"))
+        if link == "right_robotiq_2f85":
+            out.extend(pin_xml(b + ind))
+        for cj in robot.children(link):
+            body(cj.child, cj.xyz, rpy_to_quat(cj.rpy), depth + 1)
+        out.append(b + "</body>")
+
+    body(robot.root(), None, None, 2)
+    out.extend(table_xml(w))
+    out.extend(hole_block_xml(w))
+    out.append(ind + "</worldbody>")
+    out.append("")
+    out.append(ind + "<actuator>")
+    for jn in joint_order:
+        out.append(ind * 2 + '<motor name="%s_motor" joint="%s" gear="1" ctrllimited="false"/>' % (jn, jn))
+    out.append(ind + "</actuator>")
+    out.append("")
+    out.append(ind + "<keyframe>")
+    out.append(ind * 2 + "<!-- qpos order: %s -->" % " ".join(joint_order))
+    out.append(ind * 2 + '<key name="home" qpos="%s"/>' % " ".join(repr(q_home[j]) for j in joint_order))
+    out.append(ind + "</keyframe>")
+    out.append("</mujoco>")
+    with open(path, "w") as f:
+        f.write("\n".join(out) + "\n")
+    return joint_order
+
+
+# ----------------------------------------------------------------------------------------------------------
+# Independent MJCF kinematics for the self-test (reads frank.xml; compares with frank.urdf)
+# ----------------------------------------------------------------------------------------------------------
+
+
+def quat_to_mat(q):
+    w, x, y, z = q
+    n = math.sqrt(w * w + x * x + y * y + z * z)
+    w, x, y, z = w / n, x / n, y / n, z / n
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]]
+
+
+def mjcf_world_poses(path, qpos):
+    """World pose of every body and site, and (mass, world COM) per body, for joint angles qpos (dict)."""
+    root = ET.parse(path).getroot()
+    bodies, sites, masses = {}, {}, {}
+
+    def walk(el, T):
+        for b in el.findall("body"):
+            p = [float(v) for v in b.get("pos", "0 0 0").split()]
+            q = [float(v) for v in b.get("quat", "1 0 0 0").split()]
+            Tb = compose(T, (quat_to_mat(q), p))
+            j = b.find("joint")
+            if j is not None:
+                Tb = compose(Tb, (axis_angle_mat([0.0, 0.0, 1.0], qpos.get(j.get("name"), 0.0)), [0.0, 0.0, 0.0]))
+            bodies[b.get("name")] = Tb
+            inert = b.find("inertial")
+            if inert is not None:
+                c = [float(v) for v in inert.get("pos").split()]
+                masses[b.get("name")] = (float(inert.get("mass")), add(Tb[1], mat_vec(Tb[0], c)))
+            for s in b.findall("site"):
+                sp = [float(v) for v in s.get("pos", "0 0 0").split()]
+                sites[s.get("name")] = (Tb[0], add(Tb[1], mat_vec(Tb[0], sp)))
+            walk(b, Tb)
+    ident = ([[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]], [0.0, 0.0, 0.0])
+    walk(root.find("worldbody"), ident)
+    return bodies, sites, masses
+
+
+def check_mjcf(q_home):
+    ok = True
+    urdf = UrdfTree(os.path.join(MODELS, "frank.urdf"))
+    path = os.path.join(MODELS, "frank.xml")
+    print("frank.xml (pure-Python reading of the MJCF vs frank.urdf)")
+    worst_p, worst_r = 0.0, 0.0
+    for qset in ({}, q_home):
+        bodies, sites, _ = mjcf_world_poses(path, qset)
+        for link in urdf.links:
+            if link not in bodies:
+                print("  body missing in MJCF:", link)
+                ok = False
+                continue
+            Tu = urdf.link_pose("base_link", link, qset)
+            Tm = bodies[link]
+            worst_p = max(worst_p, norm(sub(Tu[1], Tm[1])))
+            worst_r = max(worst_r, norm(mat_log(mat_mul(transpose(Tu[0]), Tm[0]))))
+    print("  all %d URDF links as MJCF bodies, q = 0 and home: max position error %.2e m, rotation %.2e rad"
+          % (len(urdf.links), worst_p, worst_r))
+    ok = ok and worst_p < 1e-9 and worst_r < 1e-9
+    bodies, sites, masses = mjcf_world_poses(path, q_home)
+    for side in ("right_", "left_"):
+        names = [side + "joint_%d" % i for i in range(1, 8)]
+        tau_u = urdf.gravity("base_link", side + "tool_frame", q_home)
+        # MJCF gravity torque from the MJCF masses/COMs and the MJCF joint frames
+        tau_m = []
+        for jn in names:
+            bname = [c for c, j in urdf.joints.items() if j["name"] == jn][0]
+            T = bodies[bname]
+            z, p = [T[0][r][2] for r in range(3)], T[1]
+            sub_bodies = urdf.subtree(bname)
+            tau_m.append(sum(dot(cross(z, sub(masses[b][1], p)), [0.0, 0.0, masses[b][0] * 9.81])
+                             for b in masses if b in sub_bodies))
+        err = max(abs(a - b) for a, b in zip(tau_u, tau_m))
+        ok = ok and err < 1e-9
+        print("  %s gravity torque at home (URDF): %s   max |URDF - MJCF| %.1e N m"
+              % (side, " ".join("%.4f" % v for v in tau_u), err))
+    tip = sites["right_pin_tip"][1]
+    print("  right_pin_tip at home: %s   hole_top %s   tip - hole_top %s"
+          % (fmtv(["%.6f" % v for v in tip]), fmtv(HOLE_TOP), " ".join("%.6f" % v for v in sub(tip, list(HOLE_TOP)))))
+    ok = ok and norm(sub(tip, add(list(HOLE_TOP), [0.0, 0.0, HOVER]))) < 1e-9
+    Tb = urdf.link_pose("base_link", "right_base_link", {})
+    hb = mat_vec(transpose(Tb[0]), sub(list(HOLE_TOP), Tb[1]))
+    print("  hole_top in right_base_link: %s (distance %.4f m)" % (" ".join("%.4f" % v for v in hb), norm(hb)))
+    for s in ("right_tool", "left_tool"):
+        R, p = sites[s]
+        print("  %s site at home: pos %s  z axis %s" % (s, " ".join("%.6f" % v for v in p),
+                                                     " ".join("%.6f" % R[r][2] for r in range(3))))
+    return ok
 
 
 def main(argv):
@@ -588,9 +1087,19 @@ def main(argv):
                "Kinova Gen3 7-DoF + rigid Robotiq 2F-85 (fingers frozen, no finger joints); tool_frame 0.120 m out.")
     write_urdf(build_frank(), os.path.join(MODELS, "frank.urdf"),
                "Frank: Ridgeback + Ewellix lift (LOCKED at q_lift = 0, i.e. a fixed joint) + dual Gen3 with rigid 2F-85.")
-    print("wrote", ", ".join(os.path.join("models", f) for f in ("gen3.urdf", "gen3_2f85.urdf", "frank.urdf")))
+    frank_urdf = UrdfTree(os.path.join(MODELS, "frank.urdf"))
+    q_right, q_left, yaw = solve_home(frank_urdf)
+    q_home = dict(zip(["right_joint_%d" % i for i in range(1, 8)], q_right))
+    q_home.update(zip(["left_joint_%d" % i for i in range(1, 8)], q_left))
+    write_mjcf(build_frank(), os.path.join(MODELS, "frank.xml"), q_home)
+    print("wrote", ", ".join(os.path.join("models", f) for f in ("gen3.urdf", "gen3_2f85.urdf", "frank.urdf", "frank.xml")))
+    print("home keyframe (tool x axis yaw %.4f rad):" % yaw)
+    print("  right: " + " ".join("%.6f" % v for v in q_right))
+    print("  left:  " + " ".join("%.6f" % v for v in q_left))
     if "--check" in argv:
-        if not check_urdfs():
+        ok = check_urdfs()
+        ok = check_mjcf(q_home) and ok
+        if not ok:
             print("SELF-TEST FAILED")
             return 1
         print("self-test passed")
