@@ -1,0 +1,14 @@
+compliant_add_library(runtime
+  SOURCES
+    arm_runtime.cpp
+    control_loop.cpp
+    fault_log.cpp
+    mock_hardware.cpp
+    realtime.cpp
+    telemetry.cpp
+    telemetry_logger.cpp
+    timing_stats.cpp
+  DEPS
+    compliant::control
+    compliant::trajectory
+    Threads::Threads)

@@ -1,0 +1,239 @@
+#include "runtime/arm_runtime.hpp"
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace compliant {
+
+FollowerConfig followerConfigFor(const RobotModel& model, std::size_t max_points, double max_acceleration,
+                                 double default_velocity) {
+  const auto n = static_cast<Eigen::Index>(model.dof());
+  FollowerConfig c;
+  c.joint_names = model.jointNames();
+  c.lower_limits = model.lowerLimits();
+  c.upper_limits = model.upperLimits();
+  c.max_velocity = model.velocityLimits();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (!(c.max_velocity[j] > 0.0) || !std::isfinite(c.max_velocity[j])) c.max_velocity[j] = default_velocity;
+  }
+  c.max_acceleration = Eigen::VectorXd::Constant(n, max_acceleration);
+  c.continuous.resize(model.dof());
+  for (std::size_t j = 0; j < model.dof(); ++j) {
+    c.continuous[j] = model.isContinuous(j);
+    if (c.continuous[j]) {  // the follower ignores their limits; keep them finite and harmless
+      c.lower_limits[static_cast<Eigen::Index>(j)] = -std::numeric_limits<double>::infinity();
+      c.upper_limits[static_cast<Eigen::Index>(j)] = std::numeric_limits<double>::infinity();
+    }
+  }
+  c.max_points = max_points;
+  return c;
+}
+
+namespace {
+FollowerConfig checkedConfig(FollowerConfig config, const CompliantController& controller,
+                             const std::string& name) {
+  const auto& joints = controller.model().jointNames();
+  if (config.joint_names != joints) {
+    std::string expected, got;
+    for (const auto& j : joints) expected += (expected.empty() ? "" : ", ") + j;
+    for (const auto& j : config.joint_names) got += (got.empty() ? "" : ", ") + j;
+    throw RuntimeError("ArmRuntime '" + name + "': follower joints must be the controller's: expected [" +
+                       expected + "], got [" + got + "]");
+  }
+  return config;
+}
+}  // namespace
+
+ArmRuntime::ArmRuntime(std::string name, CompliantController& controller, FollowerConfig follower_config,
+                       ArmRuntimeOptions options)
+    : name_(std::move(name)),
+      controller_(&controller),
+      follower_(checkedConfig(std::move(follower_config), controller, name_)),
+      pool_(options.trajectory_buffers < 2
+                ? throw RuntimeError("ArmRuntime '" + name_ + "': trajectory_buffers: expected >= 2, got " +
+                                     std::to_string(options.trajectory_buffers))
+                : options.trajectory_buffers,
+            follower_.makeBuffer()),
+      setpoint_(SetpointCommand{0, follower_.makeSetpoint()}),
+      gains_(GainCommand{0, controller.activeGains(), -1.0}),
+      blend_(BlendCommand{}),
+      feedback_(ArmFeedback{}),
+      desired_(follower_.makeDesired()),
+      target_(static_cast<Eigen::Index>(follower_.numJoints())) {}
+
+// ---- Non-real-time side ----
+
+Validation ArmRuntime::sendTrajectory(const JointTrajectory& trajectory, std::uint64_t* seq_out) {
+  int index = spare_ != TrajectoryPool::kNone ? spare_ : pool_.acquire();
+  spare_ = TrajectoryPool::kNone;
+  if (index == TrajectoryPool::kNone) {
+    Validation v;
+    v.ok = false;
+    v.reason = "arm '" + name_ + "': all " + std::to_string(pool_.size()) +
+               " trajectory buffers are in flight; the loop has not consumed the earlier trajectories";
+    return v;
+  }
+  Validation v = follower_.prepare(trajectory, pool_.buffer(index));
+  if (!v) {
+    spare_ = index;  // keep it for the next attempt: only the loop may push to the free queue
+    return v;
+  }
+  const std::uint64_t seq = next_seq_.fetch_add(1, std::memory_order_relaxed);
+  pool_.submit(index, seq);
+  if (seq_out != nullptr) *seq_out = seq;
+  return v;
+}
+
+std::uint64_t ArmRuntime::sendSetpoint(const StreamSetpoint& setpoint) {
+  const auto n = static_cast<Eigen::Index>(dof());
+  if (setpoint.positions.size() != n || (setpoint.has_velocities && setpoint.velocities.size() != n)) {
+    throw RuntimeError("arm '" + name_ + "': setpoint: expected " + std::to_string(n) + " positions" +
+                       (setpoint.has_velocities ? " and velocities" : "") + ", got " +
+                       std::to_string(setpoint.positions.size()) + " and " +
+                       std::to_string(setpoint.velocities.size()));
+  }
+  SetpointCommand& draft = setpoint_.draft();
+  draft.setpoint.positions = setpoint.positions;
+  draft.setpoint.has_velocities = setpoint.has_velocities;
+  if (setpoint.has_velocities) draft.setpoint.velocities = setpoint.velocities;
+  draft.setpoint.time_from_start = setpoint.time_from_start;
+  draft.seq = next_seq_.fetch_add(1, std::memory_order_relaxed);
+  const std::uint64_t seq = draft.seq;
+  setpoint_.publish();
+  return seq;
+}
+
+std::uint64_t ArmRuntime::sendGains(const GainSet& gains, double ramp_time) {
+  const GainSet& shape = controller_->activeGains();
+  if (gains.dof() != shape.dof() || !gains.sameShape(shape)) {
+    throw RuntimeError("arm '" + name_ + "': gains: expected every per-joint gain with " +
+                       std::to_string(shape.dof()) + " entries, got joint_stiffness with " +
+                       std::to_string(gains.dof()) + " (or another field of a different size)");
+  }
+  GainCommand& draft = gains_.draft();
+  draft.gains = gains;  // same shape: no reallocation of the slot
+  draft.ramp_time = ramp_time;
+  draft.seq = next_seq_.fetch_add(1, std::memory_order_relaxed);
+  const std::uint64_t seq = draft.seq;
+  gains_.publish();
+  return seq;
+}
+
+std::uint64_t ArmRuntime::sendBlend(double blend, double ramp_time) {
+  BlendCommand& draft = blend_.draft();
+  draft.blend = blend;
+  draft.ramp_time = ramp_time;
+  draft.seq = next_seq_.fetch_add(1, std::memory_order_relaxed);
+  const std::uint64_t seq = draft.seq;
+  blend_.publish();
+  return seq;
+}
+
+std::uint64_t ArmRuntime::requestStop() {
+  const std::uint64_t seq = next_seq_.fetch_add(1, std::memory_order_relaxed);
+  stop_seq_.store(seq, std::memory_order_release);
+  return seq;
+}
+
+bool ArmRuntime::pollFeedback(ArmFeedback& out) {
+  const bool fresh = feedback_.fetch();
+  out = feedback_.current();
+  return fresh;
+}
+
+// ---- Real-time side ----
+
+void ArmRuntime::begin(const JointState& state, double t) {
+  follower_.reset(state.q, t);
+  follower_.sample(t, desired_);
+  controller_->start(state);
+}
+
+void ArmRuntime::noteMotion(CommandStatus s) {
+  status_.last_motion_status = s;
+  if (s == CommandStatus::kRejectedNotValidated || s == CommandStatus::kRejectedShape ||
+      s == CommandStatus::kRejectedAllInPast || s == CommandStatus::kRejectedInvalid) {
+    ++status_.commands_rejected;
+  }
+}
+
+void ArmRuntime::applyCommands(double t) {
+  if (held_ != TrajectoryPool::kNone) {  // last cycle's buffer: the follower holds its own copy
+    pool_.release(held_);
+    held_ = TrajectoryPool::kNone;
+  }
+  // Newest ready trajectory; older ones taken in the same cycle are superseded (a newer command discards
+  // them in the follower anyway) and go straight back.
+  for (int index = pool_.takeReady(); index != TrajectoryPool::kNone; index = pool_.takeReady()) {
+    if (held_ != TrajectoryPool::kNone) {
+      pool_.release(held_);
+      ++status_.trajectories_superseded;
+    }
+    held_ = index;
+  }
+  enum Kind : int { kTrajectory, kSetpoint, kStop, kGains, kBlend };
+  struct Pending {
+    std::uint64_t seq;
+    Kind kind;
+  };
+  Pending pending[5];
+  int count = 0;
+  if (held_ != TrajectoryPool::kNone) pending[count++] = {pool_.sequence(held_), kTrajectory};
+  if (setpoint_.fetch()) pending[count++] = {setpoint_.current().seq, kSetpoint};
+  const std::uint64_t stop_seq = stop_seq_.load(std::memory_order_acquire);
+  if (stop_seq != status_.stop_seq) pending[count++] = {stop_seq, kStop};
+  if (gains_.fetch()) pending[count++] = {gains_.current().seq, kGains};
+  if (blend_.fetch()) pending[count++] = {blend_.current().seq, kBlend};
+  for (int i = 1; i < count; ++i) {  // insertion sort by sequence number, at most 5 entries
+    for (int j = i; j > 0 && pending[j].seq < pending[j - 1].seq; --j) std::swap(pending[j], pending[j - 1]);
+  }
+  for (int i = 0; i < count; ++i) {
+    switch (pending[i].kind) {
+      case kTrajectory:
+        noteMotion(follower_.setTrajectory(pool_.ready(held_), t));
+        status_.trajectory_seq = pending[i].seq;
+        break;
+      case kSetpoint:
+        noteMotion(follower_.setSetpoint(setpoint_.current().setpoint, t));
+        status_.setpoint_seq = pending[i].seq;
+        break;
+      case kStop:
+        follower_.stop(t);
+        status_.stop_seq = pending[i].seq;
+        break;
+      case kGains:
+        if (!controller_->setGains(gains_.current().gains, gains_.current().ramp_time)) ++status_.commands_rejected;
+        status_.gains_seq = pending[i].seq;
+        break;
+      case kBlend:
+        if (!controller_->setBlend(blend_.current().blend, blend_.current().ramp_time)) ++status_.commands_rejected;
+        status_.blend_seq = pending[i].seq;
+        break;
+    }
+  }
+}
+
+const ControlOutput& ArmRuntime::step(const JointState& state, double t, double dt) {
+  applyCommands(t);
+  follower_.sample(t, desired_);
+  follower_.check(state.q, state.dq, t);
+  // DesiredJointState and JointTarget carry the same fields; same sizes, so these copies do not allocate.
+  target_.q = desired_.q;
+  target_.dq = desired_.dq;
+  target_.ddq = desired_.ddq;
+  return controller_->update(state, target_, dt);
+}
+
+void ArmRuntime::finishCycle(std::uint64_t cycle, double t) {
+  status_.cycle = cycle;
+  status_.t = t;
+  status_.mode = follower_.mode();
+  status_.goal = follower_.result();
+  status_.stream_stale = follower_.streamStale();
+  status_.control_status = controller_->lastOutput().status;
+  status_.controller_faults = controller_->faultCount();
+  feedback_.publish(status_);
+}
+
+}  // namespace compliant
