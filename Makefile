@@ -3,6 +3,8 @@
 #   make test    set up, build, run every test (unit, scenario, sanitizer build of the unit tests)
 #   make bench   build and run the Google Benchmark suite
 SHELL := /bin/bash
+# ROS-era CMake modules (pulled in by kdl_parser) need Debian's python3, not a pyenv one first on PATH.
+export PATH := /usr/bin:$(PATH)
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 JOBS ?= 2
@@ -10,7 +12,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3
 
 # Debian packages the build, the tests and the demo need.
 DEB_PACKAGES := build-essential cmake pkg-config libeigen3-dev liborocos-kdl-dev liburdfdom-dev \
-  libkdl-parser-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev libqhull-dev \
+  libkdl-parser-dev libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev libqhull-dev \
   libegl-dev libegl-mesa0 libgl1-mesa-dri libopengl-dev libpng-dev python3-numpy python3-matplotlib
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -48,6 +50,11 @@ test: deps
 
 bench: build
 	./$(BUILD)/compliant_bench --benchmark_counters_tabular=true
+
+# The main job: the simulated Frank inserts the pin ten times; prints the RMSE table beside the paper's.
+demo: deps build
+	./$(BUILD)/compliant_sim run scenarios/pin_insertion.yaml --out out/pin_insertion
+	/usr/bin/python3 tools/demo_table.py out/pin_insertion
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)

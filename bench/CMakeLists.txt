@@ -1,1 +1,12 @@
-add_executable(compliant_bench bench_main.cpp)
+# compliant_bench: every bench_*.cpp of this folder in one Google Benchmark executable.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+add_executable(compliant_bench ${bench_sources} ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
+target_include_directories(compliant_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(compliant_bench PRIVATE COMPLIANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(compliant_bench PRIVATE compliant::control benchmark::benchmark)
+foreach(layer trajectory runtime)
+  if(TARGET compliant_${layer})
+    target_link_libraries(compliant_bench PRIVATE compliant::${layer})
+  endif()
+endforeach()
+set_target_properties(compliant_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -7,3 +7,7 @@ foreach(layer trajectory runtime sim)
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+add_test(NAME replay_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/replay_test.sh
+         $<TARGET_FILE:compliant_replay> ${PROJECT_SOURCE_DIR})
+set_tests_properties(replay_end_to_end PROPERTIES LABELS unit)
