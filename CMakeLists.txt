@@ -43,6 +43,7 @@ if(COMPLIANT_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt
   add_subdirectory(sim)
 endif()
 add_subdirectory(apps)
+add_subdirectory(examples)
 
 if(COMPLIANT_BUILD_TESTS)
   enable_testing()
