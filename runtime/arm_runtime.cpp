@@ -80,6 +80,7 @@ Validation ArmRuntime::sendTrajectory(const JointTrajectory& trajectory, std::ui
     return v;
   }
   const std::uint64_t seq = next_seq_.fetch_add(1, std::memory_order_relaxed);
+  pool_.buffer(index).id = seq;  // JointTrajectory carries no id: GoalResult::trajectory_id reports this one
   pool_.submit(index, seq);
   if (seq_out != nullptr) *seq_out = seq;
   return v;

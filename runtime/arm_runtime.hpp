@@ -90,7 +90,8 @@ class ArmRuntime {
   // ---- Non-real-time: commands (wait-free; they never block the loop) ----
   // Validates `trajectory` (follower.prepare) and queues it. Fails with a reason when it is invalid or
   // when every trajectory buffer is in flight (the loop has not consumed the earlier ones yet).
-  // `seq_out` receives the command's sequence number on success.
+  // `seq_out` receives the command's sequence number on success; it is also the buffer's id, which the
+  // follower reports back as GoalResult::trajectory_id.
   Validation sendTrajectory(const JointTrajectory& trajectory, std::uint64_t* seq_out = nullptr);
   // Publishes a streamed setpoint (n positions, optional velocities) as the latest; returns its sequence
   // number. Throws RuntimeError for a wrong size (validation of values happens in the loop).

@@ -38,7 +38,7 @@ void writeCsvRow(std::ostream& out, const CycleSample& s) {
     for (const Eigen::VectorXd* v : {&a.q_d, &a.dq_d, &a.q, &a.dq, &a.tau, &a.tau_q, &a.tau_x, &a.tau_f}) {
       writeVector(out, *v);
     }
-    out << ',' << toString(a.status) << ',' << toString(a.mode) << ',' << toString(a.goal) << ','
+    out << ",\"" << toString(a.status) << "\",\"" << toString(a.mode) << "\",\"" << toString(a.goal) << "\","
         << (a.stream_stale ? 1 : 0);
   }
   out << '\n';

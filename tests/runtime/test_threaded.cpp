@@ -1,0 +1,313 @@
+// The threaded hand-over test of issue 3. A producer thread sends trajectories, gains, blend values and
+// streamed setpoints to both of Frank's arms as fast as it can while the loop runs 10 000 cycles on a
+// simulated clock against MockHardware, with a real CompliantController per arm. Proves:
+//   * no heap allocation or deallocation in the loop thread (counting global operator new/delete and, on
+//     glibc, malloc/free, enabled by a thread-local flag set only in the loop thread);
+//   * no torn reads: every published value is self-checking (all its entries derive from its sequence
+//     number) and is verified on the consumer side, in the loop thread, every cycle;
+//   * no missed update: sequence numbers seen by the loop only increase, every accepted trajectory
+//     arrives (applied or superseded), and after the producer stops the loop holds its last values.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <thread>
+
+#include "frank_rig.hpp"
+
+namespace {
+thread_local bool t_counting = false;  // constant-initialised: safe to read inside malloc
+std::atomic<long> g_allocations{0};
+std::atomic<long> g_deallocations{0};
+inline void noteAllocation() {
+  if (t_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+inline void noteDeallocation(void* p) {
+  if (p != nullptr && t_counting) g_deallocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+void* operator new(std::size_t size) {
+  noteAllocation();
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  noteAllocation();
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  noteAllocation();
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  noteAllocation();
+  return std::malloc(size == 0 ? 1 : size);
+}
+void operator delete(void* p) noexcept {
+  noteDeallocation(p);
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  noteDeallocation(p);
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  noteDeallocation(p);
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  noteDeallocation(p);
+  std::free(p);
+}
+
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+// Eigen allocates through malloc: count that too (operator new above also lands here, which only
+// over-counts, and the expected count is zero).
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void __libc_free(void*);
+void* malloc(std::size_t size) {
+  noteAllocation();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  noteAllocation();
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) {
+  noteAllocation();
+  return __libc_realloc(p, size);
+}
+void free(void* p) {
+  noteDeallocation(p);
+  __libc_free(p);
+}
+}
+#endif
+
+namespace compliant {
+namespace {
+
+using test::FrankRig;
+using test::frankPosture;
+
+// ---- The self-checking encodings (the same expressions on both sides: exact equality) ----
+double code(std::uint64_t seq) { return 1e-7 * static_cast<double>(seq % 100000); }
+
+GainSet encodeGains(std::uint64_t seq, const GainSet& shape) {
+  GainSet g = shape;
+  const double c = code(seq);
+  g.joint_stiffness.setConstant(20.0 + c);
+  g.joint_damping.setConstant(2.0 + c);
+  g.task_stiffness = (100.0 + c) * Matrix6d::Identity();
+  g.task_damping = (5.0 + c) * Matrix6d::Identity();
+  g.observer_gain.setConstant(50.0 + c);
+  g.observer_proportional.setConstant(15.0 + c);
+  g.observer_integral.setConstant(10.0 + c);
+  return g;
+}
+bool gainsConsistent(const GainCommand& cmd) {
+  const double c = code(cmd.seq);
+  const GainSet& g = cmd.gains;
+  bool ok = (g.joint_stiffness.array() == 20.0 + c).all() && (g.joint_damping.array() == 2.0 + c).all() &&
+            (g.observer_gain.array() == 50.0 + c).all() && (g.observer_proportional.array() == 15.0 + c).all() &&
+            (g.observer_integral.array() == 10.0 + c).all() && cmd.ramp_time == 0.01 + c;
+  for (int r = 0; r < 6; ++r) {
+    for (int k = 0; k < 6; ++k) {
+      ok = ok && g.task_stiffness(r, k) == (r == k ? 100.0 + c : 0.0) &&
+           g.task_damping(r, k) == (r == k ? 5.0 + c : 0.0);
+    }
+  }
+  return ok;
+}
+double encodeBlend(std::uint64_t seq) { return static_cast<double>(seq % 101) / 100.0; }
+double trajectoryPosition(const Eigen::VectorXd& q0, Eigen::Index j, std::size_t k, std::uint64_t seq) {
+  return q0[j] + 1e-3 * static_cast<double>(k) + code(seq);
+}
+double setpointPosition(const Eigen::VectorXd& q0, Eigen::Index j, std::uint64_t seq) { return q0[j] - code(seq); }
+
+constexpr std::size_t kPoints = 3;
+
+struct ArmCheck {
+  std::uint64_t gains_seq = 0, blend_seq = 0, setpoint_seq = 0, trajectory_seq = 0;
+  long torn = 0, backwards = 0, trajectories = 0, gains_changes = 0, setpoint_changes = 0, blend_changes = 0;
+};
+
+struct Checker {
+  std::array<ArmCheck, 2> arms;
+  Eigen::VectorXd q0 = frankPosture();
+  long cycles = 0;
+
+  static void hook(void* user, const ControlLoop& loop, std::uint64_t) {
+    auto* self = static_cast<Checker*>(user);
+    ++self->cycles;
+    for (std::size_t i = 0; i < 2; ++i) self->checkArm(loop.arm(i), self->arms[i]);
+  }
+
+  void checkArm(const ArmRuntime& arm, ArmCheck& c) const {
+    const GainCommand& g = arm.receivedGains();
+    if (g.seq != 0) {
+      c.torn += !gainsConsistent(g);
+      c.backwards += g.seq < c.gains_seq;
+      c.gains_changes += g.seq != c.gains_seq;
+      c.gains_seq = g.seq;
+    }
+    const BlendCommand& b = arm.receivedBlend();
+    if (b.seq != 0) {
+      c.torn += !(b.blend == encodeBlend(b.seq) && b.ramp_time == 0.02);
+      c.backwards += b.seq < c.blend_seq;
+      c.blend_changes += b.seq != c.blend_seq;
+      c.blend_seq = b.seq;
+    }
+    const SetpointCommand& s = arm.receivedSetpoint();
+    if (s.seq != 0) {
+      bool ok = s.setpoint.has_velocities && s.setpoint.time_from_start == code(s.seq);
+      for (Eigen::Index j = 0; j < 7; ++j) {
+        ok = ok && s.setpoint.positions[j] == setpointPosition(q0, j, s.seq) && s.setpoint.velocities[j] == code(s.seq);
+      }
+      c.torn += !ok;
+      c.backwards += s.seq < c.setpoint_seq;
+      c.setpoint_changes += s.seq != c.setpoint_seq;
+      c.setpoint_seq = s.seq;
+    }
+    if (const TrajectoryBuffer* t = arm.appliedTrajectory()) {
+      bool ok = t->validated && t->num_points == kPoints;
+      for (std::size_t k = 0; k < t->num_points && k < t->capacity(); ++k) {
+        ok = ok && t->time_from_start[static_cast<Eigen::Index>(k)] == 0.05 * static_cast<double>(k + 1);
+        for (Eigen::Index j = 0; j < 7; ++j) {
+          ok = ok && t->positions(j, static_cast<Eigen::Index>(k)) == trajectoryPosition(q0, j, k, t->id) &&
+               t->velocities(j, static_cast<Eigen::Index>(k)) == 0.0;
+        }
+      }
+      c.torn += !ok;
+      c.backwards += t->id <= c.trajectory_seq;  // a queue: strictly increasing
+      c.trajectory_seq = t->id;
+      ++c.trajectories;
+    }
+  }
+};
+
+struct Sent {
+  std::uint64_t gains = 0, blend = 0, setpoint = 0, trajectory = 0;
+  long trajectories = 0, pool_full = 0, rounds = 0;
+};
+
+TEST(ThreadedHandOver, TenThousandCyclesWithoutAllocationTearingOrLoss) {
+  FrankRig rig;
+  Checker checker;
+  rig.loop->setCycleHook(&Checker::hook, &checker);
+  const Eigen::VectorXd q0 = frankPosture();
+  const GainSet shape = rig.arms[0]->controller().activeGains();
+
+  std::atomic<bool> producer_done{false};
+  std::array<Sent, 2> sent;
+  long loop_allocations = -1, loop_deallocations = -1;
+  StopReason first_run = StopReason::kNone;
+
+  std::thread loop_thread([&] {
+    const long a0 = g_allocations.load(), d0 = g_deallocations.load();
+    t_counting = true;
+    first_run = rig.loop->run(10000);
+    while (!producer_done.load(std::memory_order_acquire)) std::this_thread::yield();
+    rig.loop->run(50);  // the producer has stopped: its last values must arrive now
+    t_counting = false;
+    loop_allocations = g_allocations.load() - a0;
+    loop_deallocations = g_deallocations.load() - d0;
+  });
+
+  std::thread producer([&] {
+    // Everything here allocates freely (non-real-time side).
+    JointTrajectory traj;
+    traj.joint_names = rig.arms[0]->jointNames();
+    traj.points.resize(kPoints);
+    StreamSetpoint sp = rig.arms[0]->follower().makeSetpoint();
+    sp.has_velocities = true;
+    while (rig.loop->cycles() < 9000) {
+      for (std::size_t i = 0; i < 2; ++i) {
+        ArmRuntime& arm = *rig.arms[i];
+        Sent& s = sent[i];
+        // The sequence number is assigned inside send*(); the encoding needs it beforehand, so every
+        // channel of an arm is fed from this one thread and the next number is predicted exactly.
+        traj.joint_names = arm.jointNames();
+        const std::uint64_t next_traj_seq = std::max({s.gains, s.blend, s.setpoint, s.trajectory}) + 1;
+        for (std::size_t k = 0; k < kPoints; ++k) {
+          JointTrajectoryPoint& p = traj.points[k];
+          p.time_from_start = 0.05 * static_cast<double>(k + 1);
+          p.positions.resize(7);
+          p.velocities.assign(7, 0.0);
+          for (Eigen::Index j = 0; j < 7; ++j) p.positions[static_cast<std::size_t>(j)] = trajectoryPosition(q0, j, k, next_traj_seq);
+        }
+        std::uint64_t seq = 0;
+        if (arm.sendTrajectory(traj, &seq).ok) {
+          EXPECT_EQ(seq, next_traj_seq);
+          s.trajectory = seq;
+          ++s.trajectories;
+        } else {
+          ++s.pool_full;
+        }
+        std::uint64_t next = std::max({s.gains, s.blend, s.setpoint, s.trajectory}) + 1;
+        s.gains = arm.sendGains(encodeGains(next, shape), 0.01 + code(next));
+        EXPECT_EQ(s.gains, next);
+        next = s.gains + 1;
+        s.blend = arm.sendBlend(encodeBlend(next), 0.02);
+        EXPECT_EQ(s.blend, next);
+        next = s.blend + 1;
+        for (Eigen::Index j = 0; j < 7; ++j) {
+          sp.positions[j] = setpointPosition(q0, j, next);
+          sp.velocities[j] = code(next);
+        }
+        sp.time_from_start = code(next);
+        s.setpoint = arm.sendSetpoint(sp);
+        EXPECT_EQ(s.setpoint, next);
+        ++s.rounds;
+      }
+      std::this_thread::yield();  // two shared cores: let the loop run
+    }
+    producer_done.store(true, std::memory_order_release);
+  });
+
+  producer.join();
+  loop_thread.join();
+
+  EXPECT_EQ(first_run, StopReason::kCycleLimit);
+  EXPECT_EQ(rig.loop->cycles(), 10050u);
+  EXPECT_EQ(checker.cycles, 10050);
+  EXPECT_EQ(loop_allocations, 0) << "heap allocations in the loop thread";
+  EXPECT_EQ(loop_deallocations, 0) << "heap deallocations in the loop thread";
+  for (std::size_t i = 0; i < 2; ++i) {
+    const ArmCheck& c = checker.arms[i];
+    const Sent& s = sent[i];
+    const ArmRuntime& arm = *rig.arms[i];
+    SCOPED_TRACE(arm.name());
+    EXPECT_GT(s.rounds, 100) << "the producer hardly ran: the test proves little";
+    EXPECT_GT(s.trajectories, 10);
+    EXPECT_EQ(c.torn, 0);
+    EXPECT_EQ(c.backwards, 0);
+    // No missed update: the latest of each mailbox arrived, and every queued trajectory came through.
+    EXPECT_EQ(c.gains_seq, s.gains);
+    EXPECT_EQ(c.blend_seq, s.blend);
+    EXPECT_EQ(c.setpoint_seq, s.setpoint);
+    EXPECT_EQ(c.trajectory_seq, s.trajectory);
+    EXPECT_EQ(c.trajectories + static_cast<long>(arm.status().trajectories_superseded), s.trajectories);
+    EXPECT_EQ(arm.status().gains_seq, s.gains);
+    EXPECT_EQ(arm.status().setpoint_seq, s.setpoint);
+    EXPECT_GT(c.gains_changes, 10);
+    // The changes reached a real controller, which stayed healthy throughout.
+    EXPECT_EQ(arm.controller().faultCount(), 0u);
+    EXPECT_TRUE(arm.controller().lastOutput().tau.allFinite());
+  }
+  std::printf("producer rounds %ld / %ld, trajectories sent %ld / %ld (pool full %ld / %ld), "
+              "applied %ld / %ld\n",
+              sent[0].rounds, sent[1].rounds, sent[0].trajectories, sent[1].trajectories, sent[0].pool_full,
+              sent[1].pool_full, checker.arms[0].trajectories, checker.arms[1].trajectories);
+}
+
+}  // namespace
+}  // namespace compliant
