@@ -3,6 +3,11 @@
 #   target_link_libraries(app PRIVATE compliant::control)
 include(CMakePackageConfigHelpers)
 get_property(exported GLOBAL PROPERTY COMPLIANT_EXPORTED_TARGETS)
+if(TARGET compliant_sim)
+  set(COMPLIANT_EXPORT_SIM TRUE)
+else()
+  set(COMPLIANT_EXPORT_SIM FALSE)
+endif()
 install(TARGETS ${exported} EXPORT compliant_controlTargets
         ARCHIVE DESTINATION lib LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
 install(EXPORT compliant_controlTargets NAMESPACE compliant:: DESTINATION lib/cmake/compliant_control)

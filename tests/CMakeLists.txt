@@ -11,3 +11,10 @@ endforeach()
 add_test(NAME replay_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/replay_test.sh
          $<TARGET_FILE:compliant_replay> ${PROJECT_SOURCE_DIR})
 set_tests_properties(replay_end_to_end PROPERTIES LABELS unit)
+
+# find_package(compliant_control) from an installed tree (not under sanitizers: a plain consumer build).
+if(NOT COMPLIANT_SANITIZE)
+  add_test(NAME package_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh
+           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package_consumer PROPERTIES LABELS package)
+endif()

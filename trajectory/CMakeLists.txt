@@ -3,5 +3,6 @@ compliant_add_library(trajectory
     spline.cpp
     trajectory_buffer.cpp
     trajectory_follower.cpp
+    cartesian_frontend.cpp
   DEPS
-    Eigen3::Eigen)
+    Eigen3::Eigen compliant::control)
