@@ -1,0 +1,41 @@
+# The paper's experiment (Mitchell et al. 2025, RAMP pin insertion): the right arm carries the pin to 5 mm
+# above where it believes the hole is, steps down until the force estimated from its joint torques exceeds
+# 4 N, searches along a spiral if the pin did not go in, and inserts. Ten repetitions, the real hole moved by
+# up to ±1 mm per axis from the estimate (the AprilTag error). Gains: the paper's "combined" profile, unchanged.
+name: pin_insertion
+description: right arm inserts the 8 mm pin into the 8.4 mm hole, 10 repetitions, hole +-1 mm
+duration: 12.0            # per repetition [s]
+repetitions: 10
+log_decimation: 10        # log.csv at 100 Hz (metrics use every 1 kHz cycle)
+controller:
+  config: config/frank.yaml
+  profile: combined
+plant:
+  model: models/frank.xml
+  friction_scale: 1.0
+  torque_noise_std: 0.02  # N·m, joint torque sensor noise
+  seed: 1
+initial: {keyframe: home}
+arms:
+  left: {target: hold}
+  right: {target: pin_insertion}
+pin_insertion:
+  approach_time: 2.0
+  settle_time: 0.5
+  hover_mm: 5.0
+  descend_speed_mm_s: 5.0
+  force_threshold_n: 4.0
+  press_mm: 3.0           # while searching, z* sits 3 mm below the contact height (about 2 N on the block)
+  entry_drop_mm: 2.0
+  success_depth_mm: 5.0
+  insert_depth_mm: 20.0
+  hold_time: 1.0
+  # RAMP's spiral r = 5 mm·e^(0.02θ) starts 5 mm off centre and grows to only 5.9 mm over its 120 steps, so
+  # it circles a hole that is 1 mm off without passing over it. Here it starts at 0.5 mm and grows faster
+  # (to 4 mm over the same 120 steps of 4°), covering the ±1 mm estimation error.
+  spiral: {r0_mm: 0.5, growth: 0.25, step_deg: 4, steps: 120, step_time: 0.05}
+  hole_error_mm: 1.0
+  hole_seed: 7
+metrics: [success_rate, insertion_depth_mm, min_insertion_depth_mm, rmse_cm_x, rmse_cm_y, rmse_cm_z,
+          max_contact_force_n, searches]
+metric_options: {rmse_window_start: 0.0, rmse_window_length: 24.0}

@@ -1,0 +1,290 @@
+#include "sim/mujoco_plant.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace compliant {
+
+Eigen::VectorXd gen3DefaultCoulomb() {
+  Eigen::VectorXd v(7);
+  v << 3.0, 3.0, 3.0, 3.0, 1.25, 1.25, 1.25;
+  return v;
+}
+
+Eigen::VectorXd gen3DefaultViscous() {
+  Eigen::VectorXd v(7);
+  v << 2.416, 2.416, 2.416, 2.416, 1.1, 1.1, 1.1;
+  return v;
+}
+
+namespace {
+
+Eigen::VectorXd perJoint(const Eigen::VectorXd& given, const Eigen::VectorXd& fallback, std::size_t n,
+                         const char* what) {
+  const Eigen::VectorXd& v = given.size() ? given : fallback;
+  if (static_cast<std::size_t>(v.size()) != n) {
+    throw SimError(std::string("plant.") + what + ": expected " + std::to_string(n) + " values, got " +
+                   std::to_string(v.size()));
+  }
+  return v;
+}
+
+// Adds a point mass to a body's inertial (mass, COM, principal inertia and its frame).
+void addPointMass(mjModel* m, int b, double mass, const Eigen::Vector3d& com) {
+  const double m1 = m->body_mass[b];
+  const Eigen::Vector3d c1(m->body_ipos + 3 * b);
+  const double total = m1 + mass;
+  const Eigen::Vector3d c = (m1 * c1 + mass * com) / total;
+  const Eigen::Quaterniond q1(m->body_iquat[4 * b], m->body_iquat[4 * b + 1], m->body_iquat[4 * b + 2],
+                              m->body_iquat[4 * b + 3]);
+  const Eigen::Matrix3d R1 = q1.normalized().toRotationMatrix();
+  const Eigen::Vector3d d1 = c1 - c, d2 = com - c;
+  const Eigen::Matrix3d I3 = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d I = R1 * Eigen::Vector3d(m->body_inertia + 3 * b).asDiagonal() * R1.transpose() +
+                      m1 * (d1.squaredNorm() * I3 - d1 * d1.transpose()) +
+                      mass * (d2.squaredNorm() * I3 - d2 * d2.transpose());
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+  Eigen::Matrix3d V = eig.eigenvectors();
+  if (V.determinant() < 0) V.col(2) = -V.col(2);
+  const Eigen::Quaterniond q(V);
+  m->body_mass[b] = total;
+  for (int k = 0; k < 3; ++k) {
+    m->body_ipos[3 * b + k] = c[k];
+    m->body_inertia[3 * b + k] = std::max(eig.eigenvalues()[k], 1e-9);
+  }
+  m->body_iquat[4 * b] = q.w();
+  m->body_iquat[4 * b + 1] = q.x();
+  m->body_iquat[4 * b + 2] = q.y();
+  m->body_iquat[4 * b + 3] = q.z();
+}
+
+}  // namespace
+
+MujocoPlant::MujocoPlant(const PlantOptions& options, std::vector<ArmDescription> arms)
+    : options_(options), descriptions_(std::move(arms)), rng_(options.seed) {
+  char error[1000] = "";
+  model_ = mj_loadXML(options_.model_path.c_str(), nullptr, error, sizeof(error));
+  if (!model_) throw SimError("cannot load MJCF '" + options_.model_path + "': " + error);
+  if (!(options_.control_period > 0.0)) throw SimError("plant.control_period: expected > 0");
+  substeps_ = options_.substeps > 0
+                  ? options_.substeps
+                  : std::max(1, static_cast<int>(std::lround(options_.control_period / model_->opt.timestep)));
+  model_->opt.timestep = options_.control_period / substeps_;
+  if (!(options_.friction_scale >= 0.0)) throw SimError("plant.friction_scale: expected >= 0");
+  if (!(options_.stribeck_velocity > 0.0)) throw SimError("plant.stribeck_velocity: expected > 0");
+
+  for (const auto& p : options_.payloads) {
+    if (p.body.empty()) continue;
+    if (!(p.mass > 0.0)) throw SimError("plant.payload.mass: expected > 0 for body '" + p.body + "'");
+    addPointMass(model_, bodyId(p.body), p.mass, p.com);
+  }
+
+  for (const auto& desc : descriptions_) {
+    PlantArm a;
+    a.description = desc;
+    const std::size_t n = desc.joint_names.size();
+    a.coulomb = options_.friction_scale * perJoint(options_.coulomb, gen3DefaultCoulomb(), n, "coulomb");
+    a.viscous = options_.friction_scale * perJoint(options_.viscous, gen3DefaultViscous(), n, "viscous");
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::string& name = desc.joint_names[j];
+      const int jid = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
+      if (jid < 0) throw SimError("MJCF has no joint '" + name + "' (arm '" + desc.name + "')");
+      if (model_->jnt_type[jid] != mjJNT_HINGE) throw SimError("MJCF joint '" + name + "' is not a hinge");
+      int act = -1;
+      for (int k = 0; k < model_->nu; ++k) {
+        if (model_->actuator_trntype[k] == mjTRN_JOINT && model_->actuator_trnid[2 * k] == jid) {
+          if (act >= 0) throw SimError("MJCF joint '" + name + "' has more than one actuator");
+          act = k;
+        }
+      }
+      if (act < 0) throw SimError("MJCF joint '" + name + "' has no actuator");
+      a.joint_id.push_back(jid);
+      a.qpos_adr.push_back(model_->jnt_qposadr[jid]);
+      a.dof_adr.push_back(model_->jnt_dofadr[jid]);
+      a.actuator_id.push_back(act);
+    }
+    if (options_.rotor_inertia.size()) {
+      const Eigen::VectorXd B = perJoint(options_.rotor_inertia, options_.rotor_inertia, n, "rotor_inertia");
+      for (std::size_t j = 0; j < n; ++j) model_->dof_armature[a.dof_adr[j]] = B[j];
+    }
+    a.armature.resize(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const int d = a.dof_adr[j];
+      a.armature[j] = model_->dof_armature[d];
+      // The simulator owns joint friction: anything the MJCF adds would be friction the sensor model misses.
+      model_->dof_frictionloss[d] = 0.0;
+      model_->dof_damping[d] = 0.0;
+    }
+    a.u = a.tau_f = a.tau_link = a.dq_prev = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+    arms_.push_back(std::move(a));
+  }
+  body_pos0_.assign(model_->body_pos, model_->body_pos + 3 * model_->nbody);
+  data_ = mj_makeData(model_);
+  reset("", {});
+}
+
+MujocoPlant::~MujocoPlant() {
+  if (data_) mj_deleteData(data_);
+  if (model_) mj_deleteModel(model_);
+}
+
+int MujocoPlant::bodyId(const std::string& name) const {
+  const int id = mj_name2id(model_, mjOBJ_BODY, name.c_str());
+  if (id < 0) throw SimError("MJCF has no body '" + name + "'");
+  return id;
+}
+
+int MujocoPlant::siteId(const std::string& name) const {
+  const int id = mj_name2id(model_, mjOBJ_SITE, name.c_str());
+  if (id < 0) throw SimError("MJCF has no site '" + name + "'");
+  return id;
+}
+
+void MujocoPlant::reset(const std::string& key, const std::vector<Eigen::VectorXd>& q) {
+  const int k = key.empty() ? -1 : mj_name2id(model_, mjOBJ_KEY, key.c_str());
+  if (!key.empty() && k < 0) throw SimError("MJCF has no keyframe '" + key + "'");
+  if (k >= 0) {
+    mj_resetDataKeyframe(model_, data_, k);
+  } else {
+    mj_resetData(model_, data_);
+  }
+  for (std::size_t i = 0; i < arms_.size() && i < q.size(); ++i) {
+    if (q[i].size() == 0) continue;
+    if (static_cast<std::size_t>(q[i].size()) != arms_[i].qpos_adr.size()) {
+      throw SimError("initial configuration of arm '" + arms_[i].description.name + "': expected " +
+                     std::to_string(arms_[i].qpos_adr.size()) + " values, got " + std::to_string(q[i].size()));
+    }
+    for (std::size_t j = 0; j < arms_[i].qpos_adr.size(); ++j) data_->qpos[arms_[i].qpos_adr[j]] = q[i][j];
+  }
+  mj_forward(model_, data_);
+  for (auto& a : arms_) {
+    a.u.setZero();
+    a.tau_f.setZero();
+    // At rest the sensor carries the gravity load: τ_link = qfrc_bias (u = 0 would let the arm fall, and
+    // the first controller cycle reads this).
+    for (std::size_t j = 0; j < a.dof_adr.size(); ++j) a.tau_link[j] = data_->qfrc_bias[a.dof_adr[j]];
+  }
+  rng_.seed(options_.seed);
+  noise_.reset();
+}
+
+void MujocoPlant::offsetBody(const std::string& body, const Eigen::Vector3d& offset) {
+  const int b = bodyId(body);
+  for (int k = 0; k < 3; ++k) model_->body_pos[3 * b + k] = body_pos0_[3 * b + k] + offset[k];
+  mj_forward(model_, data_);
+}
+
+bool MujocoPlant::read(std::vector<JointState>& states) {
+  if (states.size() != arms_.size()) return false;
+  for (std::size_t i = 0; i < arms_.size(); ++i) {
+    const PlantArm& a = arms_[i];
+    JointState& s = states[i];
+    const std::size_t n = a.qpos_adr.size();
+    if (static_cast<std::size_t>(s.q.size()) != n || static_cast<std::size_t>(s.dq.size()) != n ||
+        static_cast<std::size_t>(s.tau_J.size()) != n) {
+      return false;
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      s.q[j] = data_->qpos[a.qpos_adr[j]];
+      s.dq[j] = data_->qvel[a.dof_adr[j]];
+      double noise = 0.0;
+      if (options_.torque_noise_std > 0.0) noise = options_.torque_noise_std * noise_(rng_);
+      s.tau_J[j] = options_.torque_sign * a.tau_link[j] + noise;
+    }
+  }
+  return true;
+}
+
+bool MujocoPlant::write(const std::vector<Eigen::VectorXd>& torques) {
+  if (torques.size() != arms_.size()) return false;
+  for (std::size_t i = 0; i < arms_.size(); ++i) {
+    if (torques[i].size() != arms_[i].u.size() || !torques[i].allFinite()) return false;
+  }
+  for (std::size_t i = 0; i < arms_.size(); ++i) {
+    PlantArm& a = arms_[i];
+    a.u = torques[i];
+    for (std::size_t j = 0; j < a.actuator_id.size(); ++j) data_->ctrl[a.actuator_id[j]] = a.u[j];
+  }
+  return true;
+}
+
+void MujocoPlant::substep() {
+  const double vs = options_.stribeck_velocity;
+  for (auto& a : arms_) {
+    for (std::size_t j = 0; j < a.dof_adr.size(); ++j) {
+      const int d = a.dof_adr[j];
+      const double v = data_->qvel[d];
+      const double f = a.coulomb[j] * std::tanh(v / vs) + a.viscous[j] * v;
+      a.tau_f[j] = f;
+      data_->qfrc_applied[d] = -f;
+    }
+  }
+  mj_step(model_, data_);
+}
+
+void MujocoPlant::advance(double dt) {
+  // The plant steps in whole control periods; dt other than the configured period is rounded to substeps.
+  const int steps = std::max(1, static_cast<int>(std::lround(dt / model_->opt.timestep)));
+  for (auto& a : arms_) a.tau_link.setZero();
+  for (int s = 0; s < steps; ++s) {
+    for (auto& a : arms_) {
+      for (std::size_t j = 0; j < a.dof_adr.size(); ++j) a.dq_prev[j] = data_->qvel[a.dof_adr[j]];
+    }
+    substep();
+    const double h = model_->opt.timestep;
+    for (auto& a : arms_) {
+      for (std::size_t j = 0; j < a.dof_adr.size(); ++j) {
+        const double qdd = (data_->qvel[a.dof_adr[j]] - a.dq_prev[j]) / h;
+        // Average over the period: a torque sensor with a bandwidth of the control rate.
+        a.tau_link[j] += (a.u[j] - a.tau_f[j] - a.armature[j] * qdd) / steps;
+      }
+    }
+  }
+}
+
+void MujocoPlant::applyForce(int body, const Eigen::Vector3d& force, const Eigen::Vector3d& point_world) {
+  const Eigen::Vector3d com(data_->xipos + 3 * body);
+  const Eigen::Vector3d torque = (point_world - com).cross(force);
+  for (int k = 0; k < 3; ++k) {
+    data_->xfrc_applied[6 * body + k] += force[k];
+    data_->xfrc_applied[6 * body + 3 + k] += torque[k];
+  }
+}
+
+void MujocoPlant::clearForces() { mju_zero(data_->xfrc_applied, 6 * model_->nbody); }
+
+Eigen::Vector3d MujocoPlant::contactForceOn(int body) const {
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    const int b1 = model_->geom_bodyid[con.geom1], b2 = model_->geom_bodyid[con.geom2];
+    if (b1 != body && b2 != body) continue;
+    mjtNum f[6];
+    mj_contactForce(model_, data_, c, f);
+    // f is in the contact frame (rows of con.frame: normal, tangents); it is the force geom1 exerts on geom2.
+    Eigen::Vector3d fw = Eigen::Vector3d::Zero();
+    for (int r = 0; r < 3; ++r) fw += f[r] * Eigen::Vector3d(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
+    total += (b2 == body) ? fw : Eigen::Vector3d(-fw);
+  }
+  return total;
+}
+
+Eigen::Vector3d MujocoPlant::sitePosition(int site) const { return Eigen::Vector3d(data_->site_xpos + 3 * site); }
+
+Eigen::Vector3d MujocoPlant::bodyPosition(int body) const { return Eigen::Vector3d(data_->xpos + 3 * body); }
+
+Eigen::Matrix3d MujocoPlant::siteRotation(int site) const {
+  Eigen::Matrix3d R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R(r, c) = data_->site_xmat[9 * site + 3 * r + c];
+  return R;
+}
+
+std::uint64_t MujocoPlant::warnings() const {
+  std::uint64_t n = 0;
+  for (int i = 0; i < mjNWARNING; ++i) n += static_cast<std::uint64_t>(data_->warning[i].number);
+  return n;
+}
+
+}  // namespace compliant

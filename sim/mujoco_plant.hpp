@@ -1,0 +1,133 @@
+// MujocoPlant: Frank in MuJoCo 2.2 (models/frank.xml) behind the runtime's HardwareInterface.
+//
+// Each arm joint is modelled rigidly, as a motor rotor, a gearbox with friction on the motor side, a joint
+// torque sensor and the link:
+//     (M(q) + B)·q̈ + c(q, q̇) + g(q) = u − τ_f(q̇) + Jᵀ·f_ext
+//     τ_f  = s·(F_c·tanh(q̇ / v_s) + F_v·q̇)                 motor-side friction (computed here, per substep)
+//     τ_link = u − τ_f − B·q̈                                what the link-side sensor measures
+//     τ_J  = sign·τ_link + N(0, σ²)                          reported (Kinova: sign = −1)
+// B is the reflected rotor inertia (MuJoCo armature, 0.40 / 0.22 kg·m²), u the motor torque the controller
+// writes (MJCF motor actuators, gear 1), s the scenario's friction scale. q̈ is the acceleration the
+// integrator actually applied over the control period, (q̇(t+T) − q̇(t)) / T, so the sensor sees the
+// dynamics that happened, not a model of them. The controller gets only q, q̇ and τ_J, once per control
+// period; the physics runs `substeps` MuJoCo steps per period with the friction recomputed each step.
+//
+// Mismatch knobs (plant only, never the controller): friction scale, a payload on a named body, moved bodies
+// (the hole block). Joint flexibility (rotor hinge + spring) is NOT modelled: the joints are rigid.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "runtime/hardware_interface.hpp"
+
+namespace compliant {
+
+class SimError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PayloadOptions {
+  std::string body;                                 // MJCF body that carries it; empty = none
+  double mass = 0.0;                                // [kg] added to the body
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();    // [m] payload COM in the body frame
+};
+
+struct PlantOptions {
+  std::string model_path;          // MJCF file
+  double control_period = 0.001;   // [s] one read/write cycle
+  int substeps = 0;                // physics steps per period; 0 = period / MJCF timestep
+  // Motor-side friction per joint of an arm (7 values, J1..J7) [N·m], [N·m·s/rad]; scaled by friction_scale.
+  Eigen::VectorXd coulomb;         // default 3.0 (J1-4) / 1.25 (J5-7), gen3_parameters.md §3.3
+  Eigen::VectorXd viscous;         // default 2.416 / 1.1
+  double friction_scale = 1.0;
+  double stribeck_velocity = 0.005;  // v_s [rad/s] of the tanh (steep, but stable at 0.5 ms explicit)
+  Eigen::VectorXd rotor_inertia;   // armature override (7) [kg·m²]; empty = the MJCF's 0.40 / 0.22
+  double torque_sign = -1.0;       // Kinova reports −τ_link
+  double torque_noise_std = 0.0;   // σ of the sensor noise [N·m]
+  std::uint32_t seed = 1;          // of the noise
+  std::vector<PayloadOptions> payloads;
+};
+
+// One arm of the plant: its MuJoCo indices, in the joint order of its ArmDescription.
+struct PlantArm {
+  ArmDescription description;
+  std::vector<int> joint_id, qpos_adr, dof_adr, actuator_id;  // (n) each
+  Eigen::VectorXd coulomb, viscous, armature;                 // (n) effective values
+  Eigen::VectorXd u;          // motor torque written (n) [N·m]
+  Eigen::VectorXd tau_f;      // friction over the last substep (n) [N·m]
+  Eigen::VectorXd tau_link;   // link-side torque over the last period (n) [N·m]
+  Eigen::VectorXd dq_prev;    // scratch (n)
+};
+
+class MujocoPlant final : public HardwareInterface {
+ public:
+  // ---- Non-real-time ----
+  // Loads the MJCF, applies the options, maps each arm's joints (names must exist as MJCF hinge joints
+  // driven by exactly one actuator). Throws SimError naming what is missing.
+  MujocoPlant(const PlantOptions& options, std::vector<ArmDescription> arms);
+  ~MujocoPlant() override;
+  MujocoPlant(const MujocoPlant&) = delete;
+  MujocoPlant& operator=(const MujocoPlant&) = delete;
+
+  const std::vector<ArmDescription>& arms() const override { return descriptions_; }
+  ClockKind clockKind() const override { return ClockKind::kSimulated; }
+
+  // Resets time, velocities and forces; positions from keyframe `key` (empty or missing: qpos0), then
+  // arm i's joints to q[i] when given (size n or empty). Re-seeds the noise.
+  void reset(const std::string& key, const std::vector<Eigen::VectorXd>& q);
+  // Moves a static body (e.g. "hole_block") by `offset` [m] from its MJCF position. Takes effect at once.
+  void offsetBody(const std::string& body, const Eigen::Vector3d& offset);
+
+  int bodyId(const std::string& name) const;  // throws SimError
+  int siteId(const std::string& name) const;  // throws SimError
+
+  // ---- Real-time safe ----
+  bool read(std::vector<JointState>& states) override;
+  bool write(const std::vector<Eigen::VectorXd>& torques) override;
+  double time() const override { return data_->time; }
+  void advance(double dt) override;
+
+  // External force [N] on body `body` applied at `point_world` [m] (world frame); cleared by clearForces().
+  void applyForce(int body, const Eigen::Vector3d& force, const Eigen::Vector3d& point_world);
+  void clearForces();
+  // Sum of the contact forces that other geoms exert on the geoms of `body` (world frame) [N].
+  Eigen::Vector3d contactForceOn(int body) const;
+  Eigen::Vector3d sitePosition(int site) const;
+  Eigen::Vector3d bodyPosition(int body) const;
+  Eigen::Matrix3d siteRotation(int site) const;
+
+  // ---- Inspection ----
+  const mjModel* model() const { return model_; }
+  mjData* data() { return data_; }
+  const mjData* data() const { return data_; }
+  const PlantArm& arm(std::size_t i) const { return arms_[i]; }
+  int substeps() const { return substeps_; }
+  std::uint64_t warnings() const;  // MuJoCo warnings raised so far (instability, bad qacc, …)
+
+ private:
+  void substep();
+
+  PlantOptions options_;
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  std::vector<ArmDescription> descriptions_;
+  std::vector<PlantArm> arms_;
+  std::vector<double> body_pos0_;  // MJCF body positions (3·nbody), for offsetBody
+  int substeps_ = 1;
+  std::mt19937 rng_;
+  std::normal_distribution<double> noise_{0.0, 1.0};
+};
+
+// Default per-joint friction of a Gen3 arm (7 joints), gen3_parameters.md §3.3 ([MKT] code defaults).
+Eigen::VectorXd gen3DefaultCoulomb();
+Eigen::VectorXd gen3DefaultViscous();
+
+}  // namespace compliant

@@ -1,0 +1,407 @@
+#include "sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+namespace compliant {
+
+namespace {
+
+// Parsing context: the file name and the dotted key path, for error messages.
+struct Ctx {
+  std::string file;
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& what) const {
+    std::ostringstream s;
+    s << file;
+    if (node.IsDefined() && node.Mark().line >= 0) s << ":" << node.Mark().line + 1;
+    s << ": " << key << ": " << what;
+    throw ScenarioError(s.str());
+  }
+
+  std::string describe(const YAML::Node& node) const {
+    if (node.IsScalar()) return "'" + node.Scalar() + "'";
+    if (node.IsSequence()) return "a list";
+    if (node.IsMap()) return "a map";
+    return "nothing";
+  }
+
+  void allowKeys(const YAML::Node& map, const std::string& key, std::initializer_list<const char*> allowed) const {
+    if (!map.IsMap()) fail(map, key, "expected a map, got " + describe(map));
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; }) == allowed.end()) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        fail(kv.first, key.empty() ? k : key + "." + k, "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  double number(const YAML::Node& n, const std::string& key, double lo = -1e300, double hi = 1e300) const {
+    double v = 0.0;
+    try {
+      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "expected a number, got " + describe(n));
+    }
+    if (!(v >= lo && v <= hi)) {
+      std::ostringstream s;
+      s << "expected a number in [" << lo << ", " << hi << "], got " << v;
+      fail(n, key, s.str());
+    }
+    return v;
+  }
+
+  std::string text(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "expected a string, got " + describe(n));
+    return n.Scalar();
+  }
+
+  bool boolean(const YAML::Node& n, const std::string& key) const {
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "expected true or false, got " + describe(n));
+    }
+  }
+
+  std::vector<double> numbers(const YAML::Node& n, const std::string& key, std::size_t size = 0) const {
+    std::vector<double> v;
+    if (n.IsScalar() && size != 0) {
+      v.assign(size, number(n, key));
+      return v;
+    }
+    if (!n.IsSequence()) fail(n, key, "expected a list of numbers, got " + describe(n));
+    for (std::size_t i = 0; i < n.size(); ++i) v.push_back(number(n[i], key + "[" + std::to_string(i) + "]"));
+    if (size != 0 && v.size() != size) {
+      fail(n, key, "expected " + std::to_string(size) + " values, got " + std::to_string(v.size()));
+    }
+    return v;
+  }
+
+  Eigen::VectorXd vector(const YAML::Node& n, const std::string& key, std::size_t size = 0) const {
+    const std::vector<double> v = numbers(n, key, size);
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  }
+
+  Eigen::Vector3d vec3(const YAML::Node& n, const std::string& key) const {
+    const std::vector<double> v = numbers(n, key, 3);
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+
+  ObserverMode observer(const YAML::Node& n, const std::string& key) const {
+    const std::string s = text(n, key);
+    if (s == "off") return ObserverMode::kOff;
+    if (s == "pd") return ObserverMode::kPd;
+    if (s == "pid") return ObserverMode::kPid;
+    fail(n, key, "expected off, pd or pid, got '" + s + "'");
+  }
+};
+
+std::string resolve(const std::string& path, const std::string& root) {
+  if (path.empty() || path[0] == '/') return path;
+  return root + "/" + path;
+}
+
+void parsePlant(const Ctx& c, const YAML::Node& p, PlantOptions& o) {
+  c.allowKeys(p, "plant",
+              {"model", "friction_scale", "coulomb", "viscous", "stribeck_velocity", "rotor_inertia",
+               "torque_noise_std", "seed", "substeps", "payload", "flexible_joints"});
+  if (p["model"]) o.model_path = c.text(p["model"], "plant.model");
+  if (p["friction_scale"]) o.friction_scale = c.number(p["friction_scale"], "plant.friction_scale", 0.0, 100.0);
+  if (p["coulomb"]) o.coulomb = c.vector(p["coulomb"], "plant.coulomb", 7);
+  if (p["viscous"]) o.viscous = c.vector(p["viscous"], "plant.viscous", 7);
+  if (p["stribeck_velocity"])
+    o.stribeck_velocity = c.number(p["stribeck_velocity"], "plant.stribeck_velocity", 1e-4, 1.0);
+  if (p["rotor_inertia"]) o.rotor_inertia = c.vector(p["rotor_inertia"], "plant.rotor_inertia", 7);
+  if (p["torque_noise_std"]) o.torque_noise_std = c.number(p["torque_noise_std"], "plant.torque_noise_std", 0.0, 10.0);
+  if (p["seed"]) o.seed = static_cast<std::uint32_t>(c.number(p["seed"], "plant.seed", 0, 4294967295.0));
+  if (p["substeps"]) o.substeps = static_cast<int>(c.number(p["substeps"], "plant.substeps", 1, 100));
+  if (p["flexible_joints"] && c.boolean(p["flexible_joints"], "plant.flexible_joints")) {
+    c.fail(p["flexible_joints"], "plant.flexible_joints", "not implemented: the plant's joints are rigid");
+  }
+  if (const YAML::Node pl = p["payload"]) {
+    auto one = [&](const YAML::Node& n, const std::string& key) {
+      c.allowKeys(n, key, {"body", "mass", "com"});
+      PayloadOptions po;
+      if (!n["body"]) c.fail(n, key + ".body", "required");
+      po.body = c.text(n["body"], key + ".body");
+      if (!n["mass"]) c.fail(n, key + ".mass", "required");
+      po.mass = c.number(n["mass"], key + ".mass", 1e-6, 100.0);
+      if (n["com"]) po.com = c.vec3(n["com"], key + ".com");
+      o.payloads.push_back(po);
+    };
+    if (pl.IsSequence()) {
+      for (std::size_t i = 0; i < pl.size(); ++i) one(pl[i], "plant.payload[" + std::to_string(i) + "]");
+    } else {
+      one(pl, "plant.payload");
+    }
+  }
+}
+
+void parseTarget(const Ctx& c, const YAML::Node& a, const std::string& key, ArmTargetSpec& t) {
+  c.allowKeys(a, key, {"target", "waypoints", "amplitude", "frequency", "fade_in", "start", "of"});
+  if (!a["target"]) c.fail(a, key + ".target", "required");
+  const std::string kind = c.text(a["target"], key + ".target");
+  if (kind == "hold") {
+    t.kind = TargetKind::kHold;
+  } else if (kind == "joint_waypoints") {
+    t.kind = TargetKind::kJointWaypoints;
+    const YAML::Node w = a["waypoints"];
+    if (!w || !w.IsSequence() || w.size() == 0) c.fail(a, key + ".waypoints", "expected a non-empty list");
+    double last = -1.0;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      const std::string k = key + ".waypoints[" + std::to_string(i) + "]";
+      c.allowKeys(w[i], k, {"t", "q", "offset"});
+      JointWaypoint p;
+      if (!w[i]["t"]) c.fail(w[i], k + ".t", "required");
+      p.t = c.number(w[i]["t"], k + ".t", 0.0);
+      if (p.t <= last) c.fail(w[i]["t"], k + ".t", "waypoint times must increase");
+      last = p.t;
+      if (w[i]["q"]) {
+        p.q = c.vector(w[i]["q"], k + ".q", 7);
+      } else if (w[i]["offset"]) {
+        p.q = c.vector(w[i]["offset"], k + ".offset", 7);
+        p.relative = true;
+      } else {
+        c.fail(w[i], k, "needs q or offset");
+      }
+      t.joint_waypoints.push_back(p);
+    }
+  } else if (kind == "cartesian_waypoints") {
+    t.kind = TargetKind::kCartesianWaypoints;
+    const YAML::Node w = a["waypoints"];
+    if (!w || !w.IsSequence() || w.size() == 0) c.fail(a, key + ".waypoints", "expected a non-empty list");
+    double last = -1.0;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      const std::string k = key + ".waypoints[" + std::to_string(i) + "]";
+      c.allowKeys(w[i], k, {"t", "offset"});
+      CartesianWaypoint p;
+      if (!w[i]["t"]) c.fail(w[i], k + ".t", "required");
+      p.t = c.number(w[i]["t"], k + ".t", 0.0);
+      if (p.t <= last) c.fail(w[i]["t"], k + ".t", "waypoint times must increase");
+      last = p.t;
+      if (!w[i]["offset"]) c.fail(w[i], k + ".offset", "required");
+      p.offset = c.vec3(w[i]["offset"], k + ".offset");
+      t.cartesian_waypoints.push_back(p);
+    }
+  } else if (kind == "sine") {
+    t.kind = TargetKind::kSine;
+    if (!a["amplitude"]) c.fail(a, key + ".amplitude", "required");
+    t.sine_amplitude = c.vector(a["amplitude"], key + ".amplitude", 7);
+    if (a["frequency"]) t.sine_frequency = c.number(a["frequency"], key + ".frequency", 0.0, 20.0);
+    if (a["fade_in"]) t.sine_fade_in = c.number(a["fade_in"], key + ".fade_in", 0.0, 100.0);
+    if (a["start"]) t.sine_start = c.number(a["start"], key + ".start", 0.0);
+  } else if (kind == "mirror") {
+    t.kind = TargetKind::kMirror;
+    if (!a["of"]) c.fail(a, key + ".of", "required");
+    t.mirror_of = c.text(a["of"], key + ".of");
+  } else if (kind == "pin_insertion") {
+    t.kind = TargetKind::kPinInsertion;
+  } else {
+    c.fail(a["target"], key + ".target",
+           "expected hold, joint_waypoints, sine, cartesian_waypoints, mirror or pin_insertion, got '" + kind + "'");
+  }
+}
+
+void parsePin(const Ctx& c, const YAML::Node& p, PinInsertionSpec& s) {
+  c.allowKeys(p, "pin_insertion",
+              {"approach_time", "settle_time", "hover_mm", "descend_speed_mm_s", "force_threshold_n",
+               "force_filter_hz", "press_mm", "entry_drop_mm", "success_depth_mm", "insert_depth_mm",
+               "hold_time", "spiral", "hole_error_mm", "hole_seed"});
+  auto num = [&](const char* k, double& v, double lo, double hi) {
+    if (p[k]) v = c.number(p[k], std::string("pin_insertion.") + k, lo, hi);
+  };
+  num("approach_time", s.approach_time, 0.1, 60);
+  num("settle_time", s.settle_time, 0.0, 60);
+  num("hover_mm", s.hover_mm, 0.0, 100);
+  num("descend_speed_mm_s", s.descend_speed_mm_s, 0.1, 100);
+  num("force_threshold_n", s.force_threshold_n, 0.1, 100);
+  num("force_filter_hz", s.force_filter_hz, 0.1, 1000);
+  num("press_mm", s.press_mm, 0.0, 50);
+  num("entry_drop_mm", s.entry_drop_mm, 0.1, 50);
+  num("success_depth_mm", s.success_depth_mm, 0.1, 50);
+  num("insert_depth_mm", s.insert_depth_mm, 0.1, 50);
+  num("hold_time", s.hold_time, 0.0, 60);
+  num("hole_error_mm", s.hole_error_mm, 0.0, 20);
+  if (p["hole_seed"]) s.hole_seed = static_cast<std::uint32_t>(c.number(p["hole_seed"], "pin_insertion.hole_seed", 0, 4e9));
+  if (const YAML::Node sp = p["spiral"]) {
+    c.allowKeys(sp, "pin_insertion.spiral", {"r0_mm", "growth", "step_deg", "steps", "step_time"});
+    if (sp["r0_mm"]) s.spiral_r0_mm = c.number(sp["r0_mm"], "pin_insertion.spiral.r0_mm", 0.0, 50);
+    if (sp["growth"]) s.spiral_growth = c.number(sp["growth"], "pin_insertion.spiral.growth", 0.0, 10);
+    if (sp["step_deg"]) s.spiral_step_deg = c.number(sp["step_deg"], "pin_insertion.spiral.step_deg", 0.1, 90);
+    if (sp["steps"]) s.spiral_steps = static_cast<int>(c.number(sp["steps"], "pin_insertion.spiral.steps", 0, 10000));
+    if (sp["step_time"]) s.spiral_step_time = c.number(sp["step_time"], "pin_insertion.spiral.step_time", 0.001, 10);
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& knownMetrics() {
+  static const std::vector<std::string> names = {
+      "success_rate", "insertion_depth_mm", "min_insertion_depth_mm", "rmse_cm_x", "rmse_cm_y", "rmse_cm_z",
+      "max_contact_force_n", "searches", "left_peak_deflection_mm", "expected_deflection_mm",
+      "left_return_error_mm", "right_follow_rmse_mm", "tool_peak_deviation_mm", "elbow_peak_displacement_mm",
+      "joint_return_error_rad", "max_torque_step_nm", "max_tool_jump_mm", "rmse_mm_<label>",
+      "rmse_mm_observer_<variant>", "observer_rmse_ratio", "joint_rmse_rad", "tool_rmse_mm"};
+  return names;
+}
+
+Scenario loadScenario(const std::string& path, const std::string& root_in) {
+  Ctx c;
+  c.file = path;
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ScenarioError(path + ": cannot open");
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  std::string root = root_in;
+  if (root.empty()) {
+    const auto slash = path.find_last_of('/');
+    root = (slash == std::string::npos ? std::string(".") : path.substr(0, slash)) + "/..";
+  }
+  Scenario s;
+  s.source = path;
+  s.plant.model_path = "models/frank.xml";
+  c.allowKeys(doc, "", {"name", "description", "duration", "repetitions", "log_decimation", "controller", "plant",
+                        "initial", "arms", "pin_insertion", "disturbances", "schedule", "variants", "metrics",
+                        "metric_options"});
+  if (!doc["name"]) c.fail(doc, "name", "required");
+  s.name = c.text(doc["name"], "name");
+  if (doc["description"]) s.description = c.text(doc["description"], "description");
+  if (!doc["duration"]) c.fail(doc, "duration", "required");
+  s.duration = c.number(doc["duration"], "duration", 0.001, 3600);
+  if (doc["repetitions"]) s.repetitions = static_cast<int>(c.number(doc["repetitions"], "repetitions", 1, 1000));
+  if (doc["log_decimation"])
+    s.log_decimation = static_cast<int>(c.number(doc["log_decimation"], "log_decimation", 1, 100000));
+
+  if (const YAML::Node n = doc["controller"]) {
+    c.allowKeys(n, "controller", {"config", "profile", "observer", "gains", "torque_rate_limit", "null_space_projection"});
+    if (n["config"]) s.controller_config = c.text(n["config"], "controller.config");
+    if (n["profile"]) s.profile = c.text(n["profile"], "controller.profile");
+    if (n["observer"]) s.observer = c.observer(n["observer"], "controller.observer");
+    if (n["torque_rate_limit"]) s.torque_rate_limit = c.number(n["torque_rate_limit"], "controller.torque_rate_limit", 1e-3);
+    if (n["null_space_projection"]) {
+      s.null_space_projection = c.boolean(n["null_space_projection"], "controller.null_space_projection");
+      s.null_space_set = true;
+    }
+    if (const YAML::Node g = n["gains"]) {
+      c.allowKeys(g, "controller.gains", {"joint_stiffness", "joint_damping", "task_stiffness", "task_damping"});
+      for (const auto& kv : g) {
+        const std::string k = kv.first.as<std::string>();
+        const std::size_t size = (k.rfind("task", 0) == 0) ? 6 : 7;
+        s.gains.values[k] = c.numbers(kv.second, "controller.gains." + k, size);
+      }
+    }
+  }
+  if (doc["plant"]) parsePlant(c, doc["plant"], s.plant);
+  s.plant.model_path = resolve(s.plant.model_path, root);
+  s.controller_config = resolve(s.controller_config, root);
+
+  if (const YAML::Node n = doc["initial"]) {
+    if (!n.IsMap()) c.fail(n, "initial", "expected a map, got " + c.describe(n));
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      if (k == "keyframe") {
+        s.keyframe = c.text(kv.second, "initial.keyframe");
+      } else if (k == "left" || k == "right") {
+        s.initial[k] = c.vector(kv.second, "initial." + k, 7);
+      } else {
+        c.fail(kv.first, "initial." + k, "unknown key (expected one of: keyframe, left, right)");
+      }
+    }
+  }
+  if (const YAML::Node n = doc["arms"]) {
+    c.allowKeys(n, "arms", {"left", "right"});
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      ArmTargetSpec t;
+      parseTarget(c, kv.second, "arms." + k, t);
+      if (t.kind == TargetKind::kPinInsertion) {
+        s.has_pin_insertion = true;
+        s.pin.arm = k;
+      }
+      if (t.kind == TargetKind::kMirror && (t.mirror_of == k || (t.mirror_of != "left" && t.mirror_of != "right"))) {
+        c.fail(kv.second["of"], "arms." + k + ".of", "expected the other arm, got '" + t.mirror_of + "'");
+      }
+      s.targets[k] = t;
+    }
+  }
+  if (doc["pin_insertion"]) {
+    if (!s.has_pin_insertion) c.fail(doc["pin_insertion"], "pin_insertion", "given, but no arm has target: pin_insertion");
+    parsePin(c, doc["pin_insertion"], s.pin);
+  }
+  if (const YAML::Node n = doc["disturbances"]) {
+    if (!n.IsSequence()) c.fail(n, "disturbances", "expected a list, got " + c.describe(n));
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string k = "disturbances[" + std::to_string(i) + "]";
+      c.allowKeys(n[i], k, {"body", "force", "offset", "start", "end"});
+      DisturbanceSpec d;
+      for (const char* req : {"body", "force", "start", "end"})
+        if (!n[i][req]) c.fail(n[i], k + "." + req, "required");
+      d.body = c.text(n[i]["body"], k + ".body");
+      d.force = c.vec3(n[i]["force"], k + ".force");
+      if (n[i]["offset"]) d.offset = c.vec3(n[i]["offset"], k + ".offset");
+      d.start = c.number(n[i]["start"], k + ".start", 0.0);
+      d.end = c.number(n[i]["end"], k + ".end", d.start);
+      s.disturbances.push_back(d);
+    }
+  }
+  if (const YAML::Node n = doc["schedule"]) {
+    if (!n.IsSequence()) c.fail(n, "schedule", "expected a list, got " + c.describe(n));
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string k = "schedule[" + std::to_string(i) + "]";
+      c.allowKeys(n[i], k, {"t", "arm", "profile", "blend", "ramp", "label"});
+      ScheduleEvent e;
+      if (!n[i]["t"]) c.fail(n[i], k + ".t", "required");
+      e.t = c.number(n[i]["t"], k + ".t", 0.0);
+      if (n[i]["arm"]) {
+        e.arm = c.text(n[i]["arm"], k + ".arm");
+        if (e.arm != "left" && e.arm != "right" && e.arm != "both")
+          c.fail(n[i]["arm"], k + ".arm", "expected left, right or both, got '" + e.arm + "'");
+      }
+      if (n[i]["profile"]) e.profile = c.text(n[i]["profile"], k + ".profile");
+      if (n[i]["blend"]) e.blend = c.number(n[i]["blend"], k + ".blend", 0.0, 1.0);
+      if (e.profile.empty() == (e.blend < 0.0)) c.fail(n[i], k, "needs exactly one of profile or blend");
+      if (n[i]["ramp"]) e.ramp = c.number(n[i]["ramp"], k + ".ramp", 0.0, 100.0);
+      if (n[i]["label"]) e.label = c.text(n[i]["label"], k + ".label");
+      if (!s.schedule.empty() && e.t < s.schedule.back().t) c.fail(n[i]["t"], k + ".t", "schedule times must not decrease");
+      s.schedule.push_back(e);
+    }
+  }
+  if (const YAML::Node n = doc["variants"]) {
+    if (!n.IsSequence()) c.fail(n, "variants", "expected a list, got " + c.describe(n));
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string k = "variants[" + std::to_string(i) + "]";
+      c.allowKeys(n[i], k, {"name", "observer", "friction_scale"});
+      VariantSpec v;
+      if (!n[i]["name"]) c.fail(n[i], k + ".name", "required");
+      v.name = c.text(n[i]["name"], k + ".name");
+      if (n[i]["observer"]) v.observer = c.observer(n[i]["observer"], k + ".observer");
+      if (n[i]["friction_scale"]) v.friction_scale = c.number(n[i]["friction_scale"], k + ".friction_scale", 0.0, 100.0);
+      s.variants.push_back(v);
+    }
+  }
+  if (const YAML::Node n = doc["metrics"]) {
+    if (!n.IsSequence()) c.fail(n, "metrics", "expected a list of names, got " + c.describe(n));
+    for (std::size_t i = 0; i < n.size(); ++i) s.metrics.push_back(c.text(n[i], "metrics[" + std::to_string(i) + "]"));
+  }
+  if (const YAML::Node n = doc["metric_options"]) {
+    c.allowKeys(n, "metric_options", {"return_delay", "rmse_window_start", "rmse_window_length", "settle_time"});
+    if (n["return_delay"]) s.return_delay = c.number(n["return_delay"], "metric_options.return_delay", 0.0);
+    if (n["rmse_window_start"]) s.rmse_window_start = c.number(n["rmse_window_start"], "metric_options.rmse_window_start", 0.0);
+    if (n["rmse_window_length"]) s.rmse_window_length = c.number(n["rmse_window_length"], "metric_options.rmse_window_length", 0.001);
+    if (n["settle_time"]) s.settle_time = c.number(n["settle_time"], "metric_options.settle_time", 0.0);
+  }
+  return s;
+}
+
+}  // namespace compliant
