@@ -144,10 +144,21 @@ struct Checker {
   std::array<ArmCheck, 2> arms;
   Eigen::VectorXd q0 = frankPosture();
   long cycles = 0;
+  // Pacing, so that the interleaving does not depend on the scheduler (two shared cores): until cycle
+  // 9000 the loop lets the producer complete one round per 10 cycles, spinning with sched_yield (no
+  // allocation, no lock), for at most 20 ms per cycle.
+  const std::atomic<long>* producer_rounds = nullptr;
 
-  static void hook(void* user, const ControlLoop& loop, std::uint64_t) {
+  static void hook(void* user, const ControlLoop& loop, std::uint64_t cycle) {
     auto* self = static_cast<Checker*>(user);
     ++self->cycles;
+    if (self->producer_rounds != nullptr && cycle < 9000) {
+      const std::int64_t give_up = monotonicNanos() + 20'000'000;
+      while (self->producer_rounds->load(std::memory_order_relaxed) < static_cast<long>(cycle / 10) &&
+             monotonicNanos() < give_up) {
+        std::this_thread::yield();
+      }
+    }
     for (std::size_t i = 0; i < 2; ++i) self->checkArm(loop.arm(i), self->arms[i]);
   }
 
@@ -202,6 +213,8 @@ struct Sent {
 TEST(ThreadedHandOver, TenThousandCyclesWithoutAllocationTearingOrLoss) {
   FrankRig rig;
   Checker checker;
+  std::atomic<long> producer_rounds{0};
+  checker.producer_rounds = &producer_rounds;
   rig.loop->setCycleHook(&Checker::hook, &checker);
   const Eigen::VectorXd q0 = frankPosture();
   const GainSet shape = rig.arms[0]->controller().activeGains();
@@ -268,6 +281,7 @@ TEST(ThreadedHandOver, TenThousandCyclesWithoutAllocationTearingOrLoss) {
         EXPECT_EQ(s.setpoint, next);
         ++s.rounds;
       }
+      producer_rounds.fetch_add(1, std::memory_order_relaxed);
       std::this_thread::yield();  // two shared cores: let the loop run
     }
     producer_done.store(true, std::memory_order_release);
@@ -286,7 +300,7 @@ TEST(ThreadedHandOver, TenThousandCyclesWithoutAllocationTearingOrLoss) {
     const Sent& s = sent[i];
     const ArmRuntime& arm = *rig.arms[i];
     SCOPED_TRACE(arm.name());
-    EXPECT_GT(s.rounds, 100) << "the producer hardly ran: the test proves little";
+    EXPECT_GT(s.rounds, 800) << "the producer hardly ran: the test proves little";
     EXPECT_GT(s.trajectories, 10);
     EXPECT_EQ(c.torn, 0);
     EXPECT_EQ(c.backwards, 0);
