@@ -4,7 +4,7 @@
 # up to ±1 mm per axis from the estimate (the AprilTag error). Gains: the paper's "combined" profile, unchanged.
 name: pin_insertion
 description: right arm inserts the 8 mm pin into the 8.4 mm hole, 10 repetitions, hole +-1 mm
-duration: 12.0            # per repetition [s]
+duration: 16.0            # per repetition [s]
 repetitions: 10
 log_decimation: 10        # log.csv at 100 Hz (metrics use every 1 kHz cycle)
 controller:

@@ -71,6 +71,7 @@ MujocoPlant::MujocoPlant(const PlantOptions& options, std::vector<ArmDescription
                   ? options_.substeps
                   : std::max(1, static_cast<int>(std::lround(options_.control_period / model_->opt.timestep)));
   model_->opt.timestep = options_.control_period / substeps_;
+  model_->opt.integrator = options_.implicit_integrator ? mjINT_IMPLICIT : mjINT_EULER;
   if (!(options_.friction_scale >= 0.0)) throw SimError("plant.friction_scale: expected >= 0");
   if (!(options_.stribeck_velocity > 0.0)) throw SimError("plant.stribeck_velocity: expected > 0");
 

@@ -44,6 +44,9 @@ struct PlantOptions {
   std::string model_path;          // MJCF file
   double control_period = 0.001;   // [s] one read/write cycle
   int substeps = 0;                // physics steps per period; 0 = period / MJCF timestep
+  // Semi-implicit Euler by default: the joints carry no MJCF damping (friction is applied explicitly
+  // here), so MuJoCo's "implicit" integrator buys nothing but costs twice the time per step in 2.2.
+  bool implicit_integrator = false;
   // Motor-side friction per joint of an arm (7 values, J1..J7) [N·m], [N·m·s/rad]; scaled by friction_scale.
   Eigen::VectorXd coulomb;         // default 3.0 (J1-4) / 1.25 (J5-7), gen3_parameters.md §3.3
   Eigen::VectorXd viscous;         // default 2.416 / 1.1

@@ -111,7 +111,12 @@ std::string resolve(const std::string& path, const std::string& root) {
 void parsePlant(const Ctx& c, const YAML::Node& p, PlantOptions& o) {
   c.allowKeys(p, "plant",
               {"model", "friction_scale", "coulomb", "viscous", "stribeck_velocity", "rotor_inertia",
-               "torque_noise_std", "seed", "substeps", "payload", "flexible_joints"});
+               "torque_noise_std", "seed", "substeps", "payload", "flexible_joints", "integrator"});
+  if (p["integrator"]) {
+    const std::string i = c.text(p["integrator"], "plant.integrator");
+    if (i != "euler" && i != "implicit") c.fail(p["integrator"], "plant.integrator", "expected euler or implicit, got '" + i + "'");
+    o.implicit_integrator = i == "implicit";
+  }
   if (p["model"]) o.model_path = c.text(p["model"], "plant.model");
   if (p["friction_scale"]) o.friction_scale = c.number(p["friction_scale"], "plant.friction_scale", 0.0, 100.0);
   if (p["coulomb"]) o.coulomb = c.vector(p["coulomb"], "plant.coulomb", 7);

@@ -178,7 +178,7 @@ class Runner {
   PinState pin_;
   std::vector<Sample> samples_;
   std::vector<float> controller_us_;
-  double sim_time_total_ = 0.0, wall_total_ = 0.0;
+  double sim_time_total_ = 0.0, wall_total_ = 0.0, physics_s_ = 0.0;
   std::uint64_t faults_ = 0, plant_warnings_ = 0;
 
   // Accumulators across runs.
@@ -556,7 +556,7 @@ void Runner::cycle(Sample& rec) {
     r.q_des = a.target.q;
     r.tau = torques_[i];
     r.tau_J = states_[i].tau_J;
-    if (!samples_.empty()) rec.torque_step = std::max(rec.torque_step, (torques_[i] - prev_torques_[i]).cwiseAbs().maxCoeff());
+    if (samples_.size() > 1) rec.torque_step = std::max(rec.torque_step, (torques_[i] - prev_torques_[i]).cwiseAbs().maxCoeff());
     prev_torques_[i] = torques_[i];
   }
   if (s_.has_pin_insertion) {
@@ -566,7 +566,9 @@ void Runner::cycle(Sample& rec) {
     pin_.max_depth = std::max(pin_.max_depth, rec.tip_depth);
     pin_.max_force = std::max(pin_.max_force, rec.contact.norm());
   }
+  const auto p0 = std::chrono::steady_clock::now();
   plant_->advance(dt);
+  physics_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
 }
 
 double rmse(double sum_sq, double n) { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; }
@@ -839,6 +841,8 @@ RunReport Runner::run() {
   rep.metrics.emplace_back("realtime_factor", wall_total_ > 0 ? sim_time_total_ / wall_total_ : 0.0);
   rep.metrics.emplace_back("controller_us_p50", percentile(controller_us_, 50.0));
   rep.metrics.emplace_back("controller_us_p99", percentile(controller_us_, 99.0));
+  rep.metrics.emplace_back("physics_us_per_cycle", sim_time_total_ > 0 ? physics_s_ / (sim_time_total_ / s_.plant.control_period) * 1e6 : 0.0);
+  rep.metrics.emplace_back("loop_us_per_cycle", sim_time_total_ > 0 ? wall_total_ / (sim_time_total_ / s_.plant.control_period) * 1e6 : 0.0);
   rep.metrics.emplace_back("simulated_s", sim_time_total_);
   rep.metrics.emplace_back("runs", static_cast<double>(runs.size()));
   rep.metrics.emplace_back("controller_faults", static_cast<double>(faults_));

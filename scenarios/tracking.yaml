@@ -1,0 +1,17 @@
+# A 0.5 Hz sweep of every joint of both arms, the paper's "combined" profile: how closely the compliant law
+# follows a moving joint target.
+name: tracking
+description: 0.5 Hz joint sweep on both arms
+duration: 6.0
+controller:
+  config: config/frank.yaml
+  profile: combined
+plant:
+  model: models/frank.xml
+  torque_noise_std: 0.02
+initial: {keyframe: home}
+arms:
+  left:  {target: sine, amplitude: [0.15, 0.1, 0.1, 0.15, 0.2, 0.2, 0.2], frequency: 0.5, fade_in: 1.0}
+  right: {target: sine, amplitude: [0.15, 0.1, 0.1, 0.15, 0.2, 0.2, 0.2], frequency: 0.5, fade_in: 1.0}
+metrics: [joint_rmse_rad, tool_rmse_mm]
+metric_options: {settle_time: 1.0}
