@@ -1,0 +1,8 @@
+# Simulator tests: the URDF/MJCF consistency and plant checks are fast ("unit"); each scenario is run
+# (some shortened) and its targets asserted ("scenario").
+compliant_add_test(test_sim_consistency
+  SOURCES test_model_consistency.cpp
+  DEPS compliant::sim LABELS unit)
+compliant_add_test(test_sim_scenarios
+  SOURCES test_scenarios.cpp
+  DEPS compliant::sim LABELS scenario)
