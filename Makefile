@@ -10,10 +10,9 @@ ASAN_BUILD ?= build-asan
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3
 
-# Debian packages the build, the tests and the demo need.
-DEB_PACKAGES := build-essential cmake pkg-config libeigen3-dev liborocos-kdl-dev liburdfdom-dev \
-  libkdl-parser-dev libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev libqhull-dev \
-  libegl-dev libegl-mesa0 libgl1-mesa-dri libopengl-dev libpng-dev python3-numpy python3-matplotlib
+# Debian packages the build, the tests and the demo need: one list per layer in deps/*.txt
+# (ros/debian-packages.txt adds ROS 1 when that layer is present).
+DEB_PACKAGES := $(shell cat deps/*.txt $(wildcard ros/debian-packages.txt) | sed 's/\#.*//')
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
