@@ -1,8 +1,11 @@
 #include "runtime/arm_runtime.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
+
+#include "runtime/realtime.hpp"
 
 namespace compliant {
 
@@ -59,8 +62,10 @@ ArmRuntime::ArmRuntime(std::string name, CompliantController& controller, Follow
       gains_(GainCommand{0, controller.activeGains(), -1.0}),
       blend_(BlendCommand{}),
       feedback_(ArmFeedback{}),
+      source_cmd_(ReferenceSourceCommand{}),
       desired_(follower_.makeDesired()),
-      target_(static_cast<Eigen::Index>(follower_.numJoints())) {}
+      target_(static_cast<Eigen::Index>(follower_.numJoints())),
+      hand_back_(follower_.numJoints()) {}
 
 // ---- Non-real-time side ----
 
@@ -137,6 +142,15 @@ std::uint64_t ArmRuntime::requestStop() {
   return seq;
 }
 
+std::uint64_t ArmRuntime::setReferenceSource(ReferenceSource* source) {
+  ReferenceSourceCommand& draft = source_cmd_.draft();
+  draft.source = source;
+  draft.seq = next_seq_.fetch_add(1, std::memory_order_relaxed);
+  const std::uint64_t seq = draft.seq;
+  source_cmd_.publish();
+  return seq;
+}
+
 bool ArmRuntime::pollFeedback(ArmFeedback& out) {
   const bool fresh = feedback_.fetch();
   out = feedback_.current();
@@ -148,7 +162,70 @@ bool ArmRuntime::pollFeedback(ArmFeedback& out) {
 void ArmRuntime::begin(const JointState& state, double t) {
   follower_.reset(state.q, t);
   follower_.sample(t, desired_);
+  handing_back_ = false;
+  if (source_ != nullptr) {  // a source adopted in an earlier run starts again from the held position
+    source_->begin(t, state, desired_);
+    source_t_ = t;
+  }
   controller_->start(state);
+}
+
+void ArmRuntime::holdWithFollower(const Eigen::VectorXd& q, double t) {
+  follower_.reset(q, t);
+  handing_back_ = false;
+}
+
+void ArmRuntime::handBack(const JointState& state, double t) {
+  source_ = nullptr;
+  if (!desired_.q.allFinite() || !desired_.dq.allFinite() || !desired_.ddq.allFinite()) {
+    holdWithFollower(state.q, t);  // the source's output was unusable: hold where the arm is
+    return;
+  }
+  const bool moving = desired_.dq.cwiseAbs().maxCoeff() > 1e-9 || desired_.ddq.cwiseAbs().maxCoeff() > 1e-9;
+  if (!moving) {
+    holdWithFollower(desired_.q, t);
+    return;
+  }
+  // One duration for every joint (the slowest joint's), so the stop stays on the source's path direction.
+  const FollowerConfig& c = follower_.config();
+  double T = c.stop_min_duration;
+  for (Eigen::Index j = 0; j < desired_.q.size(); ++j) {
+    const KnotState s0{desired_.q[j], desired_.dq[j], desired_.ddq[j]};
+    T = std::max(T, stopDuration(s0, c.max_acceleration[j], c.stop_min_duration));
+  }
+  for (Eigen::Index j = 0; j < desired_.q.size(); ++j) {
+    hand_back_[static_cast<std::size_t>(j)] = fitStopToRest({desired_.q[j], desired_.dq[j], desired_.ddq[j]}, T);
+  }
+  hand_back_t0_ = source_t_;  // desired_ is the source's output at source_t_: the stop continues from there
+  handing_back_ = true;
+}
+
+void ArmRuntime::adoptSource(const JointState& state, double t) {
+  if (!source_cmd_.fetch()) return;
+  const ReferenceSourceCommand& c = source_cmd_.current();
+  status_.reference_source_seq = c.seq;
+  if (c.source == source_) return;
+  if (c.source == nullptr) {
+    handBack(state, t);
+    return;
+  }
+  if (source_ == nullptr) {
+    if (handing_back_) {  // take over from the hand-back stop where it is now
+      const double tau = t - hand_back_t0_;
+      for (Eigen::Index j = 0; j < desired_.q.size(); ++j) {
+        const KnotState k = hand_back_[static_cast<std::size_t>(j)].evaluateHeld(tau);
+        desired_.q[j] = k.p;
+        desired_.dq[j] = k.v;
+        desired_.ddq[j] = k.a;
+      }
+      handing_back_ = false;
+    } else {
+      follower_.sample(t, desired_);  // the follower's desired state now
+    }
+    follower_.stop(t);  // an active goal is preempted; the follower is not sampled while the source drives
+  }
+  source_ = c.source;
+  source_->begin(t, state, desired_);
 }
 
 void ArmRuntime::noteMotion(CommandStatus s) {
@@ -159,14 +236,18 @@ void ArmRuntime::noteMotion(CommandStatus s) {
   }
 }
 
-void ArmRuntime::applyCommands(double t) {
+void ArmRuntime::applyCommands(const JointState& state, double t) {
   if (held_ != TrajectoryPool::kNone) {  // last cycle's buffer: the follower holds its own copy
     pool_.release(held_);
     held_ = TrajectoryPool::kNone;
   }
+  // While a reference source drives the arm or the hand-back stop runs, trajectories and setpoints wait
+  // in their channels (not taken).
+  const bool motion_waits = source_ != nullptr || handing_back_;
   // Newest ready trajectory; older ones taken in the same cycle are superseded (a newer command discards
   // them in the follower anyway) and go straight back.
-  for (int index = pool_.takeReady(); index != TrajectoryPool::kNone; index = pool_.takeReady()) {
+  for (int index = motion_waits ? TrajectoryPool::kNone : pool_.takeReady(); index != TrajectoryPool::kNone;
+       index = pool_.takeReady()) {
     if (held_ != TrajectoryPool::kNone) {
       pool_.release(held_);
       ++status_.trajectories_superseded;
@@ -181,7 +262,7 @@ void ArmRuntime::applyCommands(double t) {
   Pending pending[5];
   int count = 0;
   if (held_ != TrajectoryPool::kNone) pending[count++] = {pool_.sequence(held_), kTrajectory};
-  if (setpoint_.fetch()) pending[count++] = {setpoint_.current().seq, kSetpoint};
+  if (!motion_waits && setpoint_.fetch()) pending[count++] = {setpoint_.current().seq, kSetpoint};
   const std::uint64_t stop_seq = stop_seq_.load(std::memory_order_acquire);
   if (stop_seq != status_.stop_seq) pending[count++] = {stop_seq, kStop};
   if (gains_.fetch()) pending[count++] = {gains_.current().seq, kGains};
@@ -200,7 +281,11 @@ void ArmRuntime::applyCommands(double t) {
         status_.setpoint_seq = pending[i].seq;
         break;
       case kStop:
-        follower_.stop(t);
+        if (source_ != nullptr) {
+          handBack(state, t);  // a stop ends the source's control
+        } else if (!handing_back_) {
+          follower_.stop(t);
+        }
         status_.stop_seq = pending[i].seq;
         break;
       case kGains:
@@ -216,20 +301,44 @@ void ArmRuntime::applyCommands(double t) {
 }
 
 const ControlOutput& ArmRuntime::step(const JointState& state, double t, double dt) {
-  applyCommands(t);
-  follower_.sample(t, desired_);
-  follower_.check(state.q, state.dq, t);
+  adoptSource(state, t);
+  applyCommands(state, t);
+  if (source_ != nullptr) {
+    source_->reference(t, state, desired_);
+    source_t_ = t;
+  } else if (handing_back_) {
+    const double tau = t - hand_back_t0_;
+    const bool done = tau >= hand_back_[0].duration;
+    for (Eigen::Index j = 0; j < desired_.q.size(); ++j) {
+      const KnotState k = hand_back_[static_cast<std::size_t>(j)].evaluateHeld(tau);
+      desired_.q[j] = k.p;
+      desired_.dq[j] = k.v;
+      desired_.ddq[j] = k.a;
+    }
+    if (done) {  // at rest: the follower holds here; waiting commands apply from the next cycle
+      holdWithFollower(desired_.q, t);
+      follower_.sample(t, desired_);
+    }
+  } else {
+    follower_.sample(t, desired_);
+    follower_.check(state.q, state.dq, t);
+  }
   // DesiredJointState and JointTarget carry the same fields; same sizes, so these copies do not allocate.
   target_.q = desired_.q;
   target_.dq = desired_.dq;
   target_.ddq = desired_.ddq;
-  return controller_->update(state, target_, dt);
+  const std::int64_t t0 = monotonicNanos();
+  const ControlOutput& out = controller_->update(state, target_, dt);
+  controller_seconds_ = static_cast<double>(monotonicNanos() - t0) * 1e-9;
+  return out;
 }
 
 void ArmRuntime::finishCycle(std::uint64_t cycle, double t) {
   status_.cycle = cycle;
   status_.t = t;
-  status_.mode = follower_.mode();
+  status_.mode = handing_back_ ? FollowerMode::kStopping : follower_.mode();
+  status_.reference_source_active = source_ != nullptr;
+  status_.handing_back = handing_back_;
   status_.goal = follower_.result();
   status_.stream_stale = follower_.streamStale();
   status_.control_status = controller_->lastOutput().status;

@@ -2,7 +2,8 @@
 //
 // One cycle (cycle(), real-time safe):
 //   read all arms → t = hardware.time() → per arm: apply pending hand-overs (trajectory, setpoint, stop,
-//   gains, blend, in sending order) → follower.sample(t) → follower.check → controller.update → write
+//   gains, blend, in sending order) → follower.sample(t) → follower.check (or the arm's ReferenceSource, see
+//   arm_runtime.hpp) → controller.update → write
 //   all arms → fault log + telemetry push (drop and count when full) → cycle hook → feedback → advance(period)
 // The first cycle holds the measured position (follower.reset) and starts each controller from the
 // measured state. dt is the hardware clock's difference between cycles (the nominal period at first).
@@ -113,6 +114,9 @@ class ControlLoop {
 
   // The sample of the last cycle (loop thread, e.g. from the hook).
   const CycleSample& lastSample() const { return *last_sample_; }
+  // The state of arm i read in the current cycle (loop thread: from a ReferenceSource, which may look at
+  // another arm's state, or from the hook). Every arm is read before the first arm steps.
+  const JointState& measuredState(std::size_t i) const { return states_[i]; }
 
  private:
   StopReason runImpl(std::uint64_t max_cycles);
