@@ -6,3 +6,6 @@ compliant_add_test(test_sim_consistency
 compliant_add_test(test_sim_scenarios
   SOURCES test_scenarios.cpp
   DEPS compliant::sim LABELS scenario)
+compliant_add_test(test_plant_pinhole
+  SOURCES test_plant_pinhole.cpp
+  DEPS compliant::sim LABELS unit)
