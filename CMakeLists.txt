@@ -56,3 +56,7 @@ if(COMPLIANT_BUILD_BENCH)
 endif()
 
 include(cmake/CompliantExport.cmake)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ros/CMakeLists.txt)
+  add_subdirectory(ros)
+endif()

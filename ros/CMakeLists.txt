@@ -1,0 +1,189 @@
+# compliant_control_ros: the ROS 1 adapter (a catkin package).
+#
+# Two ways to build it:
+#  1. From the top-level compliant_control build (cmake -S . -B build; make build / make test), without a
+#     catkin workspace. The core targets (compliant::runtime, compliant::sim, ...) come from that build; the
+#     messages are generated here with the ROS generators (cmake/CompliantRosMessages.cmake), including the
+#     control_msgs stand-in (control_msgs/) when the system has no control_msgs; the node and the Python
+#     message modules land in a devel-like tree, ${CMAKE_BINARY_DIR}/ros_devel, with a setup.sh for running
+#     it (roslaunch compliant_control_ros frank_sim.launch). Skipped, with a message, when ROS 1 is missing
+#     or in the sanitizer build.
+#  2. As a catkin package in a catkin workspace (catkin_make / catkin build): link ros/ (and ros/control_msgs/
+#     when the system has no control_msgs) into the workspace's src/. The core libraries must be installed
+#     (cmake --install build --prefix <prefix>) and findable: find_package(compliant_control).
+cmake_minimum_required(VERSION 3.16)
+
+set(_compliant_ros_sources
+  src/backend.cpp
+  src/snapshot.cpp
+  src/conversions.cpp
+  src/loop_clock.cpp
+  src/reconfigure_server.cpp
+  src/arm_tuning.cpp
+  src/arm_interface.cpp
+  src/compliant_node.cpp)
+set(_compliant_ros_msg_deps std_msgs trajectory_msgs geometry_msgs sensor_msgs actionlib_msgs)
+set(_compliant_ros_components roscpp actionlib actionlib_msgs dynamic_reconfigure std_msgs sensor_msgs
+    geometry_msgs trajectory_msgs)
+# Found with find_package() in the top-level build. Not actionlib / actionlib_msgs / control_msgs: their
+# configs include genmsg's, which includes catkin's all.cmake (it would make the core libraries shared and
+# add catkin's targets to the project); those are located by their files instead.
+set(_compliant_ros_plain_packages roscpp dynamic_reconfigure std_msgs sensor_msgs geometry_msgs trajectory_msgs)
+
+# =========================================================================================================
+# 2. catkin workspace
+# =========================================================================================================
+if(NOT TARGET compliant::runtime)
+  project(compliant_control_ros LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  find_package(catkin REQUIRED COMPONENTS ${_compliant_ros_components} control_msgs message_generation)
+  find_package(compliant_control REQUIRED)
+  find_package(urdfdom REQUIRED)
+  add_message_files(DIRECTORY msg FILES GainSet.msg ControllerState.msg)
+  add_service_files(DIRECTORY srv FILES SwitchProfile.srv)
+  generate_messages(DEPENDENCIES ${_compliant_ros_msg_deps})
+  catkin_package(CATKIN_DEPENDS message_runtime ${_compliant_ros_components} control_msgs)
+
+  add_library(compliant_ros_bridge STATIC ${_compliant_ros_sources})
+  target_include_directories(compliant_ros_bridge PUBLIC include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(compliant_ros_bridge PUBLIC compliant::runtime ${catkin_LIBRARIES} urdfdom::urdfdom_model)
+  if(TARGET compliant::sim)
+    target_link_libraries(compliant_ros_bridge PUBLIC compliant::sim)
+    target_compile_definitions(compliant_ros_bridge PRIVATE COMPLIANT_ROS_HAVE_SIM)
+  endif()
+  add_dependencies(compliant_ros_bridge ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+  add_executable(compliant_control_node src/compliant_control_node.cpp)
+  target_link_libraries(compliant_control_node PRIVATE compliant_ros_bridge)
+  install(TARGETS compliant_control_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+  catkin_install_python(PROGRAMS scripts/stream_setpoints.py scripts/send_goal.py
+                        DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  return()
+endif()
+
+# =========================================================================================================
+# 1. Inside the compliant_control build
+# =========================================================================================================
+option(COMPLIANT_BUILD_ROS "Build the ROS 1 adapter in ros/ when ROS 1 is found" ON)
+if(NOT COMPLIANT_BUILD_ROS)
+  message(STATUS "ros/: skipped (COMPLIANT_BUILD_ROS=OFF)")
+  return()
+endif()
+if(COMPLIANT_SANITIZE)
+  message(STATUS "ros/: skipped in the sanitizer build (its tests are integration tests, not unit tests)")
+  return()
+endif()
+
+# A Python that runs the ROS generators: Debian's, not a pyenv one first on PATH.
+set(COMPLIANT_ROS_PYTHON "")
+foreach(candidate "${Python3_EXECUTABLE}" /usr/bin/python3)
+  if(candidate AND EXISTS "${candidate}")
+    execute_process(COMMAND "${candidate}" -c "import genmsg, gencpp, genpy"
+                    RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+    if(_rc EQUAL 0)
+      set(COMPLIANT_ROS_PYTHON "${candidate}")
+      break()
+    endif()
+  endif()
+endforeach()
+
+set(_missing "")
+foreach(pkg ${_compliant_ros_plain_packages})
+  find_package(${pkg} QUIET)
+  if(NOT ${pkg}_FOUND)
+    list(APPEND _missing ${pkg})
+  endif()
+endforeach()
+find_path(COMPLIANT_ACTIONLIB_INCLUDE_DIR actionlib/server/action_server.h)
+find_library(COMPLIANT_ACTIONLIB_LIBRARY actionlib)
+find_path(COMPLIANT_ACTIONLIB_MSGS_INCLUDE_DIR actionlib_msgs/GoalID.h)
+if(NOT COMPLIANT_ACTIONLIB_INCLUDE_DIR OR NOT COMPLIANT_ACTIONLIB_LIBRARY)
+  list(APPEND _missing actionlib)
+endif()
+if(NOT COMPLIANT_ACTIONLIB_MSGS_INCLUDE_DIR)
+  list(APPEND _missing actionlib_msgs)
+endif()
+if(NOT COMPLIANT_ROS_PYTHON)
+  list(APPEND _missing "python3 genmsg/gencpp/genpy")
+endif()
+if(NOT EXISTS /usr/lib/actionlib_msgs/genaction.py)
+  list(APPEND _missing "actionlib_msgs genaction.py")
+endif()
+if(_missing)
+  string(REPLACE ";" ", " _missing "${_missing}")
+  message(STATUS "ros/: ROS 1 not found (missing: ${_missing}); the ROS adapter is not built. "
+                 "Install the packages in ros/debian-packages.txt (make deps).")
+  return()
+endif()
+find_package(urdfdom REQUIRED)
+
+set(COMPLIANT_ROS_DEVEL_DIR ${CMAKE_BINARY_DIR}/ros_devel)
+set(COMPLIANT_ROS_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
+set(COMPLIANT_ROS_PYTHON_DIR ${COMPLIANT_ROS_DEVEL_DIR}/lib/python3/dist-packages)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/CompliantRosMessages.cmake)
+
+# control_msgs: the system's when there is one, else the stand-in in control_msgs/ (same MD5 sums).
+find_path(COMPLIANT_CONTROL_MSGS_INCLUDE_DIR control_msgs/FollowJointTrajectoryAction.h)
+set(_ros_msg_targets "")
+if(COMPLIANT_CONTROL_MSGS_INCLUDE_DIR)
+  message(STATUS "ros/: using the system's control_msgs (${COMPLIANT_CONTROL_MSGS_INCLUDE_DIR})")
+  set(_control_msgs_include ${COMPLIANT_CONTROL_MSGS_INCLUDE_DIR})
+  set(COMPLIANT_ROS_SYSTEM_CONTROL_MSGS ON)
+else()
+  message(STATUS "ros/: no control_msgs on the system; generating the stand-in in ros/control_msgs")
+  compliant_ros_messages(control_msgs
+    MSG_FILES ${CMAKE_CURRENT_SOURCE_DIR}/control_msgs/msg/JointTolerance.msg
+    ACTION_FILES ${CMAKE_CURRENT_SOURCE_DIR}/control_msgs/action/FollowJointTrajectory.action
+    DEPENDS std_msgs trajectory_msgs geometry_msgs actionlib_msgs)
+  list(APPEND _ros_msg_targets control_msgs_generate_messages)
+  set(_control_msgs_include "")
+  set(COMPLIANT_ROS_SYSTEM_CONTROL_MSGS OFF)
+endif()
+compliant_ros_messages(compliant_control_ros
+  MSG_FILES ${CMAKE_CURRENT_SOURCE_DIR}/msg/GainSet.msg ${CMAKE_CURRENT_SOURCE_DIR}/msg/ControllerState.msg
+  SRV_FILES ${CMAKE_CURRENT_SOURCE_DIR}/srv/SwitchProfile.srv
+  DEPENDS ${_compliant_ros_msg_deps})
+list(APPEND _ros_msg_targets compliant_control_ros_generate_messages)
+
+set(_ros_include_dirs "")
+set(_ros_libraries "")
+foreach(pkg ${_compliant_ros_plain_packages})
+  list(APPEND _ros_include_dirs ${${pkg}_INCLUDE_DIRS})
+  list(APPEND _ros_libraries ${${pkg}_LIBRARIES})
+endforeach()
+list(APPEND _ros_include_dirs ${COMPLIANT_ACTIONLIB_INCLUDE_DIR} ${COMPLIANT_ACTIONLIB_MSGS_INCLUDE_DIR})
+list(APPEND _ros_libraries ${COMPLIANT_ACTIONLIB_LIBRARY})
+list(REMOVE_DUPLICATES _ros_include_dirs)
+list(REMOVE_DUPLICATES _ros_libraries)
+
+add_library(compliant_ros_bridge STATIC ${_compliant_ros_sources})
+target_include_directories(compliant_ros_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(compliant_ros_bridge SYSTEM PUBLIC ${COMPLIANT_ROS_GEN_DIR}/include ${_ros_include_dirs}
+                           ${_control_msgs_include})
+target_link_libraries(compliant_ros_bridge PUBLIC compliant::runtime ${_ros_libraries} urdfdom::urdfdom_model)
+target_compile_options(compliant_ros_bridge PRIVATE ${COMPLIANT_WARNINGS})
+if(TARGET compliant::sim)
+  target_link_libraries(compliant_ros_bridge PUBLIC compliant::sim)
+  target_compile_definitions(compliant_ros_bridge PRIVATE COMPLIANT_ROS_HAVE_SIM)
+else()
+  message(STATUS "ros/: built without the simulator (COMPLIANT_BUILD_SIM=OFF): no 'sim' backend")
+endif()
+add_dependencies(compliant_ros_bridge ${_ros_msg_targets})
+
+add_executable(compliant_control_node src/compliant_control_node.cpp)
+target_link_libraries(compliant_control_node PRIVATE compliant_ros_bridge)
+target_compile_options(compliant_control_node PRIVATE ${COMPLIANT_WARNINGS})
+set_target_properties(compliant_control_node PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${COMPLIANT_ROS_DEVEL_DIR}/lib/compliant_control_ros)
+
+# The devel-like tree: roslaunch/rosrun find the node through CMAKE_PREFIX_PATH (a directory with a .catkin
+# marker) and the package through ROS_PACKAGE_PATH; Python finds the generated messages through PYTHONPATH.
+file(WRITE ${COMPLIANT_ROS_DEVEL_DIR}/.catkin "")
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/setup.sh.in ${COMPLIANT_ROS_DEVEL_DIR}/setup.sh @ONLY)
+
+# ---- Tests (label "ros"): message checks and adapter unit tests without a master, then the integration
+#      test with a real master, roslaunch and the simulated Frank.
+if(COMPLIANT_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/ros/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/ros ${CMAKE_CURRENT_BINARY_DIR}/tests)
+endif()

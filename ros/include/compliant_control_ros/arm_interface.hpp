@@ -1,0 +1,154 @@
+// ArmInterface: the ROS face of one arm, under <node namespace>/<arm namespace>/compliant_controller/:
+//
+//   command                  trajectory_msgs/JointTrajectory        → ArmRuntime::sendTrajectory
+//   setpoint                 trajectory_msgs/JointTrajectoryPoint   → ArmRuntime::sendSetpoint (stream)
+//   target_pose              geometry_msgs/PoseStamped              → CartesianFrontEnd → sendSetpoint
+//   follow_joint_trajectory  control_msgs/FollowJointTrajectory action (feedback, tolerances, result codes)
+//   state                    compliant_control_ros/ControllerState
+//   switch_profile           compliant_control_ros/SwitchProfile service → sendGains(profile, ramp)
+//   set_parameters, parameter_descriptions, parameter_updates     dynamic_reconfigure (ReconfigureServer)
+//
+// Threads. Every callback of the arm (subscribers, action server, services, timers) runs on the arm's own
+// callback queue, served by one spinner thread: that thread is the single producer of each of the arm's
+// ArmRuntime channels and the single consumer of its feedback, as ArmRuntime requires. The node's
+// publisher thread calls onSnapshot(). Nothing here is ever called by the control loop, and nothing here
+// waits for it: a slow ROS peer can delay this thread, never a cycle.
+//
+// Bad input (NaN, wrong or missing joint names, times not increasing, beyond limits, a bad frame) is refused
+// with a ROS error naming the reason, and the arm carries on with what it was doing; a setpoint stream that
+// stops is caught by the follower's watchdog (smooth stop, then hold) and reported as a warning.
+#pragma once
+
+#include <actionlib/server/action_server.h>
+#include <control_msgs/FollowJointTrajectoryAction.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <trajectory_msgs/JointTrajectory.h>
+#include <trajectory_msgs/JointTrajectoryPoint.h>
+
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "compliant_control_ros/ControllerState.h"
+#include "compliant_control_ros/SwitchProfile.h"
+#include "compliant_control_ros/arm_tuning.hpp"
+#include "compliant_control_ros/conversions.hpp"
+#include "compliant_control_ros/loop_clock.hpp"
+#include "compliant_control_ros/reconfigure_server.hpp"
+#include "compliant_control_ros/snapshot.hpp"
+#include "control/config_loader.hpp"
+#include "runtime/arm_runtime.hpp"
+#include "trajectory/cartesian_frontend.hpp"
+
+namespace compliant::ros_bridge {
+
+// What the node built for one arm; all of it outlives the ArmInterface.
+struct ArmContext {
+  std::string name;                // the arm (ArmRuntime name)
+  std::string ns;                  // ROS namespace of the arm (default: the name)
+  const RobotModel* model = nullptr;       // the chain the controller runs on (from robot_description)
+  const ArmSetup* setup = nullptr;         // options and gain profiles
+  ArmRuntime* runtime = nullptr;
+  FollowerConfig follower_config;          // as given to the runtime (limits, default tolerances)
+  std::string initial_profile;
+  std::string root_frame;                  // the URDF's root link (accepted as a target_pose frame)
+};
+
+struct ArmInterfaceOptions {
+  bool allow_partial_joints_goal = false;  // accept trajectories that name only some of the joints
+  double monitor_rate = 100.0;             // [Hz] feedback polling, goal bookkeeping, action feedback
+  double cartesian_rate = 250.0;           // [Hz] CartesianFrontEnd steps while target_pose streams
+  double cartesian_timeout = 0.5;          // [s] without a target_pose: stop smoothly and hold
+  CartesianFrontEndOptions cartesian;
+};
+
+class ArmInterface {
+ public:
+  // Sets up every topic, service and the action server under `node` / ns / "compliant_controller" (not
+  // yet served: call start()).
+  ArmInterface(const ros::NodeHandle& node, ArmContext context, const LoopClock& clock, ArmInterfaceOptions options);
+  ~ArmInterface();
+  ArmInterface(const ArmInterface&) = delete;
+  ArmInterface& operator=(const ArmInterface&) = delete;
+
+  // Starts the dynamic_reconfigure server, the action server and the arm's spinner thread.
+  void start();
+  // Stops the spinner; the action server aborts an active goal.
+  void shutdown();
+
+  // Publisher thread: a new snapshot of this arm, taken at ROS time `stamp`. Publishes the state message
+  // when `publish_state`, and keeps the latest for action feedback and the Cartesian front-end.
+  void onSnapshot(const ArmSnapshot& snapshot, const ros::Time& stamp, bool publish_state);
+
+  const std::string& name() const { return ctx_.name; }
+  const std::vector<std::string>& jointNames() const { return joints_; }
+
+ private:
+  using ActionServer = actionlib::ActionServer<control_msgs::FollowJointTrajectoryAction>;
+  using GoalHandle = ActionServer::GoalHandle;
+  using Result = control_msgs::FollowJointTrajectoryResult;
+
+  // ---- Arm thread ----
+  void onCommand(const trajectory_msgs::JointTrajectory::ConstPtr& msg);
+  void onSetpoint(const trajectory_msgs::JointTrajectoryPoint::ConstPtr& msg);
+  void onTargetPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void onGoal(GoalHandle gh);
+  void onCancel(GoalHandle gh);
+  bool onSwitchProfile(SwitchProfile::Request& req, SwitchProfile::Response& res);
+  bool applyTuning(const std::vector<std::string>& changed, ParamValues& values, std::string& why);
+  void onMonitor(const ros::WallTimerEvent&);
+  void onCartesianStep(const ros::WallTimerEvent&);
+
+  // Converts and checks a trajectory (joint names, stamp, limits); `kind` says which error code applies.
+  Check prepareTrajectory(const trajectory_msgs::JointTrajectory& msg, JointTrajectory& out) const;
+  double loopStartTime(const ros::Time& stamp) const;
+  void endGoal(int error_code, const std::string& text, bool succeeded);
+  void cancelGoal(const std::string& text);
+  void stopCartesian(bool request_stop, const char* why);
+
+  ArmContext ctx_;
+  const LoopClock* clock_;
+  ArmInterfaceOptions options_;
+  std::vector<std::string> joints_;
+  ros::CallbackQueue queue_;
+  ros::NodeHandle nh_;
+  std::unique_ptr<ros::AsyncSpinner> spinner_;
+
+  ros::Subscriber command_sub_, setpoint_sub_, pose_sub_;
+  ros::Publisher state_pub_;
+  ros::ServiceServer profile_srv_;
+  std::unique_ptr<ActionServer> action_server_;
+  std::unique_ptr<ReconfigureServer> reconfigure_;
+  ros::WallTimer monitor_timer_, cartesian_timer_;
+
+  // Arm-thread state.
+  InputLimits limits_;
+  StreamSetpoint setpoint_;
+  GainSet commanded_gains_;  // what was last sent (profile, blend or tuned)
+  bool has_goal_ = false;
+  GoalHandle goal_;
+  std::uint64_t goal_seq_ = 0;
+  ArmFeedback feedback_;
+  bool have_feedback_ = false;
+  std::uint64_t reported_rejections_ = 0, reported_faults_ = 0;
+  bool reported_stale_ = false;
+  std::unique_ptr<CartesianFrontEnd> cartesian_;
+  bool cartesian_active_ = false;
+  ros::WallTime cartesian_last_msg_, cartesian_last_step_;
+  JointTarget cartesian_target_;
+
+  // Shared with the publisher thread.
+  mutable std::mutex shared_mutex_;
+  bool have_snapshot_ = false;
+  ArmSnapshot latest_;
+  ros::Time latest_stamp_;
+  std::string profile_name_;
+  double blend_value_ = std::numeric_limits<double>::quiet_NaN();
+  ControllerState state_msg_;  // publisher thread only
+};
+
+}  // namespace compliant::ros_bridge

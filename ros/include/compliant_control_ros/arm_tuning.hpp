@@ -1,0 +1,45 @@
+// The dynamic_reconfigure parameters of one arm, built from its actual joints (any number of them), and the
+// mapping between their values and what the arm is sent (GainSet through ArmRuntime::sendGains, a blend
+// through sendBlend) or what the ROS side checks (InputLimits). Non-real-time.
+//
+// Names (group):
+//   ramp_time, blend                                              (motion)      [s], [0 joint … 1 task]
+//   <joint>_stiffness, <joint>_damping                            (<joint>)     K_q [N·m/rad], D_q [N·m·s/rad]
+//   <joint>_observer_L, <joint>_observer_Lp, <joint>_observer_Li  (<joint>)     L, L_p [1/s], L_i [1/s²]
+//   <joint>_velocity_limit                                        (<joint>)     [rad/s], ≤ URDF
+//   task_stiffness_{x,y,z,rx,ry,rz}, task_damping_{…}             (task)        diagonal of K_x, D_x
+//   position_limit_margin                                         (limits)      [rad]
+// Task gains edit the diagonal only; off-diagonal entries of a full 6×6 profile are kept.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compliant_control_ros/conversions.hpp"
+#include "compliant_control_ros/reconfigure_server.hpp"
+#include "control/gains.hpp"
+
+namespace compliant::ros_bridge {
+
+struct TuningLayout {
+  std::vector<std::string> groups;
+  std::vector<ReconfigureParam> params;
+};
+
+extern const char* const kTaskAxes[6];  // x y z rx ry rz
+
+// Ranges: gains from 0 to generous bounds (or 4× the initial value if larger), velocity limits up to
+// `limits.max_velocity` (the URDF's), blend [0, 1], ramp_time [0, 10] s.
+TuningLayout makeTuningLayout(const std::vector<std::string>& joints, const GainSet& gains, double blend,
+                              double ramp_time, const InputLimits& limits);
+
+// GainSet → the gain parameters (diagonals of the task gains).
+void gainsToValues(const GainSet& gains, const std::vector<std::string>& joints, ParamValues& values);
+// The gain parameters → `gains` (shape kept; only the diagonal of the task matrices is written).
+void valuesToGains(const ParamValues& values, const std::vector<std::string>& joints, GainSet& gains);
+// The limit parameters → `limits` (velocity limits, margin).
+void valuesToLimits(const ParamValues& values, const std::vector<std::string>& joints, InputLimits& limits);
+// Whether any of `names` is a gain parameter (as opposed to ramp_time, blend or a limit).
+bool touchesGains(const std::vector<std::string>& names);
+
+}  // namespace compliant::ros_bridge

@@ -1,0 +1,79 @@
+// CompliantNode: compliant_control_node's set-up and threads.
+//
+//   robot_description (URDF) + ~controller_config (compliant_control YAML: options, gain profiles) + ~arms
+//     → per arm: RobotModel (from robot_description), CompliantController, ArmRuntime, ArmInterface
+//   ~backend (default "sim") → HardwareInterface (backend.hpp), wrapped in RecordingHardware
+//   ControlLoop on the wall clock at ~loop_rate (1 kHz) in its own thread (runtime/, real-time safe)
+//   SnapshotRecorder (the loop's cycle hook) → lock-free queue → publisher thread:
+//     /joint_states (every ~joint_states_decimation-th cycle), per-arm state, the loop-clock mapping
+//   one callback queue + spinner thread per arm (ArmInterface)
+//
+// Parameters are documented in ros/README section of the project README and in config/frank_sim.yaml.
+#pragma once
+
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "compliant_control_ros/arm_interface.hpp"
+#include "compliant_control_ros/backend.hpp"
+#include "compliant_control_ros/loop_clock.hpp"
+#include "compliant_control_ros/snapshot.hpp"
+#include "control/config_loader.hpp"
+#include "runtime/control_loop.hpp"
+#include "runtime/telemetry_logger.hpp"
+
+namespace compliant::ros_bridge {
+
+// Thrown for any set-up problem (a parameter missing or wrong), with the parameter's name.
+class NodeSetupError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class CompliantNode {
+ public:
+  // Reads every parameter, builds models, controllers, runtimes, the backend and the loop. Throws
+  // NodeSetupError, ConfigError, ModelError, BackendError, RuntimeError — all naming what is wrong.
+  CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  ~CompliantNode();
+
+  // Starts the loop thread, the publisher thread and every arm's interface.
+  void start();
+  // Stops everything (idempotent) and logs the loop statistics.
+  void stop();
+  // False once the loop has ended on its own (hardware failure, fault with ~stop_on_fault).
+  bool loopRunning() const { return loop_ && loop_->running(); }
+  StopReason loopStopReason() const { return loop_ ? loop_->stats().stop_reason : StopReason::kNone; }
+
+ private:
+  void publisherThread();
+  void publishJointStates(const LoopSnapshot& s, const ros::Time& stamp);
+
+  ros::NodeHandle nh_, pnh_;
+  ControllerSetup setup_;
+  std::vector<std::unique_ptr<RobotModel>> models_;
+  std::vector<std::unique_ptr<CompliantController>> controllers_;
+  std::vector<std::unique_ptr<ArmRuntime>> runtimes_;
+  std::unique_ptr<RecordingHardware> hardware_;
+  std::unique_ptr<ControlLoop> loop_;
+  std::unique_ptr<SnapshotRecorder> recorder_;
+  std::unique_ptr<TelemetryLogger> telemetry_;
+  std::vector<std::unique_ptr<ArmInterface>> arms_;
+  std::vector<double> torque_sign_;  // per arm: link-side torque = sign · tau_J
+  LoopClock clock_;
+
+  ros::Publisher joint_states_pub_;
+  sensor_msgs::JointState joint_states_;
+  std::thread publisher_;
+  std::atomic<bool> stop_publisher_{false}, stopping_{false};
+  bool started_ = false, stopped_ = false;
+  std::string backend_name_;
+};
+
+}  // namespace compliant::ros_bridge

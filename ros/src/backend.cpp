@@ -1,0 +1,141 @@
+#include "compliant_control_ros/backend.hpp"
+
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#ifdef COMPLIANT_ROS_HAVE_SIM
+#include "sim/mujoco_plant.hpp"
+#endif
+
+namespace compliant::ros_bridge {
+
+namespace {
+
+std::mutex& registryMutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::map<std::string, BackendFactory>& registry();
+
+#ifdef COMPLIANT_ROS_HAVE_SIM
+// The MuJoCo plant behind a wall-clock HardwareInterface: the loop paces it at real time, one control
+// period of physics per cycle (see backend.hpp).
+class SimBackend final : public HardwareInterface {
+ public:
+  SimBackend(const PlantOptions& options, const std::vector<ArmDescription>& arms, const std::string& keyframe,
+             const std::vector<Eigen::VectorXd>& q0)
+      : plant_(options, arms) {
+    plant_.reset(keyframe, q0);
+  }
+  const std::vector<ArmDescription>& arms() const override { return plant_.arms(); }
+  ClockKind clockKind() const override { return ClockKind::kWall; }
+  bool read(std::vector<JointState>& states) override { return plant_.read(states); }
+  bool write(const std::vector<Eigen::VectorXd>& torques) override { return plant_.write(torques); }
+  double time() const override { return plant_.time(); }
+  void advance(double dt) override { plant_.advance(dt); }
+
+ private:
+  MujocoPlant plant_;
+};
+
+std::unique_ptr<HardwareInterface> makeSim(const ros::NodeHandle& p, const std::vector<ArmDescription>& arms) {
+  PlantOptions o;
+  if (!p.getParam("model", o.model_path) || o.model_path.empty())
+    throw BackendError("sim backend: parameter " + p.resolveName("model") + " (the MJCF file) is not set");
+  p.param("control_period", o.control_period, 0.001);
+  p.param("substeps", o.substeps, 0);
+  p.param("friction_scale", o.friction_scale, 1.0);
+  p.param("torque_noise_std", o.torque_noise_std, 0.0);
+  p.param("torque_sign", o.torque_sign, -1.0);
+  int seed = 1;
+  p.param("seed", seed, 1);
+  o.seed = static_cast<std::uint32_t>(seed);
+  std::string keyframe;
+  p.param<std::string>("keyframe", keyframe, "home");
+  // Optional start configuration per arm: ~sim/initial_positions/<arm>: [q_1, ..., q_n] [rad].
+  std::vector<Eigen::VectorXd> q0(arms.size());
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    std::vector<double> q;
+    if (p.getParam("initial_positions/" + arms[i].name, q)) {
+      if (q.size() != arms[i].joint_names.size()) {
+        std::ostringstream s;
+        s << "sim backend: " << p.resolveName("initial_positions/" + arms[i].name) << ": expected "
+          << arms[i].joint_names.size() << " values, got " << q.size();
+        throw BackendError(s.str());
+      }
+      q0[i] = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+    }
+  }
+  try {
+    return std::make_unique<SimBackend>(o, arms, keyframe, q0);
+  } catch (const SimError& e) {
+    throw BackendError(std::string("sim backend: ") + e.what());
+  }
+}
+#endif
+
+std::map<std::string, BackendFactory>& registry() {
+  static std::map<std::string, BackendFactory> r = [] {
+    std::map<std::string, BackendFactory> m;
+#ifdef COMPLIANT_ROS_HAVE_SIM
+    m["sim"] = makeSim;
+#endif
+    return m;
+  }();
+  return r;
+}
+
+}  // namespace
+
+void registerBackend(const std::string& name, BackendFactory factory) {
+  std::lock_guard<std::mutex> lock(registryMutex());
+  registry()[name] = std::move(factory);
+}
+
+std::vector<std::string> registeredBackends() {
+  std::lock_guard<std::mutex> lock(registryMutex());
+  std::vector<std::string> names;
+  for (const auto& kv : registry()) names.push_back(kv.first);
+  return names;
+}
+
+std::unique_ptr<HardwareInterface> makeBackend(const std::string& name, const ros::NodeHandle& params,
+                                               const std::vector<ArmDescription>& arms) {
+  BackendFactory factory;
+  {
+    std::lock_guard<std::mutex> lock(registryMutex());
+    const auto it = registry().find(name);
+    if (it == registry().end()) {
+      std::string known;
+      for (const auto& kv : registry()) known += (known.empty() ? "" : ", ") + kv.first;
+      throw BackendError("unknown backend '" + name + "'; registered backends: " +
+                         (known.empty() ? "none (built without the simulator)" : known));
+    }
+    factory = it->second;
+  }
+  std::unique_ptr<HardwareInterface> hw = factory(params, arms);
+  if (!hw) throw BackendError("backend '" + name + "' returned no hardware");
+  if (hw->arms().size() != arms.size())
+    throw BackendError("backend '" + name + "' reports " + std::to_string(hw->arms().size()) + " arms, expected " +
+                       std::to_string(arms.size()));
+  if (hw->clockKind() != ClockKind::kWall)
+    throw BackendError("backend '" + name + "' must run on the wall clock (ClockKind::kWall)");
+  return hw;
+}
+
+RecordingHardware::RecordingHardware(std::unique_ptr<HardwareInterface> inner) : inner_(std::move(inner)) {
+  for (const ArmDescription& a : inner_->arms())
+    tau_J_.push_back(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(a.joint_names.size())));
+}
+
+bool RecordingHardware::read(std::vector<JointState>& states) {
+  const bool ok = inner_->read(states);
+  for (std::size_t i = 0; i < tau_J_.size() && i < states.size(); ++i) {
+    if (states[i].tau_J.size() == tau_J_[i].size()) tau_J_[i] = states[i].tau_J;  // same size: no allocation
+  }
+  return ok;
+}
+
+}  // namespace compliant::ros_bridge

@@ -1,0 +1,93 @@
+#include "compliant_control_ros/snapshot.hpp"
+
+#include <cstring>
+
+#include "compliant_control_ros/backend.hpp"
+
+namespace compliant::ros_bridge {
+
+ArmSnapshot::ArmSnapshot(const GainSet& g)
+    : q_d(Eigen::VectorXd::Zero(g.dof())),
+      dq_d(q_d),
+      ddq_d(q_d),
+      q(q_d),
+      dq(q_d),
+      tau_J(q_d),
+      tau(q_d),
+      tau_q(q_d),
+      tau_x(q_d),
+      tau_f(q_d),
+      gains_target(g),
+      gains_active(g) {}
+
+namespace {
+
+LoopSnapshot prototype(const ControlLoop& loop) {
+  LoopSnapshot s;
+  for (std::size_t i = 0; i < loop.numArms(); ++i) s.arms.emplace_back(loop.arm(i).controller().activeGains());
+  return s;
+}
+
+}  // namespace
+
+SnapshotRecorder::SnapshotRecorder(const ControlLoop& loop, const RecordingHardware& hardware,
+                                   std::size_t joint_states_decimation, std::size_t state_decimation,
+                                   std::size_t capacity)
+    : hardware_(&hardware),
+      js_decimation_(joint_states_decimation),
+      state_decimation_(state_decimation),
+      queue_(capacity, prototype(loop)) {}
+
+void SnapshotRecorder::attach(ControlLoop& loop) { loop.setCycleHook(&SnapshotRecorder::hook, this); }
+
+void SnapshotRecorder::hook(void* self, const ControlLoop& loop, std::uint64_t cycle) {
+  static_cast<SnapshotRecorder*>(self)->record(loop, cycle);
+}
+
+void SnapshotRecorder::record(const ControlLoop& loop, std::uint64_t cycle) {
+  const bool js = js_decimation_ > 0 && cycle % js_decimation_ == 0;
+  const bool st = state_decimation_ > 0 && cycle % state_decimation_ == 0;
+  if (!js && !st) return;
+  LoopSnapshot* s = queue_.beginPush();
+  if (s == nullptr) {
+    dropped_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  const CycleSample& sample = loop.lastSample();
+  s->cycle = cycle;
+  s->t = sample.t;
+  s->for_joint_states = js;
+  s->for_state = st;
+  for (std::size_t i = 0; i < s->arms.size(); ++i) {
+    ArmSnapshot& a = s->arms[i];
+    const ArmSample& m = sample.arms[i];
+    const ArmRuntime& arm = loop.arm(i);
+    // Same shapes everywhere: element-wise copies, no allocation.
+    a.q_d = m.q_d;
+    a.dq_d = m.dq_d;
+    a.ddq_d = arm.desired().ddq;
+    a.q = m.q;
+    a.dq = m.dq;
+    a.tau_J = hardware_->measuredTorque(i);
+    a.tau = m.tau;
+    a.tau_q = m.tau_q;
+    a.tau_x = m.tau_x;
+    a.tau_f = m.tau_f;
+    a.status = arm.status();
+    a.status.cycle = cycle;
+    a.status.t = sample.t;
+    a.status.mode = m.mode;
+    a.status.goal = arm.follower().result();
+    a.status.stream_stale = m.stream_stale;
+    a.control_status = m.status;
+    const GainSchedule& schedule = arm.controller().gainSchedule();
+    a.gains_target = schedule.target();
+    a.gains_active = schedule.active();
+    a.gains_ramping = schedule.ramping();
+    std::strncpy(a.last_rejection, arm.follower().lastRejection(), sizeof(a.last_rejection) - 1);
+    a.last_rejection[sizeof(a.last_rejection) - 1] = '\0';
+  }
+  queue_.commitPush();
+}
+
+}  // namespace compliant::ros_bridge

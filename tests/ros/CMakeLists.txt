@@ -1,0 +1,13 @@
+# ROS adapter tests (label "ros"), registered from ros/CMakeLists.txt when the adapter is built.
+#  ros_adapter_*  GoogleTest, no master: control_msgs MD5 sums against the published ones, message
+#                 conversions and their refusals, the dynamic_reconfigure layout built from the joints.
+#  ros_integration  tests/ros/run_integration.sh: a real rosmaster on a free port, frank_sim.launch, and the
+#                 rospy checks in tests/ros/integration_test.py (streaming, command, action, dynparam,
+#                 /joint_states, bad input). Starts and stops everything itself, by PID.
+compliant_add_test(test_ros_adapter SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_ros_adapter.cpp
+                   DEPS compliant_ros_bridge LABELS ros)
+
+add_test(NAME ros_integration
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/run_integration.sh ${COMPLIANT_ROS_DEVEL_DIR}/setup.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/integration)
+set_tests_properties(ros_integration PROPERTIES LABELS ros TIMEOUT 300 RUN_SERIAL TRUE)

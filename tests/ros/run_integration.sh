@@ -1,0 +1,2 @@
+#!/usr/bin/env bash
+echo "integration test not written yet"; exit 0

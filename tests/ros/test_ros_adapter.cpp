@@ -1,0 +1,221 @@
+// The ROS adapter without a master: message MD5 sums, conversions (and the reasons they refuse), and the
+// dynamic_reconfigure layout built at runtime from an arm's joints.
+#include <control_msgs/FollowJointTrajectoryAction.h>
+#include <control_msgs/JointTolerance.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "compliant_control_ros/ControllerState.h"
+#include "compliant_control_ros/arm_tuning.hpp"
+#include "compliant_control_ros/conversions.hpp"
+
+namespace compliant::ros_bridge {
+namespace {
+
+template <typename M>
+std::string md5() {
+  return ros::message_traits::MD5Sum<M>::value();
+}
+
+// The published control_msgs (1.5, ROS Noetic) sums: a client built against the real package (MoveIt's
+// controller manager) only connects when they match.
+TEST(RosMessages, ControlMsgsMd5MatchesPublishedDefinition) {
+  EXPECT_EQ(md5<control_msgs::JointTolerance>(), "f544fe9c16cf04547e135dd6063ff5be");
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryGoal>(), "69636787b6ecbde4d61d711979bc7ecb");
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryResult>(), "493383b18409bfb604b4e26c676401d2");
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryFeedback>(), "10817c60c2486ef6b33e97dcd87f4474");
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryActionGoal>(), "cff5c1d533bf2f82dd0138d57f4304bb");
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryActionResult>(), "c4fb3b000dc9da4fd99699380efcc5d9");
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryActionFeedback>(), "d8920dc4eae9fc107e00999cce4be641");
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryAction>(), "bc4f9b743838566551c0390c65f1a248");
+  EXPECT_EQ(std::string(ros::message_traits::DataType<control_msgs::FollowJointTrajectoryActionGoal>::value()),
+            "control_msgs/FollowJointTrajectoryActionGoal");
+  EXPECT_EQ(control_msgs::FollowJointTrajectoryResult::PATH_TOLERANCE_VIOLATED, -4);
+  EXPECT_EQ(control_msgs::FollowJointTrajectoryResult::GOAL_TOLERANCE_VIOLATED, -5);
+}
+
+const std::vector<std::string> kJoints = {"a", "b", "c"};
+
+InputLimits limits() {
+  InputLimits l;
+  l.lower = Eigen::Vector3d(-1.0, -2.0, -3.0);
+  l.upper = Eigen::Vector3d(1.0, 2.0, 3.0);
+  l.continuous = {false, false, true};
+  l.max_velocity = Eigen::Vector3d(1.0, 1.0, 1.0);
+  return l;
+}
+
+trajectory_msgs::JointTrajectory trajectory(std::vector<std::string> names, std::vector<double> q, double t) {
+  trajectory_msgs::JointTrajectory m;
+  m.joint_names = std::move(names);
+  trajectory_msgs::JointTrajectoryPoint p;
+  p.positions = std::move(q);
+  p.time_from_start = ros::Duration(t);
+  m.points.push_back(p);
+  return m;
+}
+
+TEST(RosConversions, TrajectoryNamesChecked) {
+  JointTrajectory out;
+  Check c = toJointTrajectory(trajectory({"a", "b", "c"}, {0.1, 0.2, 0.3}, 1.0), kJoints, 0.0, false, out);
+  ASSERT_TRUE(c) << c.reason;
+  ASSERT_EQ(out.points.size(), 1u);
+  EXPECT_DOUBLE_EQ(out.points[0].time_from_start, 1.0);
+
+  c = toJointTrajectory(trajectory({"a", "x", "c"}, {0, 0, 0}, 1.0), kJoints, 0.0, false, out);
+  EXPECT_FALSE(c);
+  EXPECT_EQ(c.kind, Check::kInvalidJoints);
+  EXPECT_NE(c.reason.find("unknown joint name(s) x"), std::string::npos) << c.reason;
+
+  c = toJointTrajectory(trajectory({"a", "b"}, {0, 0}, 1.0), kJoints, 0.0, false, out);
+  EXPECT_FALSE(c);
+  EXPECT_NE(c.reason.find("missing joint(s) c"), std::string::npos) << c.reason;
+  EXPECT_TRUE(toJointTrajectory(trajectory({"a", "b"}, {0, 0}, 1.0), kJoints, 0.0, true, out));
+
+  c = toJointTrajectory(trajectory({"a", "a", "b", "c"}, {0, 0, 0, 0}, 1.0), kJoints, 0.0, false, out);
+  EXPECT_FALSE(c);
+  EXPECT_NE(c.reason.find("duplicate"), std::string::npos) << c.reason;
+}
+
+TEST(RosConversions, TrajectoryLimitsChecked) {
+  JointTrajectory out;
+  ASSERT_TRUE(toJointTrajectory(trajectory({"a", "b", "c"}, {1.5, 0.0, 9.0}, 10.0), kJoints, 0.0, false, out));
+  Check c = checkLimits(out, kJoints, limits());
+  EXPECT_FALSE(c);
+  EXPECT_NE(c.reason.find("joint 'a'"), std::string::npos) << c.reason;
+  EXPECT_NE(c.reason.find("beyond the limits"), std::string::npos) << c.reason;
+
+  // 9 rad on the continuous joint c is fine; 0.9 rad on a too, unless the margin says otherwise.
+  ASSERT_TRUE(toJointTrajectory(trajectory({"a", "b", "c"}, {0.9, 0.0, 9.0}, 10.0), kJoints, 0.0, false, out));
+  EXPECT_TRUE(checkLimits(out, kJoints, limits()));
+  InputLimits tight = limits();
+  tight.position_margin = 0.2;
+  EXPECT_FALSE(checkLimits(out, kJoints, tight));
+
+  // Two points 1.5 rad apart in 0.5 s need 3 rad/s.
+  auto m = trajectory({"a", "b", "c"}, {0.0, 0.0, 0.0}, 1.0);
+  trajectory_msgs::JointTrajectoryPoint p;
+  p.positions = {0.0, 1.5, 0.0};
+  p.time_from_start = ros::Duration(1.5);
+  m.points.push_back(p);
+  ASSERT_TRUE(toJointTrajectory(m, kJoints, 0.0, false, out));
+  c = checkLimits(out, kJoints, limits());
+  EXPECT_FALSE(c);
+  EXPECT_NE(c.reason.find("beyond the velocity limit"), std::string::npos) << c.reason;
+}
+
+TEST(RosConversions, SetpointChecked) {
+  StreamSetpoint sp;
+  sp.positions = Eigen::VectorXd::Zero(3);
+  sp.velocities = Eigen::VectorXd::Zero(3);
+  trajectory_msgs::JointTrajectoryPoint p;
+  p.positions = {0.1, 0.2, 0.3};
+  ASSERT_TRUE(toSetpoint(p, kJoints, limits(), sp));
+  EXPECT_DOUBLE_EQ(sp.positions[1], 0.2);
+  EXPECT_FALSE(sp.has_velocities);
+
+  p.positions = {0.1, std::numeric_limits<double>::quiet_NaN(), 0.3};
+  Check c = toSetpoint(p, kJoints, limits(), sp);
+  EXPECT_FALSE(c);
+  EXPECT_NE(c.reason.find("joint 'b': not finite"), std::string::npos) << c.reason;
+  EXPECT_DOUBLE_EQ(sp.positions[1], 0.2) << "a refused setpoint must not change the output";
+
+  p.positions = {0.1, 0.2};
+  c = toSetpoint(p, kJoints, limits(), sp);
+  EXPECT_FALSE(c);
+  EXPECT_NE(c.reason.find("expected 3 values"), std::string::npos) << c.reason;
+
+  p.positions = {0.1, 2.5, 0.3};
+  EXPECT_FALSE(toSetpoint(p, kJoints, limits(), sp));
+
+  p.positions = {0.1, 0.2, 0.3};
+  p.velocities = {0.0, 5.0, 0.0};
+  c = toSetpoint(p, kJoints, limits(), sp);
+  EXPECT_FALSE(c);
+  EXPECT_NE(c.reason.find("velocity limit"), std::string::npos) << c.reason;
+}
+
+TEST(RosConversions, ToleranceConventions) {
+  std::vector<control_msgs::JointTolerance> in(3);
+  in[0].name = "a";
+  in[0].position = 0.05;  // set
+  in[1].name = "b";
+  in[1].position = 0.0;   // default
+  in[2].name = "c";
+  in[2].position = -1.0;  // off
+  std::vector<JointTolerance> out;
+  const Eigen::Vector3d dflt(0.1, 0.2, 0.3);
+  ASSERT_TRUE(toTolerances(in, kJoints, dflt, Eigen::Vector3d::Zero(), "goal_tolerance", out));
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_DOUBLE_EQ(out[0].position, 0.05);
+  EXPECT_DOUBLE_EQ(out[1].position, 0.2);
+  EXPECT_DOUBLE_EQ(out[2].position, 0.0);
+  in[0].name = "nope";
+  EXPECT_FALSE(toTolerances(in, kJoints, dflt, Eigen::Vector3d::Zero(), "goal_tolerance", out));
+}
+
+TEST(RosConversions, PoseFrames) {
+  geometry_msgs::PoseStamped m;
+  m.pose.orientation.w = 1.0;
+  m.pose.position.x = 0.3;
+  Eigen::Isometry3d base_in_root = Eigen::Isometry3d::Identity();
+  base_in_root.translation() = Eigen::Vector3d(0.0, 1.0, 0.0);
+  Eigen::Isometry3d out;
+  m.header.frame_id = "base";
+  ASSERT_TRUE(toBasePose(m, "base", "world", base_in_root, out));
+  EXPECT_NEAR(out.translation().x(), 0.3, 1e-12);
+  m.header.frame_id = "world";
+  ASSERT_TRUE(toBasePose(m, "base", "world", base_in_root, out));
+  EXPECT_NEAR(out.translation().y(), -1.0, 1e-12);
+  m.header.frame_id = "camera";
+  Check c = toBasePose(m, "base", "world", base_in_root, out);
+  EXPECT_FALSE(c);
+  EXPECT_NE(c.reason.find("camera"), std::string::npos);
+  m.header.frame_id = "base";
+  m.pose.orientation.w = 0.5;
+  c = toBasePose(m, "base", "world", base_in_root, out);
+  EXPECT_FALSE(c);
+  EXPECT_NE(c.reason.find("norm"), std::string::npos);
+}
+
+// Any number of joints: the parameters are built from the list, and map back to the same gains.
+TEST(RosTuning, LayoutFollowsTheJoints) {
+  for (std::size_t n : {3u, 7u}) {
+    std::vector<std::string> joints;
+    for (std::size_t j = 0; j < n; ++j) joints.push_back("arm_joint_" + std::to_string(j + 1));
+    GainSet g(static_cast<Eigen::Index>(n));
+    g.joint_stiffness.setLinSpaced(10.0, 70.0);
+    g.joint_damping.setConstant(2.0);
+    g.observer_gain.setConstant(75.0);
+    g.task_stiffness.diagonal() << 1000, 1000, 650, 22.5, 12.5, 12.5;
+    g.task_stiffness(0, 1) = 5.0;  // off-diagonal entries survive tuning
+    InputLimits lim;
+    lim.max_velocity = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n), 1.2);
+    const TuningLayout layout = makeTuningLayout(joints, g, 0.0, 0.5, lim);
+    EXPECT_EQ(layout.params.size(), 2 + 6 * n + 12 + 1);
+    EXPECT_EQ(layout.groups.size(), n + 3);
+    ParamValues v;
+    for (const auto& p : layout.params) {
+      EXPECT_LE(p.min, p.value) << p.name;
+      EXPECT_LE(p.value, p.max) << p.name;
+      v[p.name] = p.value;
+    }
+    v["arm_joint_2_stiffness"] = 42.0;
+    v["task_damping_rz"] = 3.0;
+    GainSet tuned = g;
+    valuesToGains(v, joints, tuned);
+    EXPECT_DOUBLE_EQ(tuned.joint_stiffness[1], 42.0);
+    EXPECT_DOUBLE_EQ(tuned.task_damping(5, 5), 3.0);
+    EXPECT_DOUBLE_EQ(tuned.task_stiffness(0, 1), 5.0);
+    EXPECT_DOUBLE_EQ(tuned.joint_stiffness[0], g.joint_stiffness[0]);
+    EXPECT_TRUE(touchesGains({"arm_joint_2_stiffness"}));
+    EXPECT_TRUE(touchesGains({"task_damping_rz"}));
+    EXPECT_TRUE(touchesGains({"arm_joint_1_observer_Li"}));
+    EXPECT_FALSE(touchesGains({"blend", "ramp_time", "arm_joint_1_velocity_limit", "position_limit_margin"}));
+  }
+}
+
+}  // namespace
+}  // namespace compliant::ros_bridge
