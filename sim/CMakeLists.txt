@@ -1,10 +1,10 @@
 # sim/: the MuJoCo plant of Frank behind the runtime's HardwareInterface, the scenario runner and its metrics.
 find_package(mujoco REQUIRED)
-set(_sim_deps compliant::control mujoco::mujoco yaml-cpp)
-if(TARGET compliant::runtime)
-  list(APPEND _sim_deps compliant::runtime)
+# The scenario runner drives the plant with the runtime's ControlLoop (and trajectory/'s Cartesian front-end).
+if(NOT TARGET compliant::runtime)
+  message(FATAL_ERROR "sim/ needs the runtime layer (runtime/, trajectory/)")
 endif()
 compliant_add_library(sim
-  SOURCES mujoco_plant.cpp dls_ik.cpp scenario.cpp scenario_runner.cpp
-  DEPS ${_sim_deps})
+  SOURCES mujoco_plant.cpp scenario.cpp scenario_targets.cpp scenario_runner.cpp
+  DEPS compliant::control compliant::runtime compliant::trajectory mujoco::mujoco yaml-cpp)
 target_compile_definitions(compliant_sim PRIVATE COMPLIANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

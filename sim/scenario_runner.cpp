@@ -14,11 +14,12 @@
 #include <memory>
 #include <random>
 #include <sstream>
-#include <sys/stat.h>
 
 #include "control/compliant_controller.hpp"
 #include "control/config_loader.hpp"
-#include "sim/dls_ik.hpp"
+#include "runtime/arm_runtime.hpp"
+#include "sim/mujoco_plant.hpp"
+#include "sim/scenario_targets.hpp"
 
 #ifndef COMPLIANT_SOURCE_DIR
 #define COMPLIANT_SOURCE_DIR "."
@@ -58,24 +59,14 @@ namespace {
 
 constexpr int kN = 7;  // joints per Gen3 arm
 using Vec7 = Eigen::Matrix<double, kN, 1>;
-const Eigen::Matrix3d kMirror = Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal();  // reflection y → −y
-
-// Minimum-jerk blend s(τ), τ ∈ [0, 1], and its first two derivatives with respect to τ.
-void minJerk(double tau, double& s, double& ds, double& dds) {
-  tau = std::clamp(tau, 0.0, 1.0);
-  const double t2 = tau * tau, t3 = t2 * tau;
-  s = t3 * (10.0 - 15.0 * tau + 6.0 * t2);
-  ds = 30.0 * t2 * (1.0 - 2.0 * tau + t2);
-  dds = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * t2);
-}
-
-enum Phase : int { kApproach = 0, kSettle, kDescend, kSearch, kInsert, kHoldIn, kFailed };
 
 struct ArmRecord {
   Eigen::Vector3d p, p_des;  // tool position, measured FK(q) and commanded FK(q*), world [m]
   Vec7 q, q_des, tau, tau_J;
 };
 
+// One cycle as the recorder saw it (fixed-size members only: a preallocated vector of these never
+// allocates when a sample is added).
 struct Sample {
   double t = 0.0;
   int phase = -1;
@@ -84,44 +75,8 @@ struct Sample {
   double fz_est = 0.0;                                // from joint torques through Jᵀ, world z [N]
   Eigen::Vector3d dist_point = Eigen::Vector3d::Zero();  // first disturbance's application point, world
   Eigen::Vector3d applied = Eigen::Vector3d::Zero();     // force applied by the disturbances [N]
-  double tip_depth = 0.0;  // pin tip below the real hole top [m]
+  double tip_depth = 0.0;    // pin tip below the real hole top [m]
   double torque_step = 0.0;  // max_j |τ_k − τ_{k−1}| over both arms [N·m]
-};
-
-struct Arm {
-  std::string name;
-  const ArmSetup* setup = nullptr;
-  std::unique_ptr<CompliantController> controller;
-  std::unique_ptr<DlsIk> ik;
-  std::unique_ptr<KinematicsData> kin_meas, kin_des;
-  ArmTargetSpec spec;
-  JointTarget target;
-  Eigen::VectorXd q0, q_prev_des, scratch;
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  // base link in the world
-  Eigen::Isometry3d tool0 = Eigen::Isometry3d::Identity();  // initial tool pose, world
-  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();   // measured tool pose this cycle, world
-  bool ik_target = false;
-  bool first = true;
-};
-
-struct PinState {
-  Phase phase = kApproach;
-  Eigen::Vector3d est_hole = Eigen::Vector3d::Zero();  // where the robot believes the hole top is, world
-  Eigen::Vector3d tip_in_tool = Eigen::Vector3d::Zero();
-  Eigen::Vector3d start_tip = Eigen::Vector3d::Zero();
-  Eigen::Vector3d tip_des = Eigen::Vector3d::Zero();
-  Eigen::Vector3d from = Eigen::Vector3d::Zero();  // start of the current linear move
-  double phase_t0 = 0.0;
-  double z_contact = 0.0;
-  double f_filt = 0.0;
-  int spiral_k = 0;
-  bool searched = false;
-  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> w6 = Eigen::Matrix<double, 6, 1>::Zero();
-  Eigen::VectorXd w;
-  int tip_site = -1, hole_site = -1, pin_body = -1;
-  double real_hole_z = 0.0;
-  double max_depth = 0.0, max_force = 0.0;
 };
 
 double percentile(std::vector<float> v, double p) {
@@ -137,443 +92,331 @@ std::string prefixOf(const std::string& body) {
   return "";
 }
 
-class Runner {
- public:
-  Runner(const Scenario& s, const RunnerOptions& o) : s_(s), o_(o) {
-    setup_ = loadControllerSetup(s_.controller_config);
-    for (const auto& a : setup_.arms) {
-      if (a.model.dof() != kN) throw ScenarioError("arm '" + a.name + "': the simulator expects 7 joints");
-      setup_.arm(a.name).profile(s_.profile);  // validates the profile name
-    }
-    for (const auto& t : s_.targets) setup_.arm(t.first);
-    for (const auto& e : s_.schedule)
-      if (!e.profile.empty()) setup_.arms.front().profile(e.profile);
-  }
+double rmse(double sum_sq, double n) { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; }
 
-  RunReport run();
+}  // namespace
 
- private:
-  void setupRun(int run, const VariantSpec* variant);
-  void cycle(Sample& rec);
-  void target(Arm& a, double t, double dt);
-  void pinTarget(Arm& a, double t, double dt, Eigen::Isometry3d& goal);
-  void solveIk(Arm& a, const Eigen::Isometry3d& goal_world, double dt);
-  void evaluateRun(int run, const VariantSpec* variant);
-  void writeRun(int run, std::ofstream& csv, bool header);
+// ---- One run: plant, controllers, runtimes, sources, loop, recorder ----
+
+struct ScenarioRun::Impl {
+  struct Arm {
+    std::string name;
+    const ArmSetup* setup = nullptr;
+    std::unique_ptr<CompliantController> controller;
+    std::unique_ptr<ArmRuntime> runtime;
+    std::unique_ptr<ReferenceSource> source;  // nullptr: the follower holds
+    std::unique_ptr<KinematicsData> kin_meas, kin_des;
+    ArmTargetSpec spec;
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  // base link in the world
+  };
+  // A schedule event for one arm, its gain set built before the first cycle.
+  struct Event {
+    double t = 0.0;
+    std::size_t arm = 0;
+    bool gains = false;
+    GainSet g;
+    double blend = 0.0, ramp = -1.0;
+  };
+
+  Impl(const Scenario& scenario, int run, const VariantSpec* variant);
   int armIndex(const std::string& name) const {
-    for (std::size_t i = 0; i < arms_.size(); ++i)
-      if (arms_[i].name == name) return static_cast<int>(i);
+    for (std::size_t i = 0; i < arms.size(); ++i)
+      if (arms[i].name == name) return static_cast<int>(i);
     return -1;
   }
+  void sendDue(double t);
+  void record(const ControlLoop& l);
+  static void hook(void* user, const ControlLoop& l, std::uint64_t) { static_cast<Impl*>(user)->record(l); }
 
-  const Scenario& s_;
-  const RunnerOptions& o_;
-  ControllerSetup setup_;
-  std::unique_ptr<MujocoPlant> plant_;
-  std::vector<Arm> arms_;
-  std::vector<JointState> states_;
-  std::vector<Eigen::VectorXd> torques_, prev_torques_;
-  std::vector<int> dist_body_;
-  std::size_t next_event_ = 0;
-  PinState pin_;
-  std::vector<Sample> samples_;
-  std::vector<float> controller_us_;
-  double sim_time_total_ = 0.0, wall_total_ = 0.0, physics_s_ = 0.0;
-  std::uint64_t faults_ = 0, plant_warnings_ = 0;
-
-  // Accumulators across runs.
-  std::map<std::string, std::vector<double>> per_run_;  // metric → one value per run
-  std::map<std::string, std::pair<double, double>> pooled_;  // metric → (Σ e², count)
-  Metrics direct_;
-  std::vector<std::string> notes_;
+  const Scenario& s;
+  const VariantSpec* variant;
+  ControllerSetup setup;
+  ObserverMode mode = ObserverMode::kDefault;
+  std::unique_ptr<MujocoPlant> plant;
+  std::vector<Arm> arms;
+  std::unique_ptr<ControlLoop> loop;
+  std::vector<Event> events;
+  std::size_t next_event = 0;
+  std::vector<int> dist_body;
+  // Pin insertion: the source (owned by its arm) and the plant's truth for the metrics.
+  PinInsertionSource* pin = nullptr;
+  int pin_arm = -1, tip_site = -1, pin_body = -1;
+  double real_hole_z = 0.0, max_depth = 0.0, max_force = 0.0;
+  // Record.
+  std::vector<Sample> samples;
+  std::vector<float> controller_us, cycle_us;
+  Vec7 prev_tau[2];
+  double hook_s = 0.0, wall_s = 0.0;
+  std::size_t total = 0, done = 0;
+  std::vector<std::string> notes;
 };
 
-void Runner::setupRun(int run, const VariantSpec* variant) {
-  PlantOptions po = s_.plant;
-  if (variant && variant->friction_scale >= 0.0) po.friction_scale = variant->friction_scale;
-  po.seed = s_.plant.seed + static_cast<std::uint32_t>(run);
-  std::vector<ArmDescription> descs;
-  for (const auto& a : setup_.arms) descs.push_back({a.name, a.model.jointNames()});
-  plant_ = std::make_unique<MujocoPlant>(po, descs);
-  std::vector<Eigen::VectorXd> q0(setup_.arms.size());
-  for (std::size_t i = 0; i < setup_.arms.size(); ++i) {
-    auto it = s_.initial.find(setup_.arms[i].name);
-    if (it != s_.initial.end()) q0[i] = it->second;
+ScenarioRun::Impl::Impl(const Scenario& scenario, int run, const VariantSpec* v)
+    : s(scenario), variant(v), setup(loadControllerSetup(scenario.controller_config)) {
+  for (const auto& a : setup.arms) {
+    if (a.model.dof() != kN) throw ScenarioError("arm '" + a.name + "': the simulator expects 7 joints");
+    setup.arm(a.name).profile(s.profile);  // validates the profile name
   }
-  plant_->reset(s_.keyframe, q0);
+  for (const auto& t : s.targets) setup.arm(t.first);
+  for (const auto& e : s.schedule)
+    if (!e.profile.empty()) setup.arms.front().profile(e.profile);
 
-  const ObserverMode mode = (variant && variant->observer != ObserverMode::kDefault) ? variant->observer : s_.observer;
-  arms_.clear();
-  arms_.resize(setup_.arms.size());
-  states_.assign(setup_.arms.size(), JointState(kN));
-  torques_.assign(setup_.arms.size(), Eigen::VectorXd::Zero(kN));
-  prev_torques_ = torques_;
-  plant_->read(states_);
-  for (std::size_t i = 0; i < setup_.arms.size(); ++i) {
-    Arm& a = arms_[i];
-    a.setup = &setup_.arms[i];
+  // Plant.
+  PlantOptions po = s.plant;
+  if (variant && variant->friction_scale >= 0.0) po.friction_scale = variant->friction_scale;
+  po.seed = s.plant.seed + static_cast<std::uint32_t>(run);
+  std::vector<ArmDescription> descs;
+  for (const auto& a : setup.arms) descs.push_back({a.name, a.model.jointNames()});
+  plant = std::make_unique<MujocoPlant>(po, descs);
+  std::vector<Eigen::VectorXd> q0(setup.arms.size());
+  for (std::size_t i = 0; i < setup.arms.size(); ++i) {
+    auto it = s.initial.find(setup.arms[i].name);
+    if (it != s.initial.end()) q0[i] = it->second;
+  }
+  plant->reset(s.keyframe, q0);
+
+  // One controller and one ArmRuntime per arm.
+  mode = (variant && variant->observer != ObserverMode::kDefault) ? variant->observer : s.observer;
+  auto adjust = [&](GainSet g) {
+    if (mode == ObserverMode::kPd) g.observer_integral.setZero();
+    return g;
+  };
+  arms.resize(setup.arms.size());
+  std::vector<ArmRuntime*> runtimes;
+  for (std::size_t i = 0; i < setup.arms.size(); ++i) {
+    Arm& a = arms[i];
+    a.setup = &setup.arms[i];
     a.name = a.setup->name;
     ControllerOptions opt = a.setup->options;
     if (mode == ObserverMode::kOff) opt.observer_enabled = false;
     if (mode == ObserverMode::kPd || mode == ObserverMode::kPid) opt.observer_enabled = true;
-    if (s_.torque_rate_limit > 0.0) opt.torque_rate_limit = s_.torque_rate_limit;
-    if (s_.null_space_set) opt.null_space_projection = s_.null_space_projection;
-    auto adjust = [&](GainSet g) {
-      if (mode == ObserverMode::kPd) g.observer_integral.setZero();
-      return g;
-    };
-    GainSet g = adjust(a.setup->profile(s_.profile));
-    for (const auto& kv : s_.gains.values) {
-      const Eigen::Map<const Eigen::VectorXd> v(kv.second.data(), static_cast<Eigen::Index>(kv.second.size()));
-      if (kv.first == "joint_stiffness") g.joint_stiffness = v;
-      if (kv.first == "joint_damping") g.joint_damping = v;
-      if (kv.first == "task_stiffness") g.task_stiffness = v.asDiagonal();
-      if (kv.first == "task_damping") g.task_damping = v.asDiagonal();
+    if (s.torque_rate_limit > 0.0) opt.torque_rate_limit = s.torque_rate_limit;
+    if (s.null_space_set) opt.null_space_projection = s.null_space_projection;
+    GainSet g = adjust(a.setup->profile(s.profile));
+    for (const auto& kv : s.gains.values) {
+      const Eigen::Map<const Eigen::VectorXd> val(kv.second.data(), static_cast<Eigen::Index>(kv.second.size()));
+      if (kv.first == "joint_stiffness") g.joint_stiffness = val;
+      if (kv.first == "joint_damping") g.joint_damping = val;
+      if (kv.first == "task_stiffness") g.task_stiffness = val.asDiagonal();
+      if (kv.first == "task_damping") g.task_damping = val.asDiagonal();
     }
     a.controller = std::make_unique<CompliantController>(a.setup->model, opt, g);
     a.controller->setBlendProfiles(adjust(a.setup->profile(a.setup->blend_joint_profile)),
                                    adjust(a.setup->profile(a.setup->blend_task_profile)));
-    a.ik = std::make_unique<DlsIk>(a.setup->model);
+    a.runtime = std::make_unique<ArmRuntime>(a.name, *a.controller, followerConfigFor(a.setup->model));
+    runtimes.push_back(a.runtime.get());
     a.kin_meas = std::make_unique<KinematicsData>(a.setup->model);
     a.kin_des = std::make_unique<KinematicsData>(a.setup->model);
-    a.target = JointTarget(kN);
-    a.q0 = states_[i].q;
-    a.q_prev_des = a.q0;
-    a.scratch = a.q0;
-    a.ik->setPosture(a.q0);
     a.base = a.setup->model.basePoseInRoot();
-    a.kin_meas->compute(a.q0, KinematicsData::kPose);
-    a.tool0 = a.base * a.kin_meas->tipPose();
-    a.tool = a.tool0;
-    auto it = s_.targets.find(a.name);
-    if (it != s_.targets.end()) a.spec = it->second;
-    a.ik_target = a.spec.kind == TargetKind::kCartesianWaypoints || a.spec.kind == TargetKind::kMirror ||
-                  a.spec.kind == TargetKind::kPinInsertion;
-    a.first = true;
-    a.target.q = a.q0;
+    auto it = s.targets.find(a.name);
+    if (it != s.targets.end()) a.spec = it->second;
   }
-  for (const auto& a : arms_)
-    if (a.spec.kind == TargetKind::kMirror && armIndex(a.spec.mirror_of) < 0)
-      throw ScenarioError(s_.source + ": arms." + a.name + ".of: no arm '" + a.spec.mirror_of + "'");
 
-  dist_body_.clear();
-  for (const auto& d : s_.disturbances) dist_body_.push_back(plant_->bodyId(d.body));
-  next_event_ = 0;
+  // The loop, on the plant's simulated clock. No telemetry ring (the hook records every cycle).
+  LoopOptions lo;
+  lo.period = s.plant.control_period;
+  lo.telemetry_decimation = 0;
+  lo.telemetry_capacity = 1;
+  lo.print_realtime_notice = false;
+  loop = std::make_unique<ControlLoop>(*plant, runtimes, lo);
+  loop->setCycleHook(&Impl::hook, this);
 
-  if (s_.has_pin_insertion) {
-    const PinInsertionSpec& p = s_.pin;
-    pin_ = PinState();
-    pin_.tip_site = plant_->siteId(p.tip_site);
-    pin_.hole_site = plant_->siteId(p.hole_site);
-    pin_.pin_body = plant_->bodyId(p.pin_body);
-    const int tool_site = plant_->siteId(p.tool_site);
-    // The robot knows its pin (tip in the tool frame) and believes the hole is where the MJCF puts it;
-    // the real hole is moved by the estimation error.
-    pin_.est_hole = plant_->sitePosition(pin_.hole_site);
-    pin_.tip_in_tool = plant_->siteRotation(tool_site).transpose() *
-                       (plant_->sitePosition(pin_.tip_site) - plant_->sitePosition(tool_site));
-    std::mt19937 rng(p.hole_seed + 1000u * static_cast<unsigned>(run));
-    std::uniform_real_distribution<double> u(-p.hole_error_mm * 1e-3, p.hole_error_mm * 1e-3);
-    const Eigen::Vector3d err(u(rng), u(rng), 0.0);
-    plant_->offsetBody(p.hole_body, err);
-    pin_.real_hole_z = plant_->sitePosition(pin_.hole_site).z();
-    std::ostringstream note;
-    note << "run " << run << ": hole moved by (" << err.x() * 1e3 << ", " << err.y() * 1e3 << ") mm";
-    notes_.push_back(note.str());
-    const int ai = armIndex(p.arm);
-    pin_.start_tip = arms_[ai].tool0 * pin_.tip_in_tool;
-    pin_.tip_des = pin_.start_tip;
-    pin_.w = Eigen::VectorXd::Zero(kN);
-  }
-  samples_.clear();
-  samples_.reserve(static_cast<std::size_t>(s_.duration / plant_->model()->opt.timestep / plant_->substeps()) + 2);
-}
-
-void Runner::solveIk(Arm& a, const Eigen::Isometry3d& goal_world, double dt) {
-  const Eigen::Isometry3d goal = a.base.inverse() * goal_world;
-  a.scratch = a.target.q;
-  a.ik->solve(goal, a.scratch);
-  if (a.first) {
-    a.target.dq.setZero();
-  } else {
-    a.target.dq = (a.scratch - a.target.q) / dt;
-  }
-  a.target.ddq.setZero();
-  a.target.q = a.scratch;
-}
-
-void Runner::pinTarget(Arm& a, double t, double dt, Eigen::Isometry3d& goal) {
-  const PinInsertionSpec& p = s_.pin;
-  const Eigen::Vector3d hover = pin_.est_hole + Eigen::Vector3d(0, 0, p.hover_mm * 1e-3);
-  // What the robot measures: tip from FK(q) and the contact force from the joint torques.
-  const Eigen::Vector3d tip = a.tool * pin_.tip_in_tool;
-  const double elapsed = t - pin_.phase_t0;
-  const double v = p.descend_speed_mm_s * 1e-3;
-  auto enter = [&](Phase ph) {
-    pin_.phase = ph;
-    pin_.phase_t0 = t;
-    pin_.from = pin_.tip_des;
-  };
-  switch (pin_.phase) {
-    case kApproach: {
-      double sj, ds, dds;
-      minJerk(t / p.approach_time, sj, ds, dds);
-      pin_.tip_des = pin_.start_tip + sj * (hover - pin_.start_tip);
-      if (t >= p.approach_time) enter(kSettle);
-      break;
-    }
-    case kSettle:
-      pin_.tip_des = hover;
-      if (elapsed >= p.settle_time) enter(kDescend);
-      break;
-    case kDescend:
-      pin_.tip_des.z() -= v * dt;
-      if (std::abs(pin_.f_filt) > p.force_threshold_n) {
-        pin_.z_contact = tip.z();
-        enter(kSearch);
-        pin_.tip_des.z() = pin_.z_contact - p.press_mm * 1e-3;
-        pin_.from = pin_.tip_des;
-      } else if (tip.z() < pin_.est_hole.z() - p.success_depth_mm * 1e-3) {
-        pin_.z_contact = pin_.est_hole.z();  // slid in along the chamfer without reaching the threshold
-        enter(kInsert);
-      }
-      break;
-    case kSearch: {
-      if (tip.z() < pin_.z_contact - p.entry_drop_mm * 1e-3) {
-        pin_.tip_des.x() = tip.x();
-        pin_.tip_des.y() = tip.y();
-        enter(kInsert);
+  // The scenario's targets as reference sources.
+  const double period = s.plant.control_period;
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    Arm& a = arms[i];
+    const RobotModel& model = a.setup->model;
+    switch (a.spec.kind) {
+      case TargetKind::kHold:
+        break;  // the follower holds the measured start position
+      case TargetKind::kJointWaypoints:
+        a.source = std::make_unique<JointWaypointSource>(a.spec.joint_waypoints, kN);
+        break;
+      case TargetKind::kSine:
+        a.source = std::make_unique<SineSource>(a.spec.sine_amplitude, a.spec.sine_frequency, a.spec.sine_fade_in,
+                                                a.spec.sine_start);
+        break;
+      case TargetKind::kCartesianWaypoints:
+        a.source = std::make_unique<CartesianWaypointSource>(model, period, a.spec.cartesian_waypoints);
+        break;
+      case TargetKind::kMirror: {
+        const int leader = armIndex(a.spec.mirror_of);
+        if (leader < 0) throw ScenarioError(s.source + ": arms." + a.name + ".of: no arm '" + a.spec.mirror_of + "'");
+        a.source = std::make_unique<MirrorSource>(model, period, arms[leader].setup->model,
+                                                  &loop->measuredState(static_cast<std::size_t>(leader)));
         break;
       }
-      if (elapsed < 0.3) break;  // let the press force settle before judging
-      pin_.searched = true;
-      const double ts = elapsed - 0.3;
-      const int k = static_cast<int>(ts / p.spiral_step_time);
-      if (k >= p.spiral_steps) {
-        enter(kFailed);
+      case TargetKind::kPinInsertion: {
+        const PinInsertionSpec& p = s.pin;
+        tip_site = plant->siteId(p.tip_site);
+        const int hole_site = plant->siteId(p.hole_site);
+        pin_body = plant->bodyId(p.pin_body);
+        const int tool_site = plant->siteId(p.tool_site);
+        // The robot knows its pin (tip in the tool frame) and believes the hole is where the MJCF puts it;
+        // the real hole is moved by the estimation error.
+        const Eigen::Vector3d est_hole = plant->sitePosition(hole_site);
+        const Eigen::Vector3d tip_in_tool = plant->siteRotation(tool_site).transpose() *
+                                            (plant->sitePosition(tip_site) - plant->sitePosition(tool_site));
+        std::mt19937 rng(p.hole_seed + 1000u * static_cast<unsigned>(run));
+        std::uniform_real_distribution<double> u(-p.hole_error_mm * 1e-3, p.hole_error_mm * 1e-3);
+        const Eigen::Vector3d err(u(rng), u(rng), 0.0);
+        plant->offsetBody(p.hole_body, err);
+        real_hole_z = plant->sitePosition(hole_site).z();
+        std::ostringstream note;
+        note << "run " << run << ": hole moved by (" << err.x() * 1e3 << ", " << err.y() * 1e3 << ") mm";
+        notes.push_back(note.str());
+        auto src = std::make_unique<PinInsertionSource>(model, period, p, a.setup->options.torque_sensor_sign,
+                                                        est_hole, tip_in_tool);
+        pin = src.get();
+        pin_arm = static_cast<int>(i);
+        a.source = std::move(src);
         break;
       }
-      auto point = [&](int i) {
-        const double th = i * p.spiral_step_deg * M_PI / 180.0;
-        const double r = p.spiral_r0_mm * 1e-3 * std::exp(p.spiral_growth * th);
-        return Eigen::Vector2d(pin_.est_hole.x() + r * std::cos(th), pin_.est_hole.y() + r * std::sin(th));
-      };
-      const double frac = (ts - k * p.spiral_step_time) / p.spiral_step_time;
-      const Eigen::Vector2d a0 = (k == 0) ? Eigen::Vector2d(pin_.from.x(), pin_.from.y()) : point(k - 1);
-      const Eigen::Vector2d xy = a0 + frac * (point(k) - a0);
-      pin_.tip_des.x() = xy.x();
-      pin_.tip_des.y() = xy.y();
-      pin_.spiral_k = k;
-      break;
     }
-    case kInsert:
-      pin_.tip_des.z() = std::max(pin_.tip_des.z() - v * dt, pin_.z_contact - p.insert_depth_mm * 1e-3);
-      if (pin_.tip_des.z() <= pin_.z_contact - p.insert_depth_mm * 1e-3 + 1e-9) enter(kHoldIn);
-      break;
-    case kHoldIn:
-    case kFailed:
-      break;
+    if (a.source) a.runtime->setReferenceSource(a.source.get());
   }
-  goal.linear() = arms_[armIndex(p.arm)].tool0.linear();
-  goal.translation() = pin_.tip_des - goal.linear() * pin_.tip_in_tool;
+
+  // Schedule: every event's gain set built now; the ones due at the start go out before the first cycle.
+  for (const ScheduleEvent& e : s.schedule) {
+    for (std::size_t i = 0; i < arms.size(); ++i) {
+      if (e.arm != "both" && e.arm != arms[i].name) continue;
+      Event ev;
+      ev.t = e.t;
+      ev.arm = i;
+      ev.gains = !e.profile.empty();
+      ev.g = ev.gains ? adjust(arms[i].setup->profile(e.profile)) : arms[i].controller->activeGains();
+      ev.blend = e.blend;
+      ev.ramp = e.ramp;
+      events.push_back(std::move(ev));
+    }
+  }
+  sendDue(plant->time() + 1e-9);
+
+  for (const auto& d : s.disturbances) dist_body.push_back(plant->bodyId(d.body));
+
+  total = static_cast<std::size_t>(std::llround(s.duration / period));
+  samples.reserve(total + 2);
+  controller_us.reserve(total + 2);
+  cycle_us.reserve(total + 2);
+  for (auto& p : prev_tau) p.setZero();
 }
 
-void Runner::target(Arm& a, double t, double dt) {
-  const ArmTargetSpec& sp = a.spec;
-  switch (sp.kind) {
-    case TargetKind::kHold:
-      a.target.q = a.q0;
-      a.target.dq.setZero();
-      a.target.ddq.setZero();
-      break;
-    case TargetKind::kJointWaypoints: {
-      double t_prev = 0.0;
-      a.target.q = a.q0;
-      a.target.dq.setZero();
-      a.target.ddq.setZero();
-      const Eigen::VectorXd* q_prev = &a.q0;
-      for (const auto& w : sp.joint_waypoints) {
-        if (w.relative) {
-          a.scratch = a.q0 + w.q;
-        } else {
-          a.scratch = w.q;
-        }
-        if (t < w.t) {
-          double sj, ds, dds;
-          const double T = w.t - t_prev;
-          minJerk((t - t_prev) / T, sj, ds, dds);
-          a.target.q = *q_prev + sj * (a.scratch - *q_prev);
-          a.target.dq = (ds / T) * (a.scratch - *q_prev);
-          a.target.ddq = (dds / (T * T)) * (a.scratch - *q_prev);
-          return;
-        }
-        a.q_prev_des = a.scratch;
-        q_prev = &a.q_prev_des;
-        t_prev = w.t;
-        a.target.q = a.scratch;
-      }
-      break;
-    }
-    case TargetKind::kSine: {
-      const double tt = t - sp.sine_start;
-      const double w = 2.0 * M_PI * sp.sine_frequency;
-      double f = 0, df = 0, ddf = 0;
-      if (tt > 0) {
-        if (sp.sine_fade_in > 0.0) {
-          minJerk(tt / sp.sine_fade_in, f, df, ddf);
-          if (tt >= sp.sine_fade_in) df = ddf = 0.0;
-          df /= sp.sine_fade_in;
-          ddf /= sp.sine_fade_in * sp.sine_fade_in;
-        } else {
-          f = 1.0;
-        }
-      }
-      const double sn = std::sin(w * std::max(tt, 0.0)), cs = std::cos(w * std::max(tt, 0.0));
-      a.target.q = a.q0 + (f * sn) * sp.sine_amplitude;
-      a.target.dq = (df * sn + f * w * cs) * sp.sine_amplitude;
-      a.target.ddq = (ddf * sn + 2.0 * df * w * cs - f * w * w * sn) * sp.sine_amplitude;
-      break;
-    }
-    case TargetKind::kCartesianWaypoints: {
-      Eigen::Vector3d off = Eigen::Vector3d::Zero(), prev = Eigen::Vector3d::Zero();
-      double t_prev = 0.0;
-      off = sp.cartesian_waypoints.back().offset;
-      for (const auto& w : sp.cartesian_waypoints) {
-        if (t < w.t) {
-          double sj, ds, dds;
-          minJerk((t - t_prev) / (w.t - t_prev), sj, ds, dds);
-          off = prev + sj * (w.offset - prev);
-          break;
-        }
-        prev = w.offset;
-        t_prev = w.t;
-      }
-      Eigen::Isometry3d goal = a.tool0;
-      goal.translation() += off;
-      solveIk(a, goal, dt);
-      break;
-    }
-    case TargetKind::kMirror: {
-      const Arm& o = arms_[armIndex(sp.mirror_of)];
-      // Mirror the other arm's motion (from its start) through the platform's mid-plane y = 0.
-      Eigen::Isometry3d goal = a.tool0;
-      goal.translation() += kMirror * (o.tool.translation() - o.tool0.translation());
-      const Eigen::Matrix3d dR = o.tool.linear() * o.tool0.linear().transpose();
-      goal.linear() = (kMirror * dR * kMirror) * a.tool0.linear();
-      solveIk(a, goal, dt);
-      break;
-    }
-    case TargetKind::kPinInsertion: {
-      Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
-      pinTarget(a, t, dt, goal);
-      solveIk(a, goal, dt);
-      break;
+// Sends every schedule event due at or before t (the hook sends those of the next cycle).
+void ScenarioRun::Impl::sendDue(double t) {
+  while (next_event < events.size() && events[next_event].t <= t) {
+    const Event& e = events[next_event++];
+    ArmRuntime& rt = *arms[e.arm].runtime;
+    if (e.gains) {
+      rt.sendGains(e.g, e.ramp);  // same shape as the controller's: copied, no allocation
+    } else {
+      rt.sendBlend(e.blend, e.ramp);
     }
   }
 }
 
-void Runner::cycle(Sample& rec) {
-  const double dt = s_.plant.control_period;
-  plant_->read(states_);
-  const double t = plant_->time();
+// The cycle hook: after the torques are written, before the physics advances. Real-time safe.
+void ScenarioRun::Impl::record(const ControlLoop& l) {
+  const auto h0 = std::chrono::steady_clock::now();
+  const CycleSample& cs = l.lastSample();
+  const double t = cs.t;
+  sendDue(t + s.plant.control_period + 1e-9);  // applied in the next cycle's step, at its time
+
+  Sample& rec = samples.emplace_back();  // reserved: no allocation
   rec.t = t;
-  // Measured tool poses (FK of the measured q: what the robot itself knows).
-  for (std::size_t i = 0; i < arms_.size(); ++i) {
-    Arm& a = arms_[i];
-    const bool pin_arm = s_.has_pin_insertion && a.name == s_.pin.arm;
-    a.kin_meas->compute(states_[i].q, pin_arm ? KinematicsData::kAll : KinematicsData::kPose);
-    a.tool = a.base * a.kin_meas->tipPose();
-    if (pin_arm) {
-      // Contact force as the paper measures it: joint torques through the Jacobian (quasi-static),
-      //   Jᵀ F_ext = g(q) − τ_link  →  F = (J Jᵀ + λ²I)⁻¹ J (g − τ_link), world-aligned, low-passed.
-      const Jacobian& J = a.kin_meas->jacobian();
-      pin_.w = a.kin_meas->gravityTorque() - a.setup->options.torque_sensor_sign * states_[i].tau_J;
-      pin_.A.noalias() = J * J.transpose();
-      pin_.A.diagonal().array() += 1e-4;
-      pin_.w6.noalias() = J * pin_.w;
-      const Eigen::Matrix<double, 6, 1> F = pin_.A.ldlt().solve(pin_.w6);
-      const double fz = (a.base.linear() * F.head<3>()).z();
-      const double alpha = dt / (dt + 1.0 / (2.0 * M_PI * s_.pin.force_filter_hz));
-      pin_.f_filt += alpha * (fz - pin_.f_filt);
-      rec.fz_est = pin_.f_filt;
-    }
-  }
-  // Gain / blend schedule.
-  while (next_event_ < s_.schedule.size() && t + 1e-9 >= s_.schedule[next_event_].t) {
-    const ScheduleEvent& e = s_.schedule[next_event_++];
-    for (auto& a : arms_) {
-      if (e.arm != "both" && e.arm != a.name) continue;
-      if (!e.profile.empty()) {
-        GainSet g = a.setup->profile(e.profile);
-        if (s_.observer == ObserverMode::kPd) g.observer_integral.setZero();
-        a.controller->setGains(g, e.ramp);
-      } else {
-        a.controller->setBlend(e.blend, e.ramp);
-      }
-    }
-  }
-  // Targets, then the controllers.
-  double us = 0.0;
-  for (std::size_t i = 0; i < arms_.size(); ++i) {
-    Arm& a = arms_[i];
-    target(a, t, dt);
-    a.first = false;
-    const auto t0 = std::chrono::steady_clock::now();
-    const ControlOutput& out = a.controller->update(states_[i], a.target, dt);
-    const auto t1 = std::chrono::steady_clock::now();
-    us += std::chrono::duration<double, std::micro>(t1 - t0).count();
-    if (isFault(out.status)) ++faults_;
-    torques_[i] = out.tau;
-  }
-  controller_us_.push_back(static_cast<float>(us));
-  plant_->write(torques_);
-  // Disturbances.
-  plant_->clearForces();
-  rec.applied.setZero();
-  const mjData* d = plant_->data();
-  for (std::size_t k = 0; k < s_.disturbances.size(); ++k) {
-    const DisturbanceSpec& ds = s_.disturbances[k];
-    const int b = dist_body_[k];
+  // Disturbances over the coming physics step.
+  plant->clearForces();
+  const mjData* d = plant->data();
+  for (std::size_t k = 0; k < s.disturbances.size(); ++k) {
+    const DisturbanceSpec& ds = s.disturbances[k];
+    const int b = dist_body[k];
     Eigen::Matrix3d R;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) R(r, c) = d->xmat[9 * b + 3 * r + c];
     const Eigen::Vector3d point = Eigen::Vector3d(d->xpos + 3 * b) + R * ds.offset;
     if (k == 0) rec.dist_point = point;
     if (t + 1e-9 >= ds.start && t < ds.end) {
-      plant_->applyForce(b, ds.force, point);
+      plant->applyForce(b, ds.force, point);
       rec.applied += ds.force;
     }
   }
-  // Record.
-  rec.torque_step = 0.0;
-  for (std::size_t i = 0; i < arms_.size() && i < 2; ++i) {
-    Arm& a = arms_[i];
+  // Both arms: measured and commanded tool positions, joints, torques.
+  double us = 0.0;
+  for (std::size_t i = 0; i < arms.size() && i < 2; ++i) {
+    Arm& a = arms[i];
     ArmRecord& r = rec.arm[i];
-    a.kin_des->compute(a.target.q, KinematicsData::kPose);
-    r.p = a.tool.translation();
+    const JointState& st = l.measuredState(i);
+    const DesiredJointState& des = a.runtime->desired();
+    a.kin_meas->compute(st.q, KinematicsData::kPose);
+    a.kin_des->compute(des.q, KinematicsData::kPose);
+    r.p = (a.base * a.kin_meas->tipPose()).translation();
     r.p_des = (a.base * a.kin_des->tipPose()).translation();
-    r.q = states_[i].q;
-    r.q_des = a.target.q;
-    r.tau = torques_[i];
-    r.tau_J = states_[i].tau_J;
-    if (samples_.size() > 1) rec.torque_step = std::max(rec.torque_step, (torques_[i] - prev_torques_[i]).cwiseAbs().maxCoeff());
-    prev_torques_[i] = torques_[i];
+    r.q = st.q;
+    r.q_des = des.q;
+    r.tau = cs.arms[i].tau;
+    r.tau_J = st.tau_J;
+    if (samples.size() > 1) rec.torque_step = std::max(rec.torque_step, (r.tau - prev_tau[i]).cwiseAbs().maxCoeff());
+    prev_tau[i] = r.tau;
+    us += a.runtime->lastControllerSeconds() * 1e6;
   }
-  if (s_.has_pin_insertion) {
-    rec.phase = pin_.phase;
-    rec.contact = plant_->contactForceOn(pin_.pin_body);
-    rec.tip_depth = pin_.real_hole_z - plant_->sitePosition(pin_.tip_site).z();
-    pin_.max_depth = std::max(pin_.max_depth, rec.tip_depth);
-    pin_.max_force = std::max(pin_.max_force, rec.contact.norm());
+  controller_us.push_back(static_cast<float>(us));
+  cycle_us.push_back(static_cast<float>(cs.compute_time * 1e6));
+  if (pin != nullptr) {
+    rec.phase = pin->phase();
+    rec.fz_est = pin->forceEstimateZ();
+    rec.contact = plant->contactForceOn(pin_body);
+    rec.tip_depth = real_hole_z - plant->sitePosition(tip_site).z();
+    max_depth = std::max(max_depth, rec.tip_depth);
+    max_force = std::max(max_force, rec.contact.norm());
   }
-  const auto p0 = std::chrono::steady_clock::now();
-  plant_->advance(dt);
-  physics_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+  hook_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
 }
 
-double rmse(double sum_sq, double n) { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; }
+ScenarioRun::ScenarioRun(const Scenario& scenario, int run, const VariantSpec* variant)
+    : impl_(std::make_unique<Impl>(scenario, run, variant)) {}
+ScenarioRun::~ScenarioRun() = default;
+std::size_t ScenarioRun::totalCycles() const { return impl_->total; }
+std::size_t ScenarioRun::cyclesDone() const { return impl_->done; }
+const ControlLoop& ScenarioRun::loop() const { return *impl_->loop; }
+int ScenarioRun::pinPhase() const { return impl_->pin != nullptr ? impl_->pin->phase() : -1; }
 
-void Runner::evaluateRun(int run, const VariantSpec* variant) {
+std::size_t ScenarioRun::advance(std::size_t n) {
+  Impl& r = *impl_;
+  n = std::min(n, r.total - r.done);
+  if (n == 0) return 0;
+  const std::uint64_t before = r.loop->cycles();
+  const auto w0 = std::chrono::steady_clock::now();
+  r.loop->run(n);
+  r.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  const std::size_t ran = static_cast<std::size_t>(r.loop->cycles() - before);
+  r.done += ran;
+  return ran;
+}
+
+// ---- Metrics over runs ----
+
+namespace {
+
+class Runner {
+ public:
+  Runner(const Scenario& s, const RunnerOptions& o) : s_(s), o_(o) {}
+  RunReport run();
+
+ private:
+  void evaluateRun(ScenarioRun::Impl& r, int run, const VariantSpec* variant);
+  void writeRun(const ScenarioRun::Impl& r, int run, std::ofstream& csv, bool header);
+
+  const Scenario& s_;
+  const RunnerOptions& o_;
+  std::vector<float> controller_us_, cycle_us_;
+  double sim_time_total_ = 0.0, wall_total_ = 0.0, physics_s_ = 0.0;
+  std::uint64_t faults_ = 0, plant_warnings_ = 0;
+  std::map<std::string, std::vector<double>> per_run_;       // metric → one value per run
+  std::map<std::string, std::pair<double, double>> pooled_;  // metric → (Σ e², count)
+  std::vector<std::string> notes_;
+  double default_ramp_ = 0.5;
+};
+
+void Runner::evaluateRun(ScenarioRun::Impl& sim, int run, const VariantSpec* variant) {
   auto pool = [&](const std::string& k, double e2) {
     auto& p = pooled_[k];
     p.first += e2;
@@ -582,9 +425,9 @@ void Runner::evaluateRun(int run, const VariantSpec* variant) {
   const double settle = s_.settle_time;
   // Generic tracking metrics, both arms, after settle_time.
   double sum_tool = 0, n_tool = 0, sum_joint = 0, n_joint = 0;
-  for (const Sample& r : samples_) {
+  for (const Sample& r : sim.samples) {
     if (r.t < settle) continue;
-    for (std::size_t i = 0; i < arms_.size() && i < 2; ++i) {
+    for (std::size_t i = 0; i < sim.arms.size() && i < 2; ++i) {
       sum_tool += (r.arm[i].p - r.arm[i].p_des).squaredNorm();
       n_tool += 1;
       sum_joint += (r.arm[i].q - r.arm[i].q_des).squaredNorm();
@@ -598,32 +441,32 @@ void Runner::evaluateRun(int run, const VariantSpec* variant) {
   if (variant) per_run_["rmse_mm_" + variant->name].push_back(rmse(sum_tool, n_tool) * 1e3);
 
   if (s_.has_pin_insertion) {
-    const int ai = armIndex(s_.pin.arm);
+    const int ai = sim.armIndex(s_.pin.arm);
     const double w0 = s_.rmse_window_start, w1 = w0 + s_.rmse_window_length;
-    for (const Sample& r : samples_) {
+    for (const Sample& r : sim.samples) {
       if (r.t < w0 || r.t > w1) continue;
       const Eigen::Vector3d e = (r.arm[ai].p - r.arm[ai].p_des) * 100.0;  // cm
       pool("rmse_cm_x", e.x() * e.x());
       pool("rmse_cm_y", e.y() * e.y());
       pool("rmse_cm_z", e.z() * e.z());
     }
-    const double depth = samples_.empty() ? 0.0 : samples_.back().tip_depth;
+    const double depth = sim.samples.empty() ? 0.0 : sim.samples.back().tip_depth;
     const bool success = depth > s_.pin.success_depth_mm * 1e-3;
     per_run_["success_rate"].push_back(success ? 1.0 : 0.0);
     per_run_["insertion_depth_mm"].push_back(std::max(0.0, depth) * 1e3);
-    per_run_["max_contact_force_n"].push_back(pin_.max_force);
-    per_run_["searches"].push_back(pin_.searched ? 1.0 : 0.0);
+    per_run_["max_contact_force_n"].push_back(sim.max_force);
+    per_run_["searches"].push_back(sim.pin->searched() ? 1.0 : 0.0);
     std::ostringstream note;
     note << "run " << run << ": " << (success ? "inserted" : "NOT inserted") << ", depth "
-         << std::setprecision(3) << depth * 1e3 << " mm, phase " << pin_.phase
-         << (pin_.searched ? ", spiral search used" : ", no search needed") << ", contact at "
-         << (pin_.real_hole_z - pin_.z_contact) * 1e3 << " mm below the hole top";
+         << std::setprecision(3) << depth * 1e3 << " mm, phase " << sim.pin->phase()
+         << (sim.pin->searched() ? ", spiral search used" : ", no search needed") << ", contact at "
+         << (sim.real_hole_z - sim.pin->contactHeight()) * 1e3 << " mm below the hole top";
     notes_.push_back(note.str());
   }
 
   if (!s_.disturbances.empty()) {
     const DisturbanceSpec& ds = s_.disturbances.front();
-    const int ai = armIndex(prefixOf(ds.body));
+    const int ai = sim.armIndex(prefixOf(ds.body));
     if (ai >= 0) {
       const double t_ret = ds.end + s_.return_delay;
       double peak = 0, dev_peak = 0, body_peak = 0, ret_err = 0, joint_ret = 0;
@@ -631,7 +474,7 @@ void Runner::evaluateRun(int run, const VariantSpec* variant) {
       Eigen::Vector3d body0 = Eigen::Vector3d::Zero();
       Vec7 q_start = Vec7::Zero();
       const Sample* ret = nullptr;
-      for (const Sample& r : samples_) {
+      for (const Sample& r : sim.samples) {
         if (!have_start && r.t >= ds.start) {
           body0 = r.dist_point;
           q_start = r.arm[ai].q;
@@ -649,30 +492,30 @@ void Runner::evaluateRun(int run, const VariantSpec* variant) {
         ret_err = (ret->arm[ai].p - ret->arm[ai].p_des).norm();
         joint_ret = (ret->arm[ai].q - q_start).cwiseAbs().maxCoeff();
       }
-      const std::string arm = arms_[ai].name;
+      const std::string arm = sim.arms[ai].name;
       per_run_[arm + "_peak_deflection_mm"].push_back(peak * 1e3);
       per_run_[arm + "_return_error_mm"].push_back(ret_err * 1e3);
       per_run_["tool_peak_deviation_mm"].push_back(dev_peak * 1e3);
       per_run_["elbow_peak_displacement_mm"].push_back(body_peak * 1e3);
       per_run_["joint_return_error_rad"].push_back(joint_ret);
       // Expected spring deflection |F| / (dᵀ K_x d), with the arm's task stiffness (position block).
-      const Eigen::Matrix3d K = arms_[ai].controller->activeGains().task_stiffness.topLeftCorner<3, 3>();
+      const Eigen::Matrix3d K = sim.arms[ai].controller->activeGains().task_stiffness.topLeftCorner<3, 3>();
       const double f = ds.force.norm();
       if (f > 0) {
-        const Eigen::Vector3d dir = arms_[ai].base.linear().transpose() * (ds.force / f);
+        const Eigen::Vector3d dir = sim.arms[ai].base.linear().transpose() * (ds.force / f);
         const double k = dir.dot(K * dir);
         per_run_["expected_deflection_mm"].push_back(k > 0 ? f / k * 1e3 : std::numeric_limits<double>::infinity());
       }
       // Follow error of a mirroring arm: its tool vs its own commanded (mirrored) tool.
-      for (std::size_t j = 0; j < arms_.size(); ++j) {
-        if (arms_[j].spec.kind != TargetKind::kMirror) continue;
+      for (std::size_t j = 0; j < sim.arms.size(); ++j) {
+        if (sim.arms[j].spec.kind != TargetKind::kMirror) continue;
         double s2 = 0, n = 0;
-        for (const Sample& r : samples_) {
+        for (const Sample& r : sim.samples) {
           if (r.t < settle) continue;
           s2 += (r.arm[j].p - r.arm[j].p_des).squaredNorm();
           n += 1;
         }
-        per_run_[arms_[j].name + "_follow_rmse_mm"].push_back(rmse(s2, n) * 1e3);
+        per_run_[sim.arms[j].name + "_follow_rmse_mm"].push_back(rmse(s2, n) * 1e3);
       }
     }
   }
@@ -681,13 +524,13 @@ void Runner::evaluateRun(int run, const VariantSpec* variant) {
     double max_step = 0.0, max_jump = 0.0, max_step_all = 0.0;
     for (std::size_t k = 0; k < s_.schedule.size(); ++k) {
       const ScheduleEvent& e = s_.schedule[k];
-      const double ramp = e.ramp >= 0 ? e.ramp : setup_.arms.front().options.ramp_time;
+      const double ramp = e.ramp >= 0 ? e.ramp : sim.setup.arms.front().options.ramp_time;
       const double w_end = e.t + ramp + 0.2;
       const double seg_end = (k + 1 < s_.schedule.size()) ? s_.schedule[k + 1].t : s_.duration;
       Eigen::Vector3d e0[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
       bool have0 = false;
       double s2 = 0, n = 0;
-      for (const Sample& r : samples_) {
+      for (const Sample& r : sim.samples) {
         if (r.t >= e.t && r.t <= w_end) {
           if (!have0) {
             for (int i = 0; i < 2; ++i) e0[i] = r.arm[i].p - r.arm[i].p_des;
@@ -707,19 +550,19 @@ void Runner::evaluateRun(int run, const VariantSpec* variant) {
         p.second += n;
       }
     }
-    for (const Sample& r : samples_) max_step_all = std::max(max_step_all, r.torque_step);
+    for (const Sample& r : sim.samples) max_step_all = std::max(max_step_all, r.torque_step);
     per_run_["max_torque_step_nm"].push_back(max_step);
     per_run_["max_torque_step_nm_whole_run"].push_back(max_step_all);
     per_run_["max_tool_jump_mm"].push_back(max_jump * 1e3);
   }
 }
 
-void Runner::writeRun(int run, std::ofstream& csv, bool header) {
-  const std::size_t na = std::min<std::size_t>(arms_.size(), 2);
+void Runner::writeRun(const ScenarioRun::Impl& sim, int run, std::ofstream& csv, bool header) {
+  const std::size_t na = std::min<std::size_t>(sim.arms.size(), 2);
   if (header) {
     csv << "run,t,phase";
     for (std::size_t i = 0; i < na; ++i) {
-      const std::string& a = arms_[i].name;
+      const std::string& a = sim.arms[i].name;
       for (const char* f : {"q_d", "q", "tau", "tau_J"})
         for (int j = 0; j < kN; ++j) csv << "," << a << "." << f << "." << j;
       for (const char* f : {"tool_x", "tool_y", "tool_z", "tool_d_x", "tool_d_y", "tool_d_z"}) csv << "," << a << "." << f;
@@ -727,8 +570,8 @@ void Runner::writeRun(int run, std::ofstream& csv, bool header) {
     csv << ",contact_fx,contact_fy,contact_fz,f_est_z,applied_fx,applied_fy,applied_fz,dist_x,dist_y,dist_z,tip_depth\n";
   }
   csv << std::setprecision(7);
-  for (std::size_t k = 0; k < samples_.size(); k += static_cast<std::size_t>(s_.log_decimation)) {
-    const Sample& r = samples_[k];
+  for (std::size_t k = 0; k < sim.samples.size(); k += static_cast<std::size_t>(s_.log_decimation)) {
+    const Sample& r = sim.samples[k];
     csv << run << "," << r.t << "," << r.phase;
     for (std::size_t i = 0; i < na; ++i) {
       const ArmRecord& a = r.arm[i];
@@ -761,19 +604,17 @@ RunReport Runner::run() {
   const bool tty = o_.progress && isatty(STDERR_FILENO);
   const double total_sim = s_.duration * static_cast<double>(runs.size());
   for (std::size_t run = 0; run < runs.size(); ++run) {
-    setupRun(static_cast<int>(run), runs[run]);
-    const std::size_t cycles = static_cast<std::size_t>(std::llround(s_.duration / s_.plant.control_period));
-    controller_us_.reserve(controller_us_.size() + cycles);
+    ScenarioRun sim_run(s_, static_cast<int>(run), runs[run]);
+    ScenarioRun::Impl& sim = sim_run.impl();
     auto last_print = std::chrono::steady_clock::now();
-    const auto w0 = std::chrono::steady_clock::now();
-    for (std::size_t k = 0; k < cycles; ++k) {
-      samples_.emplace_back();
-      cycle(samples_.back());
-      if (tty && (k % 200 == 0)) {
+    while (sim_run.cyclesDone() < sim_run.totalCycles()) {
+      if (sim_run.advance(200) == 0) break;  // the loop ended early (never on the simulated plant)
+      if (tty) {
         const auto now = std::chrono::steady_clock::now();
         if (std::chrono::duration<double>(now - last_print).count() > 0.1) {
           last_print = now;
-          const double done = (run * s_.duration + k * s_.plant.control_period) / total_sim;
+          const double done =
+              (run * s_.duration + sim_run.cyclesDone() * s_.plant.control_period) / total_sim;
           const int width = 40, fill = static_cast<int>(done * width);
           std::fprintf(stderr, "\r%s [%s%s] %3d%%  run %zu/%zu", s_.name.c_str(), std::string(fill, '#').c_str(),
                        std::string(width - fill, '.').c_str(), static_cast<int>(done * 100), run + 1, runs.size());
@@ -781,11 +622,19 @@ RunReport Runner::run() {
         }
       }
     }
-    wall_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    const double cycles = static_cast<double>(sim_run.cyclesDone());
+    wall_total_ += sim.wall_s;
     sim_time_total_ += cycles * s_.plant.control_period;
-    plant_warnings_ += plant_->warnings();
-    evaluateRun(static_cast<int>(run), runs[run]);
-    if (csv.is_open()) writeRun(static_cast<int>(run), csv, run == 0);
+    double compute_s = 0.0;
+    for (float us : sim.cycle_us) compute_s += us * 1e-6;
+    physics_s_ += sim.wall_s - sim.hook_s - compute_s;
+    controller_us_.insert(controller_us_.end(), sim.controller_us.begin(), sim.controller_us.end());
+    cycle_us_.insert(cycle_us_.end(), sim.cycle_us.begin(), sim.cycle_us.end());
+    plant_warnings_ += sim.plant->warnings();
+    faults_ += sim.loop->stats().controller_faults;
+    notes_.insert(notes_.end(), sim.notes.begin(), sim.notes.end());
+    evaluateRun(sim, static_cast<int>(run), runs[run]);
+    if (csv.is_open()) writeRun(sim, static_cast<int>(run), csv, run == 0);
   }
   if (tty) std::fprintf(stderr, "\r%-80s\r", "");
 
@@ -841,6 +690,8 @@ RunReport Runner::run() {
   rep.metrics.emplace_back("realtime_factor", wall_total_ > 0 ? sim_time_total_ / wall_total_ : 0.0);
   rep.metrics.emplace_back("controller_us_p50", percentile(controller_us_, 50.0));
   rep.metrics.emplace_back("controller_us_p99", percentile(controller_us_, 99.0));
+  rep.metrics.emplace_back("cycle_us_p50", percentile(cycle_us_, 50.0));
+  rep.metrics.emplace_back("cycle_us_p99", percentile(cycle_us_, 99.0));
   rep.metrics.emplace_back("physics_us_per_cycle", sim_time_total_ > 0 ? physics_s_ / (sim_time_total_ / s_.plant.control_period) * 1e6 : 0.0);
   rep.metrics.emplace_back("loop_us_per_cycle", sim_time_total_ > 0 ? wall_total_ / (sim_time_total_ / s_.plant.control_period) * 1e6 : 0.0);
   rep.metrics.emplace_back("simulated_s", sim_time_total_);

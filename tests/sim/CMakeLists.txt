@@ -9,3 +9,8 @@ compliant_add_test(test_sim_scenarios
 compliant_add_test(test_plant_pinhole
   SOURCES test_plant_pinhole.cpp
   DEPS compliant::sim LABELS unit)
+# Own executable: allocation_counter.cpp replaces the global operator new and malloc to count the loop
+# thread's allocations.
+compliant_add_test(test_sim_allocations
+  SOURCES test_sim_allocations.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+  DEPS compliant::sim LABELS unit)

@@ -1,0 +1,312 @@
+#include "sim/scenario_targets.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace compliant {
+
+namespace {
+const Eigen::Matrix3d kMirror = Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal();  // reflection y → −y
+
+void copyTarget(const JointTarget& in, DesiredJointState& out) {  // same sizes: no allocation
+  out.q = in.q;
+  out.dq = in.dq;
+  out.ddq = in.ddq;
+}
+}  // namespace
+
+void minimumJerk(double tau, double& s, double& ds, double& dds) {
+  tau = std::clamp(tau, 0.0, 1.0);
+  const double t2 = tau * tau, t3 = t2 * tau;
+  s = t3 * (10.0 - 15.0 * tau + 6.0 * t2);
+  ds = 30.0 * t2 * (1.0 - 2.0 * tau + t2);
+  dds = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * t2);
+}
+
+// ---- WorldPoseTracker ----
+
+CartesianFrontEndOptions WorldPoseTracker::defaultOptions() {
+  CartesianFrontEndOptions o;
+  o.max_linear_speed = 1.0;   // [m/s] far above any scenario motion: the limit never shapes a scenario path
+  o.max_angular_speed = 3.0;  // [rad/s]
+  o.posture_gain = 10.0;      // [1/s]
+  return o;
+}
+
+namespace {
+CartesianFrontEndOptions deadbeat(CartesianFrontEndOptions o, double period) {
+  o.pose_gain = 1.0 / period;
+  return o;
+}
+}  // namespace
+
+WorldPoseTracker::WorldPoseTracker(const RobotModel& model, double period, CartesianFrontEndOptions options)
+    : front_end_(model, deadbeat(std::move(options), period)),
+      base_(model.basePoseInRoot()),
+      base_inv_(base_.inverse()),
+      period_(period),
+      step_(static_cast<Eigen::Index>(model.dof())) {}
+
+void WorldPoseTracker::reset(const Eigen::VectorXd& q) { front_end_.reset(q); }
+
+void WorldPoseTracker::track(const Eigen::Isometry3d& goal_world, DesiredJointState& out) {
+  front_end_.setTarget(base_inv_ * goal_world);
+  front_end_.step(period_, step_);
+  copyTarget(step_, out);
+}
+
+// ---- JointWaypointSource ----
+
+JointWaypointSource::JointWaypointSource(std::vector<JointWaypoint> waypoints, std::size_t n)
+    : waypoints_(std::move(waypoints)),
+      absolute_(waypoints_.size(), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))),
+      q0_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))) {}
+
+void JointWaypointSource::begin(double t, const JointState&, const DesiredJointState& current) {
+  t0_ = t;
+  q0_ = current.q;
+  for (std::size_t i = 0; i < waypoints_.size(); ++i) {
+    if (waypoints_[i].relative) {
+      absolute_[i] = q0_ + waypoints_[i].q;
+    } else {
+      absolute_[i] = waypoints_[i].q;
+    }
+  }
+}
+
+void JointWaypointSource::reference(double t_loop, const JointState&, DesiredJointState& out) {
+  const double t = t_loop - t0_;
+  const Eigen::VectorXd* from = &q0_;
+  double t_prev = 0.0;
+  for (std::size_t i = 0; i < waypoints_.size(); ++i) {
+    if (t < waypoints_[i].t) {
+      double s, ds, dds;
+      const double T = waypoints_[i].t - t_prev;
+      minimumJerk((t - t_prev) / T, s, ds, dds);
+      out.q = *from + s * (absolute_[i] - *from);
+      out.dq = (ds / T) * (absolute_[i] - *from);
+      out.ddq = (dds / (T * T)) * (absolute_[i] - *from);
+      return;
+    }
+    from = &absolute_[i];
+    t_prev = waypoints_[i].t;
+  }
+  out.q = *from;  // after the last waypoint: hold it
+  out.dq.setZero();
+  out.ddq.setZero();
+}
+
+// ---- SineSource ----
+
+SineSource::SineSource(const Eigen::VectorXd& amplitude, double frequency, double fade_in, double start)
+    : amplitude_(amplitude), q0_(Eigen::VectorXd::Zero(amplitude.size())), frequency_(frequency),
+      fade_in_(fade_in), start_(start) {}
+
+void SineSource::begin(double t, const JointState&, const DesiredJointState& current) {
+  t0_ = t;
+  q0_ = current.q;
+}
+
+void SineSource::reference(double t_loop, const JointState&, DesiredJointState& out) {
+  const double tt = t_loop - t0_ - start_;
+  const double w = 2.0 * M_PI * frequency_;
+  double f = 0, df = 0, ddf = 0;
+  if (tt > 0) {
+    if (fade_in_ > 0.0) {
+      minimumJerk(tt / fade_in_, f, df, ddf);
+      if (tt >= fade_in_) df = ddf = 0.0;
+      df /= fade_in_;
+      ddf /= fade_in_ * fade_in_;
+    } else {
+      f = 1.0;
+    }
+  }
+  const double sn = std::sin(w * std::max(tt, 0.0)), cs = std::cos(w * std::max(tt, 0.0));
+  out.q = q0_ + (f * sn) * amplitude_;
+  out.dq = (df * sn + f * w * cs) * amplitude_;
+  out.ddq = (ddf * sn + 2.0 * df * w * cs - f * w * w * sn) * amplitude_;
+}
+
+// ---- CartesianWaypointSource ----
+
+CartesianWaypointSource::CartesianWaypointSource(const RobotModel& model, double period,
+                                                 std::vector<CartesianWaypoint> waypoints)
+    : tracker_(model, period, WorldPoseTracker::defaultOptions()), kin_(model), waypoints_(std::move(waypoints)) {}
+
+void CartesianWaypointSource::begin(double t, const JointState&, const DesiredJointState& current) {
+  t0_ = t;
+  tracker_.reset(current.q);
+  kin_.compute(current.q, KinematicsData::kPose);
+  tool0_ = tracker_.base() * kin_.tipPose();
+}
+
+void CartesianWaypointSource::reference(double t_loop, const JointState&, DesiredJointState& out) {
+  const double t = t_loop - t0_;
+  Eigen::Vector3d off = waypoints_.back().offset, prev = Eigen::Vector3d::Zero();
+  double t_prev = 0.0;
+  for (const auto& w : waypoints_) {
+    if (t < w.t) {
+      double s, ds, dds;
+      minimumJerk((t - t_prev) / (w.t - t_prev), s, ds, dds);
+      off = prev + s * (w.offset - prev);
+      break;
+    }
+    prev = w.offset;
+    t_prev = w.t;
+  }
+  Eigen::Isometry3d goal = tool0_;
+  goal.translation() += off;
+  tracker_.track(goal, out);
+}
+
+// ---- MirrorSource ----
+
+MirrorSource::MirrorSource(const RobotModel& model, double period, const RobotModel& leader_model,
+                           const JointState* leader_state)
+    : tracker_(model, period, WorldPoseTracker::defaultOptions()),
+      kin_(model),
+      leader_kin_(leader_model),
+      leader_base_(leader_model.basePoseInRoot()),
+      leader_(leader_state) {}
+
+void MirrorSource::begin(double, const JointState&, const DesiredJointState& current) {
+  tracker_.reset(current.q);
+  kin_.compute(current.q, KinematicsData::kPose);
+  tool0_ = tracker_.base() * kin_.tipPose();
+  leader_kin_.compute(leader_->q, KinematicsData::kPose);
+  leader0_ = leader_base_ * leader_kin_.tipPose();
+}
+
+void MirrorSource::reference(double, const JointState&, DesiredJointState& out) {
+  leader_kin_.compute(leader_->q, KinematicsData::kPose);
+  const Eigen::Isometry3d leader = leader_base_ * leader_kin_.tipPose();
+  Eigen::Isometry3d goal = tool0_;
+  goal.translation() += kMirror * (leader.translation() - leader0_.translation());
+  const Eigen::Matrix3d dR = leader.linear() * leader0_.linear().transpose();
+  goal.linear() = (kMirror * dR * kMirror) * tool0_.linear();
+  tracker_.track(goal, out);
+}
+
+// ---- PinInsertionSource ----
+
+PinInsertionSource::PinInsertionSource(const RobotModel& model, double period, const PinInsertionSpec& spec,
+                                       double torque_sensor_sign, const Eigen::Vector3d& estimated_hole_top,
+                                       const Eigen::Vector3d& tip_in_tool)
+    : tracker_(model, period, WorldPoseTracker::defaultOptions()),
+      kin_(model),
+      spec_(spec),
+      sensor_sign_(torque_sensor_sign),
+      est_hole_(estimated_hole_top),
+      tip_in_tool_(tip_in_tool),
+      w_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.dof()))) {}
+
+void PinInsertionSource::enter(Phase p, double t) {
+  phase_ = p;
+  phase_t0_ = t;
+  from_ = tip_des_;
+}
+
+void PinInsertionSource::begin(double t, const JointState&, const DesiredJointState& current) {
+  t0_ = t_prev_ = t;
+  tracker_.reset(current.q);
+  kin_.compute(current.q, KinematicsData::kPose);
+  tool0_ = tracker_.base() * kin_.tipPose();
+  start_tip_ = tool0_ * tip_in_tool_;
+  tip_des_ = from_ = start_tip_;
+  phase_ = kApproach;
+  phase_t0_ = t;
+  z_contact_ = f_filt_ = 0.0;
+  searched_ = false;
+}
+
+void PinInsertionSource::reference(double t_loop, const JointState& measured, DesiredJointState& out) {
+  const double dt = t_loop - t_prev_;
+  t_prev_ = t_loop;
+  const double t = t_loop - t0_;
+  // What the robot measures: the tip from FK(q), the contact force from the joint torques.
+  kin_.compute(measured.q, KinematicsData::kAll);
+  const Eigen::Isometry3d tool = tracker_.base() * kin_.tipPose();
+  const Eigen::Vector3d tip = tool * tip_in_tool_;
+  {
+    const Jacobian& J = kin_.jacobian();
+    w_ = kin_.gravityTorque() - sensor_sign_ * measured.tau_J;
+    A_.noalias() = J * J.transpose();
+    A_.diagonal().array() += 1e-4;
+    w6_.noalias() = J * w_;
+    const Eigen::Matrix<double, 6, 1> F = A_.ldlt().solve(w6_);
+    const double fz = (tracker_.base().linear() * F.head<3>()).z();
+    const double alpha = dt / (dt + 1.0 / (2.0 * M_PI * spec_.force_filter_hz));
+    f_filt_ += alpha * (fz - f_filt_);
+  }
+
+  const PinInsertionSpec& p = spec_;
+  const Eigen::Vector3d hover = est_hole_ + Eigen::Vector3d(0, 0, p.hover_mm * 1e-3);
+  const double elapsed = t - phase_t0_;
+  const double v = p.descend_speed_mm_s * 1e-3;
+  switch (phase_) {
+    case kApproach: {
+      double s, ds, dds;
+      minimumJerk(t / p.approach_time, s, ds, dds);
+      tip_des_ = start_tip_ + s * (hover - start_tip_);
+      if (t >= p.approach_time) enter(kSettle, t);
+      break;
+    }
+    case kSettle:
+      tip_des_ = hover;
+      if (elapsed >= p.settle_time) enter(kDescend, t);
+      break;
+    case kDescend:
+      tip_des_.z() -= v * dt;
+      if (std::abs(f_filt_) > p.force_threshold_n) {
+        z_contact_ = tip.z();
+        enter(kSearch, t);
+        tip_des_.z() = z_contact_ - p.press_mm * 1e-3;
+        from_ = tip_des_;
+      } else if (tip.z() < est_hole_.z() - p.success_depth_mm * 1e-3) {
+        z_contact_ = est_hole_.z();  // slid in along the chamfer without reaching the threshold
+        enter(kInsert, t);
+      }
+      break;
+    case kSearch: {
+      if (tip.z() < z_contact_ - p.entry_drop_mm * 1e-3) {
+        tip_des_.x() = tip.x();
+        tip_des_.y() = tip.y();
+        enter(kInsert, t);
+        break;
+      }
+      if (elapsed < 0.3) break;  // let the press force settle before judging
+      searched_ = true;
+      const double ts = elapsed - 0.3;
+      const int k = static_cast<int>(ts / p.spiral_step_time);
+      if (k >= p.spiral_steps) {
+        enter(kFailed, t);
+        break;
+      }
+      auto point = [&](int i) {
+        const double th = i * p.spiral_step_deg * M_PI / 180.0;
+        const double r = p.spiral_r0_mm * 1e-3 * std::exp(p.spiral_growth * th);
+        return Eigen::Vector2d(est_hole_.x() + r * std::cos(th), est_hole_.y() + r * std::sin(th));
+      };
+      const double frac = (ts - k * p.spiral_step_time) / p.spiral_step_time;
+      const Eigen::Vector2d a0 = (k == 0) ? Eigen::Vector2d(from_.x(), from_.y()) : point(k - 1);
+      const Eigen::Vector2d xy = a0 + frac * (point(k) - a0);
+      tip_des_.x() = xy.x();
+      tip_des_.y() = xy.y();
+      break;
+    }
+    case kInsert:
+      tip_des_.z() = std::max(tip_des_.z() - v * dt, z_contact_ - p.insert_depth_mm * 1e-3);
+      if (tip_des_.z() <= z_contact_ - p.insert_depth_mm * 1e-3 + 1e-9) enter(kHoldIn, t);
+      break;
+    case kHoldIn:
+    case kFailed:
+      break;
+  }
+  goal_.linear() = tool0_.linear();
+  goal_.translation() = tip_des_ - goal_.linear() * tip_in_tool_;
+  tracker_.track(goal_, out);
+}
+
+}  // namespace compliant
