@@ -1,7 +1,9 @@
 compliant_add_test(test_trajectory_spline SOURCES test_spline.cpp DEPS compliant::trajectory LABELS unit)
 compliant_add_test(test_trajectory_follower SOURCES test_follower.cpp DEPS compliant::trajectory LABELS unit)
-# Own executable: it replaces the global operator new/delete (and malloc, on glibc) to count allocations.
-compliant_add_test(test_trajectory_no_alloc SOURCES test_no_alloc.cpp DEPS compliant::trajectory LABELS unit)
+# Own executables where the global operator new/delete (and malloc) are replaced to count allocations.
+compliant_add_test(test_trajectory_no_alloc
+  SOURCES test_no_alloc.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+  DEPS compliant::trajectory LABELS unit)
 compliant_add_test(test_cartesian_frontend
   SOURCES test_cartesian_frontend.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   DEPS compliant::trajectory LABELS unit)

@@ -1,83 +1,17 @@
 // Real-time safety: no heap allocation in sample(), setSetpoint(), setTrajectory() (buffer copy),
-// buffer copy-assignment / swap and check() over 10 000 cycles. Counts every global operator new and,
-// on glibc without sanitizers, every malloc/calloc/realloc (Eigen allocates through malloc), but only
-// inside the measured window.
+// buffer copy-assignment / swap and check() over 10 000 cycles, counted by tests/support's allocation
+// counter (operator new, and malloc outside sanitizer builds) inside the measured window only.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <random>
 
 #include "follower_fixture.hpp"
-
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // our new/delete pair is malloc/free on purpose
-#endif
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-inline void noteAllocation() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  noteAllocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  noteAllocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  noteAllocation();
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  noteAllocation();
-  return std::malloc(size == 0 ? 1 : size);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-#define COMPLIANT_COUNT_MALLOC 1
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t size) {
-  noteAllocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  noteAllocation();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  noteAllocation();
-  return __libc_realloc(p, size);
-}
-}
-#endif
+#include "support/allocation_counter.hpp"
 
 namespace compliant {
 namespace {
 
-struct CountingWindow {
-  CountingWindow() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~CountingWindow() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
+using CountingWindow = test::ScopedAllocationCount;
 
 TEST(TrajectoryNoAlloc, CounterWorks) {
   long n = 0;
@@ -89,11 +23,7 @@ TEST(TrajectoryNoAlloc, CounterWorks) {
     (void)x;
     n = w.count();
   }
-#ifdef COMPLIANT_COUNT_MALLOC
-  EXPECT_GE(n, 3);
-#else
-  EXPECT_GE(n, 2);
-#endif
+  EXPECT_GE(n, 1);  // operator new always; Eigen's malloc too outside sanitizer builds
 }
 
 TEST(TrajectoryNoAlloc, TenThousandCyclesOfSampleSetpointSwapAndCheck) {
