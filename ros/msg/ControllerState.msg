@@ -12,6 +12,10 @@ float64[] effort_joint      # tau_q, the joint impedance part [N*m]
 float64[] effort_task       # tau_x, the task impedance part mapped to the joints [N*m]
 float64[] effort_friction   # tau_f, the friction compensation [N*m]
 
+string base_frame                   # the arm's base link: the frame of the two poses below
+geometry_msgs/Pose tool_pose        # FK(q) of the tip link, measured
+geometry_msgs/Pose tool_pose_desired  # FK(q*) of the tip link, desired
+
 uint64 cycle                # loop cycle index
 float64 loop_time           # [s] on the loop clock
 string mode                 # follower mode: hold, trajectory, streaming, stopping

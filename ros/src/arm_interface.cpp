@@ -14,6 +14,17 @@ bool isRejection(CommandStatus s) {
 
 void toVector(const Eigen::VectorXd& v, std::vector<double>& out) { out.assign(v.data(), v.data() + v.size()); }
 
+void toPoseMsg(const Eigen::Isometry3d& x, geometry_msgs::Pose& m) {
+  m.position.x = x.translation().x();
+  m.position.y = x.translation().y();
+  m.position.z = x.translation().z();
+  const Eigen::Quaterniond q(x.linear());
+  m.orientation.w = q.w();
+  m.orientation.x = q.x();
+  m.orientation.y = q.y();
+  m.orientation.z = q.z();
+}
+
 void toGainMsg(const GainSet& g, compliant_control_ros::GainSet& m) {
   toVector(g.joint_stiffness, m.joint_stiffness);
   toVector(g.joint_damping, m.joint_damping);
@@ -77,6 +88,8 @@ ArmInterface::ArmInterface(const ros::NodeHandle& node, ArmContext context, cons
       });
 
   state_msg_.joint_names = joints_;
+  state_msg_.base_frame = ctx_.model->baseLink();
+  kinematics_ = std::make_unique<KinematicsData>(*ctx_.model);
 }
 
 ArmInterface::~ArmInterface() { shutdown(); }
@@ -156,8 +169,7 @@ void ArmInterface::onCommand(const trajectory_msgs::JointTrajectory::ConstPtr& m
 void ArmInterface::onSetpoint(const trajectory_msgs::JointTrajectoryPoint::ConstPtr& msg) {
   const Check c = toSetpoint(*msg, joints_, limits_, setpoint_);
   if (!c) {
-    ROS_ERROR_THROTTLE(1.0, "[%s] setpoint rejected: %s; the arm keeps its current motion", ctx_.name.c_str(),
-                       c.reason.c_str());
+    reportRefused("setpoint", c.reason);
     return;
   }
   stopCartesian(false, "a setpoint");
@@ -172,8 +184,7 @@ void ArmInterface::onTargetPose(const geometry_msgs::PoseStamped::ConstPtr& msg)
   Eigen::Isometry3d pose;
   const Check c = toBasePose(*msg, ctx_.model->baseLink(), ctx_.root_frame, ctx_.model->basePoseInRoot(), pose);
   if (!c) {
-    ROS_ERROR_THROTTLE(1.0, "[%s] target_pose rejected: %s; the arm keeps its current motion", ctx_.name.c_str(),
-                       c.reason.c_str());
+    reportRefused("target_pose", c.reason);
     return;
   }
   if (!cartesian_active_) {
@@ -189,8 +200,7 @@ void ArmInterface::onTargetPose(const geometry_msgs::PoseStamped::ConstPtr& msg)
     cartesian_->reset(q);
   }
   if (!cartesian_->setTarget(pose)) {
-    ROS_ERROR_THROTTLE(1.0, "[%s] target_pose rejected by the Cartesian front-end (rotation not orthonormal)",
-                       ctx_.name.c_str());
+    reportRefused("target_pose", "rotation not orthonormal (refused by the Cartesian front-end)");
     return;
   }
   const ros::WallTime now = ros::WallTime::now();
@@ -220,6 +230,15 @@ void ArmInterface::onCartesianStep(const ros::WallTimerEvent&) {
   setpoint_.has_velocities = true;
   setpoint_.time_from_start = 1.0 / options_.cartesian_rate;
   ctx_.runtime->sendSetpoint(setpoint_);
+}
+
+void ArmInterface::reportRefused(const char* input, const std::string& reason) {
+  const std::string key = std::string(input) + ": " + reason;
+  const ros::WallTime now = ros::WallTime::now();
+  if (key == last_refusal_ && (now - last_refusal_time_).toSec() < 1.0) return;
+  last_refusal_ = key;
+  last_refusal_time_ = now;
+  ROS_ERROR("[%s] %s rejected: %s; the arm keeps its current motion", ctx_.name.c_str(), input, reason.c_str());
 }
 
 void ArmInterface::stopCartesian(bool request_stop, const char* why) {
@@ -440,6 +459,10 @@ void ArmInterface::onSnapshot(const ArmSnapshot& a, const ros::Time& stamp, bool
   toVector(a.tau_q, m.effort_joint);
   toVector(a.tau_x, m.effort_task);
   toVector(a.tau_f, m.effort_friction);
+  kinematics_->compute(a.q, KinematicsData::kPose);
+  toPoseMsg(kinematics_->tipPose(), m.tool_pose);
+  kinematics_->compute(a.q_d, KinematicsData::kPose);
+  toPoseMsg(kinematics_->tipPose(), m.tool_pose_desired);
   m.cycle = a.status.cycle;
   m.loop_time = a.status.t;
   m.mode = toString(a.status.mode);

@@ -2,15 +2,19 @@
 // dynamic_reconfigure (see compliant_control_ros/compliant_node.hpp and arm_interface.hpp).
 #include <ros/ros.h>
 
+#include <chrono>
 #include <csignal>
 #include <exception>
+#include <thread>
 
 #include "compliant_control_ros/compliant_node.hpp"
 
 namespace {
 
-// roslaunch ends nodes with SIGINT, then SIGTERM; both end the node cleanly (loop stopped, stats logged).
-void onSignal(int) { ros::requestShutdown(); }
+// roslaunch ends nodes with SIGINT, then SIGTERM; both end the node cleanly: the loop is stopped and its
+// statistics logged while ROS is still up, then ROS is shut down.
+volatile std::sig_atomic_t g_signal = 0;
+void onSignal(int sig) { g_signal = sig; }
 
 }  // namespace
 
@@ -28,8 +32,11 @@ int main(int argc, char** argv) {
     ROS_FATAL("compliant_control_node: set-up failed: %s", e.what());
     return 1;
   }
-  ros::spin();  // the global queue (nothing time-critical); every arm has its own queue and thread
+  ros::AsyncSpinner spinner(1);  // the global queue (nothing time-critical); every arm has its own queue and thread
+  spinner.start();
+  while (g_signal == 0 && ros::ok()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   node->stop();
+  spinner.stop();
   const bool failed = node->loopStopReason() != compliant::StopReason::kRequested;
   node.reset();
   ros::shutdown();

@@ -157,9 +157,9 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
     const RobotModel& model = *models_.back();
     if (!p.joints.empty() && p.joints != model.jointNames())
       throw NodeSetupError("arm '" + p.name + "': ~arms joints [" + joinNames(p.joints) + "] differ from the chain " +
-                           base + " → " + tip + " in robot_description: [" + joinNames(model.jointNames()) + "]");
+                           base + " -> " + tip + " in robot_description: [" + joinNames(model.jointNames()) + "]");
     if (model.dof() != s.model.dof())
-      throw NodeSetupError("arm '" + p.name + "': robot_description's chain " + base + " → " + tip + " has " +
+      throw NodeSetupError("arm '" + p.name + "': robot_description's chain " + base + " -> " + tip + " has " +
                            std::to_string(model.dof()) + " joints, the controller configuration's arm '" +
                            p.config_arm + "' " + std::to_string(s.model.dof()));
     const std::string profile = p.profile.empty() ? s.initial_profile : p.profile;

@@ -125,7 +125,7 @@ Check checkLimits(const JointTrajectory& t, const std::vector<std::string>& arm_
         const double v = std::abs(p.positions[i] - a.positions[i]) / dt;
         if (v > lim.max_velocity[j]) {
           std::ostringstream s;
-          s << "points[" << k - 1 << "] → points[" << k << "] of joint '" << t.joint_names[i] << "': moving "
+          s << "points[" << k - 1 << "] -> points[" << k << "] of joint '" << t.joint_names[i] << "': moving "
             << std::abs(p.positions[i] - a.positions[i]) << " rad in " << dt << " s needs " << v
             << " rad/s, beyond the velocity limit " << lim.max_velocity[j] << " rad/s";
           return Check::fail(Check::kInvalidGoal, s.str());
@@ -148,7 +148,7 @@ Check toSetpoint(const trajectory_msgs::JointTrajectoryPoint& msg, const std::ve
                                                 std::to_string(msg.velocities.size()));
   const double tfs = msg.time_from_start.toSec();
   if (!(tfs >= 0.0) || !finite(tfs))
-    return Check::fail(Check::kInvalidGoal, "time_from_start: expected ≥ 0, got " + std::to_string(tfs) + " s");
+    return Check::fail(Check::kInvalidGoal, "time_from_start: expected >= 0, got " + std::to_string(tfs) + " s");
   for (std::size_t j = 0; j < n; ++j) {
     const double x = msg.positions[j];
     if (!finite(x)) return Check::fail(Check::kInvalidGoal, "positions of joint '" + arm_joints[j] + "': not finite");

@@ -41,10 +41,14 @@
 #include "compliant_control_ros/reconfigure_server.hpp"
 #include "compliant_control_ros/snapshot.hpp"
 #include "control/config_loader.hpp"
+#include "model/kinematics.hpp"
 #include "runtime/arm_runtime.hpp"
 #include "trajectory/cartesian_frontend.hpp"
 
 namespace compliant::ros_bridge {
+
+using compliant_control_ros::ControllerState;
+using compliant_control_ros::SwitchProfile;
 
 // What the node built for one arm; all of it outlives the ArmInterface.
 struct ArmContext {
@@ -109,6 +113,8 @@ class ArmInterface {
   void endGoal(int error_code, const std::string& text, bool succeeded);
   void cancelGoal(const std::string& text);
   void stopCartesian(bool request_stop, const char* why);
+  // ROS_ERROR for a refused input; a stream of the same refusal is logged once a second.
+  void reportRefused(const char* input, const std::string& reason);
 
   ArmContext ctx_;
   const LoopClock* clock_;
@@ -140,6 +146,8 @@ class ArmInterface {
   bool cartesian_active_ = false;
   ros::WallTime cartesian_last_msg_, cartesian_last_step_;
   JointTarget cartesian_target_;
+  std::string last_refusal_;
+  ros::WallTime last_refusal_time_;
 
   // Shared with the publisher thread.
   mutable std::mutex shared_mutex_;
@@ -149,6 +157,7 @@ class ArmInterface {
   std::string profile_name_;
   double blend_value_ = std::numeric_limits<double>::quiet_NaN();
   ControllerState state_msg_;  // publisher thread only
+  std::unique_ptr<KinematicsData> kinematics_;  // publisher thread only (tool poses)
 };
 
 }  // namespace compliant::ros_bridge

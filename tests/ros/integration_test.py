@@ -1,0 +1,524 @@
+#!/usr/bin/python3
+"""Checks compliant_control_node (frank_sim.launch) through ROS, as a user would drive it.
+
+Run by tests/ros/run_integration.sh, which owns the master and the launch. Every check prints one line
+(PASS/FAIL, what was measured); the exit code is the number of failures (0 = all passed).
+
+  1. /joint_states: both arms' 14 joints, published at (close to) the loop rate
+  2. a slow /joint_states subscriber does not slow the loop (loop cycles per wall second stay ~1000)
+  3. 500 Hz setpoints from rospy for 5 s: tracking error below a bound; the stream's end is caught
+  4. a JointTrajectory on `command` is followed to its end
+  5. FollowJointTrajectory through actionlib: SUCCEEDED; ABORTED for impossible goal / path tolerances;
+     REJECTED (INVALID_JOINTS) for a wrong joint name
+  6. dynamic_reconfigure: the Python client's change shows up in the controller within 100 ms, then ramps in;
+     `rosrun dynamic_reconfigure dynparam set/get` work
+  7. switch_profile: ramps to a profile; an unknown profile is refused
+  8. target_pose: the tool moves 3 cm and holds
+  9. bad input (NaN, wrong size, wrong / missing joint names, times not increasing, beyond limits, bad frame,
+     stream stop): refused with a logged reason, the arm holds still
+"""
+import argparse
+import math
+import subprocess
+import sys
+import threading
+import time
+import xmlrpc.client
+
+import actionlib
+import dynamic_reconfigure.client
+import rosgraph
+import rospy
+from actionlib_msgs.msg import GoalStatus
+from compliant_control_ros.msg import ControllerState
+from compliant_control_ros.srv import SwitchProfile
+from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal, FollowJointTrajectoryResult
+from control_msgs.msg import JointTolerance
+from geometry_msgs.msg import PoseStamped
+from rosgraph_msgs.msg import Log
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+ARMS = ("left", "right")
+FAILURES = []
+
+# Bounds (documented in the README section): joint-space tracking of the 500 Hz stream (0.1 rad, 0.5 Hz sine
+# on every joint) with the default "combined" profile (joint stiffness 2-7 N*m/rad, task stiffness 650-1000
+# N/m) on the simulated plant with friction. The RMS bound is the one tests/sim asserts for its 0.5 Hz sweep.
+STREAM_RMS_BOUND = 0.05     # [rad] RMS of q* - q over every joint and sample while streaming
+STREAM_MAX_BOUND = 0.1      # [rad] max |q* - q|
+HOLD_DRIFT_BOUND = 0.01     # [rad] how far a holding arm may move while bad input arrives
+TRAJECTORY_END_BOUND = 0.02  # [rad] |q - q_goal| after a trajectory
+POSE_BOUND = 0.005          # [m] target_pose position error after converging
+
+
+def check(name, ok, detail=""):
+    print("%s  %-58s %s" % ("PASS" if ok else "FAIL", name, detail), flush=True)
+    if not ok:
+        FAILURES.append(name)
+    return ok
+
+
+def ns(arm):
+    return "/%s/compliant_controller" % arm
+
+
+class Monitor:
+    """Latest state per arm, state history on demand, /rosout messages, /joint_states statistics."""
+
+    def __init__(self):
+        self.lock = threading.Lock()
+        self.state = {}
+        self.recording = {}
+        self.logs = []
+        self.js_count = 0
+        self.js_last = None
+        for arm in ARMS:
+            rospy.Subscriber(ns(arm) + "/state", ControllerState, self._on_state, arm, queue_size=50)
+        rospy.Subscriber("/rosout", Log, self._on_log, queue_size=200)
+        rospy.Subscriber("/joint_states", JointState, self._on_js, queue_size=2000, tcp_nodelay=True)
+
+    def _on_state(self, msg, arm):
+        with self.lock:
+            self.state[arm] = (time.time(), msg)
+            if arm in self.recording:
+                self.recording[arm].append((time.time(), msg))
+
+    def _on_log(self, msg):
+        with self.lock:
+            self.logs.append(msg)
+
+    def _on_js(self, msg):
+        with self.lock:
+            self.js_count += 1
+            self.js_last = msg
+
+    def latest(self, arm):
+        with self.lock:
+            return self.state.get(arm, (0.0, None))[1]
+
+    def record(self, arm):
+        with self.lock:
+            self.recording[arm] = []
+
+    def stop_recording(self, arm):
+        with self.lock:
+            return self.recording.pop(arm, [])
+
+    def wait_state(self, arm, predicate, timeout):
+        """First state message (after now) for which predicate(msg) holds; (elapsed, msg) or (None, last)."""
+        t0 = time.time()
+        last = None
+        while time.time() - t0 < timeout and not rospy.is_shutdown():
+            with self.lock:
+                stamp, msg = self.state.get(arm, (0.0, None))
+            if msg is not None and stamp >= t0:
+                last = msg
+                if predicate(msg):
+                    return time.time() - t0, msg
+            time.sleep(0.001)
+        return None, last
+
+    def log_mark(self):
+        with self.lock:
+            return len(self.logs)
+
+    def wait_log(self, mark, text, timeout=3.0, levels=(Log.WARN, Log.ERROR, Log.FATAL)):
+        t0 = time.time()
+        while time.time() - t0 < timeout:
+            with self.lock:
+                for m in self.logs[mark:]:
+                    if m.level in levels and text in m.msg:
+                        return m.msg
+            time.sleep(0.02)
+        return None
+
+
+def write_node_pids(path):
+    """PIDs of every node on the master except this one, for run_integration.sh's clean-up."""
+    master = rosgraph.Master(rospy.get_name())
+    pubs, subs, srvs = master.getSystemState()
+    names = set()
+    for group in (pubs, subs, srvs):
+        for _, nodes in group:
+            names.update(nodes)
+    names.discard(rospy.get_name())
+    with open(path, "w") as f:
+        for name in sorted(names):
+            try:
+                code, _, pid = xmlrpc.client.ServerProxy(master.lookupNode(name)).getPid(rospy.get_name())
+                if code == 1:
+                    f.write("%d %s\n" % (pid, name))
+            except Exception:
+                pass
+
+
+def point(positions, t, velocities=None):
+    p = JointTrajectoryPoint()
+    p.positions = list(positions)
+    if velocities is not None:
+        p.velocities = list(velocities)
+    p.time_from_start = rospy.Duration(t)
+    return p
+
+
+def max_abs(values):
+    return max(abs(v) for v in values) if values else 0.0
+
+
+# --------------------------------------------------------------------------------------------------------
+
+def test_joint_states(mon):
+    deadline = time.time() + 10.0
+    while mon.js_last is None and time.time() < deadline:
+        time.sleep(0.05)
+    msg = mon.js_last
+    expected = ["%s_joint_%d" % (a, j) for a in ARMS for j in range(1, 8)]
+    check("/joint_states has both arms' 14 joints", msg is not None and list(msg.name) == expected,
+          "names: %s" % (list(msg.name) if msg else None))
+    if msg is not None:
+        check("/joint_states positions, velocities, efforts are 14 each",
+              len(msg.position) == 14 and len(msg.velocity) == 14 and len(msg.effort) == 14)
+    c0, t0 = mon.js_count, time.time()
+    time.sleep(2.0)
+    rate = (mon.js_count - c0) / (time.time() - t0)
+    check("/joint_states rate (decimation 1, loop 1 kHz)", rate > 500.0, "%.0f Hz received by rospy" % rate)
+
+
+def loop_rate_over(mon, seconds):
+    a = mon.latest("left")
+    t0 = time.time()
+    time.sleep(seconds)
+    b = mon.latest("left")
+    return (b.cycle - a.cycle) / (time.time() - t0)
+
+
+def test_slow_subscriber(mon):
+    def slow(_msg):
+        time.sleep(0.05)  # a subscriber that keeps up with 20 of 1000 messages per second
+    sub = rospy.Subscriber("/joint_states", JointState, slow, queue_size=1)
+    time.sleep(1.0)
+    rate = loop_rate_over(mon, 3.0)
+    sub.unregister()
+    check("a slow /joint_states subscriber does not slow the loop", rate > 950.0,
+          "%.1f loop cycles per wall second" % rate)
+
+
+def test_streaming(mon):
+    arm = "left"
+    pub = rospy.Publisher(ns(arm) + "/setpoint", JointTrajectoryPoint, queue_size=100, tcp_nodelay=True)
+    time.sleep(1.0)
+    q0 = list(mon.latest(arm).desired.positions)
+    amplitude, freq, duration = 0.1, 0.5, 5.0
+    w = 2.0 * math.pi * freq
+    mon.record(arm)
+    mark = mon.log_mark()
+    sent = 0
+    t_start = time.time()
+    next_t = t_start
+    while True:
+        t = time.time() - t_start
+        if t > duration:
+            break
+        s = min(1.0, t / 0.5)  # ramp the amplitude in over 0.5 s
+        pub.publish(point([q + s * amplitude * math.sin(w * t) for q in q0], 0.0,
+                          [s * amplitude * w * math.cos(w * t) for _ in q0]))
+        sent += 1
+        next_t += 0.002  # 500 Hz
+        delay = next_t - time.time()
+        if delay > 0:
+            time.sleep(delay)
+    states = mon.stop_recording(arm)
+    rate = sent / duration
+    check("setpoints published at 500 Hz from rospy", rate > 450.0, "%.0f Hz over %.1f s" % (rate, duration))
+    window = [m for (t, m) in states if t - t_start > 0.5]
+    err = max((max_abs(m.error.positions) for m in window), default=float("inf"))
+    sq = [e * e for m in window for e in m.error.positions]
+    rms = math.sqrt(sum(sq) / len(sq)) if sq else float("inf")
+    per_joint = [max((abs(m.error.positions[j]) for m in window), default=0.0) for j in range(7)]
+    streaming = sum(1 for m in window if m.mode == "streaming")
+    moved = max((max_abs([a - b for a, b in zip(m.desired.positions, q0)]) for m in window), default=0.0)
+    check("stream: the desired state follows the setpoints", moved > 0.09, "max |q* - q0| = %.3f rad" % moved)
+    check("stream: follower in streaming mode", window and streaming > 0.9 * len(window),
+          "%d of %d state messages" % (streaming, len(window)))
+    check("stream: tracking error RMS < %.2f rad, max < %.2f rad" % (STREAM_RMS_BOUND, STREAM_MAX_BOUND),
+          rms < STREAM_RMS_BOUND and err < STREAM_MAX_BOUND,
+          "RMS %.4f rad, max %.4f rad (per joint %s) over %d states" %
+          (rms, err, " ".join("%.3f" % e for e in per_joint), len(window)))
+    warn = mon.wait_log(mark, "setpoint stream stopped", timeout=2.0)
+    check("stream stop: watchdog warning logged", warn is not None, repr(warn))
+    _, m = mon.wait_state(arm, lambda m: m.mode == "hold", timeout=3.0)
+    check("stream stop: the arm comes to rest and holds", m is not None and m.mode == "hold",
+          "mode %s, stale %s" % (m.mode if m else None, m.stream_stale if m else None))
+    pub.unregister()
+
+
+def test_command(mon):
+    arm = "right"
+    pub = rospy.Publisher(ns(arm) + "/command", JointTrajectory, queue_size=1, latch=True)
+    time.sleep(0.5)
+    st = mon.latest(arm)
+    q0 = list(st.desired.positions)
+    goal = [q + 0.15 for q in q0]
+    traj = JointTrajectory()
+    traj.joint_names = list(st.joint_names)
+    traj.points = [point([q + 0.075 for q in q0], 1.0, [0.075] * 7), point(goal, 2.0, [0.0] * 7)]
+    mon.record(arm)
+    pub.publish(traj)
+    _, m = mon.wait_state(arm, lambda m: m.mode == "trajectory", timeout=1.0)
+    check("command: the follower runs the trajectory", m is not None and m.mode == "trajectory",
+          "mode %s" % (m.mode if m else None))
+    time.sleep(3.0)
+    states = mon.stop_recording(arm)
+    m = mon.latest(arm)
+    end = max_abs([a - b for a, b in zip(m.actual.positions, goal)])
+    err = max((max_abs(s.error.positions) for _, s in states), default=float("inf"))
+    check("command: trajectory followed to its end", end < TRAJECTORY_END_BOUND,
+          "|q - q_goal| = %.4f rad, max |q* - q| on the way %.4f rad, goal %s" % (end, err, m.goal_state))
+    pub.unregister()
+    return goal
+
+
+def make_goal(names, q_from, q_to, duration):
+    g = FollowJointTrajectoryGoal()
+    g.trajectory.joint_names = list(names)
+    mid = [(a + b) / 2 for a, b in zip(q_from, q_to)]
+    g.trajectory.points = [point(mid, duration / 2, [(b - a) / duration for a, b in zip(q_from, q_to)]),
+                           point(q_to, duration, [0.0] * len(q_to))]
+    return g
+
+
+def test_action(mon):
+    arm = "right"
+    client = actionlib.SimpleActionClient(ns(arm) + "/follow_joint_trajectory", FollowJointTrajectoryAction)
+    if not check("action: server found", client.wait_for_server(rospy.Duration(10.0))):
+        return
+    st = mon.latest(arm)
+    names = list(st.joint_names)
+    q0 = list(st.desired.positions)
+    target = [q - 0.15 for q in q0]
+    feedback = []
+
+    goal = make_goal(names, q0, target, 2.0)
+    goal.goal_tolerance = [JointTolerance(name=n, position=0.05) for n in names]
+    goal.goal_time_tolerance = rospy.Duration(1.0)
+    client.send_goal(goal, feedback_cb=feedback.append)
+    client.wait_for_result(rospy.Duration(10.0))
+    r = client.get_result()
+    check("action: goal SUCCEEDED", client.get_state() == GoalStatus.SUCCEEDED and r and r.error_code == 0,
+          "state %d, error_code %s, %d feedback messages" % (client.get_state(), r.error_code if r else None,
+                                                              len(feedback)))
+    check("action: feedback with desired / actual / error", feedback and len(feedback[-1].actual.positions) == 7)
+
+    goal = make_goal(names, target, q0, 1.0)
+    goal.goal_tolerance = [JointTolerance(name=n, position=1e-7) for n in names]
+    goal.goal_time_tolerance = rospy.Duration(0.05)
+    client.send_goal(goal)
+    client.wait_for_result(rospy.Duration(10.0))
+    r = client.get_result()
+    check("action: impossible goal tolerance ABORTED (GOAL_TOLERANCE_VIOLATED)",
+          client.get_state() == GoalStatus.ABORTED and r and r.error_code == FollowJointTrajectoryResult.GOAL_TOLERANCE_VIOLATED,
+          "state %d, error_code %s: %s" % (client.get_state(), r.error_code if r else None, r.error_string if r else ""))
+
+    time.sleep(0.5)
+    q1 = list(mon.latest(arm).desired.positions)
+    goal = make_goal(names, q1, [q - 0.1 for q in q1], 1.0)
+    goal.path_tolerance = [JointTolerance(name=n, position=1e-6) for n in names]
+    client.send_goal(goal)
+    client.wait_for_result(rospy.Duration(10.0))
+    r = client.get_result()
+    check("action: impossible path tolerance ABORTED (PATH_TOLERANCE_VIOLATED)",
+          client.get_state() == GoalStatus.ABORTED and r and r.error_code == FollowJointTrajectoryResult.PATH_TOLERANCE_VIOLATED,
+          "state %d, error_code %s: %s" % (client.get_state(), r.error_code if r else None, r.error_string if r else ""))
+
+    goal = make_goal(["left_joint_1"] + names[1:], q1, q1, 1.0)
+    client.send_goal(goal)
+    client.wait_for_result(rospy.Duration(5.0))
+    r = client.get_result()
+    check("action: wrong joint names REJECTED (INVALID_JOINTS)",
+          client.get_state() == GoalStatus.REJECTED and r and r.error_code == FollowJointTrajectoryResult.INVALID_JOINTS,
+          "state %d, error_code %s: %s" % (client.get_state(), r.error_code if r else None, r.error_string if r else ""))
+
+
+def test_dynparam(mon):
+    arm = "left"
+    client = dynamic_reconfigure.client.Client(ns(arm), timeout=10.0)
+    config = client.get_configuration(timeout=5.0)
+    check("dynparam: parameters built from the arm's 7 joints",
+          config is not None and all("left_joint_%d_stiffness" % j in config for j in range(1, 8))
+          and "task_stiffness_rz" in config and "blend" in config, "%d parameters" % (len(config) - 1 if config else 0))
+    old = config["left_joint_1_stiffness"]
+    t0 = time.time()
+    client.update_configuration({"left_joint_1_stiffness": 50.0})
+    elapsed, m = mon.wait_state(arm, lambda m: abs(m.gains_target.joint_stiffness[0] - 50.0) < 1e-9, timeout=1.0)
+    elapsed = time.time() - t0 if elapsed is not None else None
+    check("dynparam (Python client): gain in the controller within 100 ms", elapsed is not None and elapsed < 0.1,
+          "left_joint_1_stiffness %.2f -> 50 seen in the state after %s" %
+          (old, "%.0f ms" % (elapsed * 1e3) if elapsed is not None else "never"))
+    _, m = mon.wait_state(arm, lambda m: not m.gains_ramping and abs(m.gains_active.joint_stiffness[0] - 50.0) < 1e-6,
+                          timeout=2.0)
+    check("dynparam: the new gain ramps in", m is not None and abs(m.gains_active.joint_stiffness[0] - 50.0) < 1e-6,
+          "active %.3f after the ramp" % (m.gains_active.joint_stiffness[0] if m else float("nan")))
+
+    t0 = time.time()
+    out = subprocess.run(["rosrun", "dynamic_reconfigure", "dynparam", "set", ns(arm), "left_joint_2_damping", "2.5"],
+                         capture_output=True, text=True, timeout=30)
+    _, m = mon.wait_state(arm, lambda m: abs(m.gains_target.joint_damping[1] - 2.5) < 1e-9, timeout=2.0)
+    check("dynparam set (rosrun): gain in the controller", out.returncode == 0 and m is not None
+          and abs(m.gains_target.joint_damping[1] - 2.5) < 1e-9,
+          "rc %d, %.2f s including the tool's start-up %s" % (out.returncode, time.time() - t0, out.stderr.strip()[-200:]))
+    out = subprocess.run(["rosrun", "dynamic_reconfigure", "dynparam", "get", ns(arm)], capture_output=True, text=True,
+                         timeout=30)
+    check("dynparam get (rosrun): shows the values", out.returncode == 0 and "'left_joint_2_damping': 2.5" in out.stdout
+          and "'left_joint_1_stiffness': 50.0" in out.stdout, "rc %d" % out.returncode)
+    out = subprocess.run(["rosrun", "dynamic_reconfigure", "dynparam", "set", ns(arm), "left_joint_3_stiffness", "1e9"],
+                         capture_output=True, text=True, timeout=30)
+    cfg = client.get_configuration(timeout=2.0)
+    check("dynparam: an out-of-range value is clamped to the range", cfg["left_joint_3_stiffness"] <= 10000.0,
+          "left_joint_3_stiffness -> %g" % cfg["left_joint_3_stiffness"])
+    client.close()
+
+
+def test_profiles(mon):
+    arm = "left"
+    rospy.wait_for_service(ns(arm) + "/switch_profile", timeout=5.0)
+    switch = rospy.ServiceProxy(ns(arm) + "/switch_profile", SwitchProfile)
+    r = switch("joint", 0.3)
+    _, m = mon.wait_state(arm, lambda m: m.profile == "joint" and abs(m.gains_target.joint_stiffness[0] - 120.0) < 1e-9,
+                          timeout=1.0)
+    check("switch_profile: joint profile ramped in", r.success and m is not None,
+          "%s; target K_q[0] = %s" % (r.message, m.gains_target.joint_stiffness[0] if m else None))
+    r = switch("no_such_profile", 0.3)
+    check("switch_profile: unknown profile refused", not r.success and "no_such_profile" in r.message, r.message)
+    r = switch("combined", 0.3)
+    _, m = mon.wait_state(arm, lambda m: m.profile == "combined" and not m.gains_ramping, timeout=2.0)
+    check("switch_profile: back to combined", r.success and m is not None, r.message)
+
+
+def test_target_pose(mon):
+    arm = "left"
+    pub = rospy.Publisher(ns(arm) + "/target_pose", PoseStamped, queue_size=10)
+    time.sleep(0.5)
+    st = mon.latest(arm)
+    target = PoseStamped()
+    target.header.frame_id = st.base_frame
+    target.pose = st.tool_pose
+    target.pose.position.z += 0.03
+    t0 = time.time()
+    while time.time() - t0 < 3.0:
+        target.header.stamp = rospy.Time.now()
+        pub.publish(target)
+        time.sleep(0.02)
+    m = mon.latest(arm)
+    p, q = m.tool_pose.position, target.pose.position
+    err = math.sqrt((p.x - q.x) ** 2 + (p.y - q.y) ** 2 + (p.z - q.z) ** 2)
+    check("target_pose: the tool reaches a pose 3 cm away", err < POSE_BOUND, "position error %.4f m" % err)
+    _, m = mon.wait_state(arm, lambda m: m.mode == "hold", timeout=3.0)
+    check("target_pose: holds when the poses stop", m is not None and m.mode == "hold")
+    pub.unregister()
+
+
+def test_bad_input(mon):
+    arm = "left"
+    sp = rospy.Publisher(ns(arm) + "/setpoint", JointTrajectoryPoint, queue_size=10)
+    cmd = rospy.Publisher(ns(arm) + "/command", JointTrajectory, queue_size=10)
+    pose = rospy.Publisher(ns(arm) + "/target_pose", PoseStamped, queue_size=10)
+    time.sleep(1.0)
+    _, st = mon.wait_state(arm, lambda m: m.mode == "hold", timeout=3.0)
+    names = list(st.joint_names)
+    q_d0 = list(st.desired.positions)
+    q0 = list(st.actual.positions)
+    mon.record(arm)
+
+    def traj(joint_names, points):
+        t = JointTrajectory()
+        t.joint_names = joint_names
+        t.points = points
+        return t
+
+    nan = float("nan")
+    beyond = list(q_d0)
+    beyond[1] = 3.0  # left_joint_2 is limited to ±2.24 rad
+    cases = [
+        ("setpoint with NaN", lambda: sp.publish(point(q_d0[:1] + [nan] + q_d0[2:], 0.0)),
+         "setpoint rejected: positions of joint 'left_joint_2': not finite"),
+        ("setpoint with 6 values", lambda: sp.publish(point(q_d0[:6], 0.0)), "positions: expected 7 values"),
+        ("setpoint beyond the joint limits", lambda: sp.publish(point(beyond, 0.0)),
+         "positions of joint 'left_joint_2': 3 rad beyond the limits"),
+        ("command with a wrong joint name", lambda: cmd.publish(traj(names[:6] + ["bogus_joint"], [point(q_d0, 1.0)])),
+         "unknown joint name(s) bogus_joint"),
+        ("command with a missing joint", lambda: cmd.publish(traj(names[:6], [point(q_d0[:6], 1.0)])),
+         "missing joint(s) left_joint_7"),
+        ("command with times not increasing", lambda: cmd.publish(traj(names, [point(q_d0, 1.0), point(q_d0, 0.5)])),
+         "does not increase"),
+        ("command beyond the joint limits", lambda: cmd.publish(traj(names, [point(beyond, 2.0)])),
+         "beyond the limits"),
+        ("command with NaN", lambda: cmd.publish(traj(names, [point(q_d0[:3] + [nan] + q_d0[4:], 2.0)])),
+         "not finite"),
+        ("command too fast for the velocity limits",  # 0.3 rad in 0.1 s, towards the middle of the range
+         lambda: cmd.publish(traj(names, [point(q_d0, 0.1), point([q - math.copysign(0.3, q) for q in q_d0], 0.2)])),
+         "beyond the velocity limit"),
+    ]
+    bad_pose = PoseStamped()
+    bad_pose.header.frame_id = "camera_link"
+    bad_pose.pose = st.tool_pose
+    cases.append(("target_pose in an unknown frame", lambda: pose.publish(bad_pose), "header.frame_id 'camera_link'"))
+    nan_pose = PoseStamped()
+    nan_pose.header.frame_id = st.base_frame
+    nan_pose.pose.orientation.w = nan
+    cases.append(("target_pose with NaN", lambda: pose.publish(nan_pose), "pose.orientation: not finite"))
+    for name, send, text in cases:
+        mark = mon.log_mark()
+        send()
+        msg = mon.wait_log(mark, text, timeout=3.0)
+        check("bad input refused with a reason: " + name, msg is not None, repr(msg) if msg else "no log with %r" % text)
+
+    # A stream that stops: two hundred setpoints where the arm is, then nothing.
+    mark = mon.log_mark()
+    for _ in range(200):
+        sp.publish(point(q_d0, 0.0))
+        time.sleep(0.002)
+    msg = mon.wait_log(mark, "setpoint stream stopped", timeout=2.0)
+    check("bad input handled: setpoint stream stops (watchdog)", msg is not None, repr(msg))
+    time.sleep(0.5)
+    states = mon.stop_recording(arm)
+    drift_d = max((max_abs([a - b for a, b in zip(m.desired.positions, q_d0)]) for _, m in states), default=0.0)
+    drift = max((max_abs([a - b for a, b in zip(m.actual.positions, q0)]) for _, m in states), default=0.0)
+    check("bad input: the arm keeps holding (no jump)", drift_d < 1e-3 and drift < HOLD_DRIFT_BOUND,
+          "max |q* - q*0| = %.2e rad, max |q - q0| = %.2e rad over %d states" % (drift_d, drift, len(states)))
+    for p in (sp, cmd, pose):
+        p.unregister()
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--pid-file", required=True)
+    parser.add_argument("--launch-pid", type=int, default=0)
+    args = parser.parse_args(rospy.myargv()[1:])
+    rospy.init_node("compliant_integration_test")
+    mon = Monitor()
+    t0 = time.time()
+    ready = False
+    while time.time() - t0 < 60.0 and not rospy.is_shutdown():
+        if all(mon.latest(a) is not None for a in ARMS):
+            ready = True
+            break
+        time.sleep(0.1)
+    if not check("node up: both arms publish their state", ready, "after %.1f s" % (time.time() - t0)):
+        return 1
+    time.sleep(1.0)
+    write_node_pids(args.pid_file)
+    started = time.time()
+    for test in (test_joint_states, test_slow_subscriber, test_dynparam, test_profiles, test_streaming, test_command,
+                 test_action, test_target_pose, test_bad_input):
+        try:
+            test(mon)
+        except Exception as e:  # a crash in one check must not hide the others
+            check(test.__name__ + " ran", False, "%s: %s" % (type(e).__name__, e))
+    print("integration checks took %.1f s; %d failure(s)%s" % (time.time() - started, len(FAILURES),
+          (": " + ", ".join(FAILURES)) if FAILURES else ""), flush=True)
+    return len(FAILURES)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
