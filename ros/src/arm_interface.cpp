@@ -81,11 +81,10 @@ ArmInterface::ArmInterface(const ros::NodeHandle& node, ArmContext context, cons
 
   const double blend_shown = std::isnan(blend_value_) ? 0.0 : blend_value_;
   TuningLayout layout = makeTuningLayout(joints_, initial, blend_shown, ctx_.setup->options.ramp_time, limits_);
-  reconfigure_ = std::make_unique<ReconfigureServer>(
-      nh_, layout.groups, layout.params,
-      [this](const std::vector<std::string>& changed, ParamValues& values, std::string& why) {
-        return applyTuning(changed, values, why);
-      });
+  reconfigure_ =
+      std::make_unique<ReconfigureServer>(nh_, layout.groups, layout.params,
+                                          [this](const std::vector<std::string>& changed, ParamValues& values,
+                                                 std::string& why) { return applyTuning(changed, values, why); });
 
   state_msg_.joint_names = joints_;
   state_msg_.base_frame = ctx_.model->baseLink();
@@ -281,7 +280,7 @@ void ArmInterface::onGoal(GoalHandle gh) {
     traj.goal_time_tolerance = gtt > 0.0 ? gtt : -1.0;
   }
   if (!c) {
-    reject(c.kind == Check::kInvalidJoints   ? Result::INVALID_JOINTS
+    reject(c.kind == Check::kInvalidJoints  ? Result::INVALID_JOINTS
            : c.kind == Check::kOldTimestamp ? Result::OLD_HEADER_TIMESTAMP
                                             : Result::INVALID_GOAL,
            c.reason);
@@ -377,8 +376,8 @@ void ArmInterface::onMonitor(const ros::WallTimerEvent&) {
     reported_rejections_ = fb.commands_rejected;
   }
   if (fb.controller_faults > reported_faults_) {
-    ROS_ERROR("[%s] controller fault (%s): safe command g(q) - D*dq this cycle, %llu faults so far",
-              ctx_.name.c_str(), toString(fb.control_status), static_cast<unsigned long long>(fb.controller_faults));
+    ROS_ERROR("[%s] controller fault (%s): safe command g(q) - D*dq this cycle, %llu faults so far", ctx_.name.c_str(),
+              toString(fb.control_status), static_cast<unsigned long long>(fb.controller_faults));
     reported_faults_ = fb.controller_faults;
   }
 
@@ -534,8 +533,8 @@ bool ArmInterface::applyTuning(const std::vector<std::string>& changed, ParamVal
   if (blend_changed) {
     blend = values["blend"];
     ctx_.runtime->sendBlend(blend, ramp);
-    interpolate(ctx_.setup->profile(ctx_.setup->blend_joint_profile), ctx_.setup->profile(ctx_.setup->blend_task_profile),
-                blend, commanded_gains_);
+    interpolate(ctx_.setup->profile(ctx_.setup->blend_joint_profile),
+                ctx_.setup->profile(ctx_.setup->blend_task_profile), blend, commanded_gains_);
     gainsToValues(commanded_gains_, joints_, values);  // show the gains the blend leads to
     profile = "blend";
   }

@@ -18,8 +18,8 @@ double upper(double generous, double initial) { return std::max(generous, 4.0 * 
 
 }  // namespace
 
-TuningLayout makeTuningLayout(const std::vector<std::string>& joints, const GainSet& g, double blend,
-                              double ramp_time, const InputLimits& limits) {
+TuningLayout makeTuningLayout(const std::vector<std::string>& joints, const GainSet& g, double blend, double ramp_time,
+                              const InputLimits& limits) {
   TuningLayout L;
   L.groups.push_back("motion");
   L.groups.insert(L.groups.end(), joints.begin(), joints.end());

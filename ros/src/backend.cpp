@@ -110,8 +110,8 @@ std::unique_ptr<HardwareInterface> makeBackend(const std::string& name, const ro
     if (it == registry().end()) {
       std::string known;
       for (const auto& kv : registry()) known += (known.empty() ? "" : ", ") + kv.first;
-      throw BackendError("unknown backend '" + name + "'; registered backends: " +
-                         (known.empty() ? "none (built without the simulator)" : known));
+      throw BackendError("unknown backend '" + name +
+                         "'; registered backends: " + (known.empty() ? "none (built without the simulator)" : known));
     }
     factory = it->second;
   }

@@ -141,7 +141,8 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   iface.cartesian_rate = positiveParam(pnh_, "cartesian/rate", 250.0);
   iface.cartesian_timeout = positiveParam(pnh_, "cartesian/timeout", 0.5);
   iface.cartesian.pose_gain = positiveParam(pnh_, "cartesian/pose_gain", iface.cartesian.pose_gain);
-  iface.cartesian.max_linear_speed = positiveParam(pnh_, "cartesian/max_linear_speed", iface.cartesian.max_linear_speed);
+  iface.cartesian.max_linear_speed =
+      positiveParam(pnh_, "cartesian/max_linear_speed", iface.cartesian.max_linear_speed);
   iface.cartesian.max_angular_speed =
       positiveParam(pnh_, "cartesian/max_angular_speed", iface.cartesian.max_angular_speed);
   iface.cartesian.posture_gain = nonNegativeParam(pnh_, "cartesian/posture_gain", iface.cartesian.posture_gain);
@@ -168,7 +169,8 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
     o.nominal_period = period;
     controllers_.push_back(std::make_unique<CompliantController>(model, o, s.profile(profile)));
     controllers_.back()->setBlendProfiles(s.profile(s.blend_joint_profile), s.profile(s.blend_task_profile));
-    FollowerConfig fc = followerConfigFor(model, static_cast<std::size_t>(max_points), max_acceleration, default_velocity);
+    FollowerConfig fc =
+        followerConfigFor(model, static_cast<std::size_t>(max_points), max_acceleration, default_velocity);
     fc.stream_timeout = stream_timeout;
     fc.stream_min_horizon = stream_min_horizon;
     fc.stop_min_duration = stop_min_duration;
@@ -207,7 +209,8 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   std::vector<ArmRuntime*> runtimes;
   for (auto& r : runtimes_) runtimes.push_back(r.get());
   loop_ = std::make_unique<ControlLoop>(*hardware_, runtimes, lo);
-  if (!telemetry_csv.empty()) telemetry_ = std::make_unique<TelemetryLogger>(*loop_, telemetry_csv, telemetry_csv + ".fault");
+  if (!telemetry_csv.empty())
+    telemetry_ = std::make_unique<TelemetryLogger>(*loop_, telemetry_csv, telemetry_csv + ".fault");
 
   const int js_decimation = param(pnh_, "joint_states_decimation", 1);
   const int state_decimation = param(pnh_, "state_decimation", 10);
@@ -260,9 +263,10 @@ void CompliantNode::stop() {
   ROS_INFO(
       "compliant_control_node: loop ended (%s) after %llu cycles; overruns %llu, compute mean %.1f us / p99 %.1f us / "
       "max %.1f us, wake latency p99 %.1f us, controller faults %llu, snapshots dropped %llu%s%s",
-      toString(st.stop_reason), static_cast<unsigned long long>(st.cycles), static_cast<unsigned long long>(st.overruns),
-      st.compute.mean * 1e6, st.compute.p99 * 1e6, st.compute.max * 1e6, st.wake_latency.p99 * 1e6,
-      static_cast<unsigned long long>(st.controller_faults), static_cast<unsigned long long>(recorder_->dropped()),
+      toString(st.stop_reason), static_cast<unsigned long long>(st.cycles),
+      static_cast<unsigned long long>(st.overruns), st.compute.mean * 1e6, st.compute.p99 * 1e6, st.compute.max * 1e6,
+      st.wake_latency.p99 * 1e6, static_cast<unsigned long long>(st.controller_faults),
+      static_cast<unsigned long long>(recorder_->dropped()),
       st.realtime.notice.empty() ? "" : "; real-time: ", st.realtime.notice.c_str());
 }
 

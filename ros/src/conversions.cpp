@@ -27,8 +27,8 @@ Check toJointTrajectory(const trajectory_msgs::JointTrajectory& msg, const std::
                         double start_time, bool allow_partial, JointTrajectory& out) {
   out = JointTrajectory();
   if (msg.joint_names.empty() && !msg.points.empty())
-    return Check::fail(Check::kInvalidJoints, "joint_names is empty but the trajectory has " +
-                                                  std::to_string(msg.points.size()) + " points");
+    return Check::fail(Check::kInvalidJoints,
+                       "joint_names is empty but the trajectory has " + std::to_string(msg.points.size()) + " points");
   std::vector<std::string> unknown, duplicate;
   for (std::size_t i = 0; i < msg.joint_names.size(); ++i) {
     if (indexOf(arm_joints, msg.joint_names[i]) < 0) unknown.push_back(msg.joint_names[i]);
@@ -38,8 +38,7 @@ Check toJointTrajectory(const trajectory_msgs::JointTrajectory& msg, const std::
   if (!unknown.empty())
     return Check::fail(Check::kInvalidJoints, "unknown joint name(s) " + joinNames(unknown) +
                                                   "; this arm's joints are " + joinNames(arm_joints));
-  if (!duplicate.empty())
-    return Check::fail(Check::kInvalidJoints, "duplicate joint name(s) " + joinNames(duplicate));
+  if (!duplicate.empty()) return Check::fail(Check::kInvalidJoints, "duplicate joint name(s) " + joinNames(duplicate));
   if (!allow_partial && !msg.points.empty()) {
     std::vector<std::string> missing;
     for (const auto& j : arm_joints)
@@ -68,16 +67,17 @@ Check toJointTrajectory(const trajectory_msgs::JointTrajectory& msg, const std::
 }
 
 Check toTolerances(const std::vector<control_msgs::JointTolerance>& in, const std::vector<std::string>& arm_joints,
-                   const Eigen::VectorXd& default_position, const Eigen::VectorXd& default_velocity,
-                   const char* field, std::vector<JointTolerance>& out) {
+                   const Eigen::VectorXd& default_position, const Eigen::VectorXd& default_velocity, const char* field,
+                   std::vector<JointTolerance>& out) {
   out.clear();
   for (const auto& t : in) {
     const int j = indexOf(arm_joints, t.name);
-    if (j < 0)
-      return Check::fail(Check::kInvalidJoints, std::string(field) + ": unknown joint '" + t.name + "'");
+    if (j < 0) return Check::fail(Check::kInvalidJoints, std::string(field) + ": unknown joint '" + t.name + "'");
     if (!finite(t.position) || !finite(t.velocity) || !finite(t.acceleration))
       return Check::fail(Check::kInvalidGoal, std::string(field) + " of joint '" + t.name + "': not finite");
-    auto pick = [](double ros_value, double dflt) { return ros_value > 0.0 ? ros_value : ros_value < 0.0 ? 0.0 : dflt; };
+    auto pick = [](double ros_value, double dflt) {
+      return ros_value > 0.0 ? ros_value : ros_value < 0.0 ? 0.0 : dflt;
+    };
     JointTolerance c;
     c.name = t.name;
     c.position = pick(t.position, default_position.size() > j ? default_position[j] : 0.0);
@@ -99,8 +99,7 @@ Check checkLimits(const JointTrajectory& t, const std::vector<std::string>& arm_
       if (!finite(x))
         return Check::fail(Check::kInvalidGoal, "points[" + std::to_string(k) + "].positions of joint '" +
                                                     t.joint_names[i] + "': not finite");
-      if (!lim.continuous[j] &&
-          (x < lim.lower[j] + lim.position_margin || x > lim.upper[j] - lim.position_margin)) {
+      if (!lim.continuous[j] && (x < lim.lower[j] + lim.position_margin || x > lim.upper[j] - lim.position_margin)) {
         std::ostringstream s;
         s << "points[" << k << "].positions of joint '" << t.joint_names[i] << "': " << x << " rad beyond the limits ["
           << lim.lower[j] << ", " << lim.upper[j] << "]";

@@ -11,9 +11,12 @@ namespace {
 
 const char* typeName(ReconfigureParam::Type t) {
   switch (t) {
-    case ReconfigureParam::Type::kDouble: return "double";
-    case ReconfigureParam::Type::kInt: return "int";
-    case ReconfigureParam::Type::kBool: return "bool";
+    case ReconfigureParam::Type::kDouble:
+      return "double";
+    case ReconfigureParam::Type::kInt:
+      return "int";
+    case ReconfigureParam::Type::kBool:
+      return "bool";
   }
   return "double";
 }
@@ -22,14 +25,18 @@ const char* typeName(ReconfigureParam::Type t) {
 
 ReconfigureServer::ReconfigureServer(const ros::NodeHandle& nh, std::vector<std::string> groups,
                                      std::vector<ReconfigureParam> params, Apply apply)
-    : nh_(nh), ns_(nh.getNamespace()), groups_(std::move(groups)), params_(std::move(params)), apply_(std::move(apply)) {
+    : nh_(nh),
+      ns_(nh.getNamespace()),
+      groups_(std::move(groups)),
+      params_(std::move(params)),
+      apply_(std::move(apply)) {
   std::set<std::string> names;
   for (const auto& p : params_) {
-    if (!names.insert(p.name).second) throw std::invalid_argument("ReconfigureServer: duplicate parameter '" + p.name + "'");
+    if (!names.insert(p.name).second)
+      throw std::invalid_argument("ReconfigureServer: duplicate parameter '" + p.name + "'");
     if (!p.group.empty() && std::find(groups_.begin(), groups_.end(), p.group) == groups_.end())
       throw std::invalid_argument("ReconfigureServer: parameter '" + p.name + "': unknown group '" + p.group + "'");
-    if (!(p.min <= p.max))
-      throw std::invalid_argument("ReconfigureServer: parameter '" + p.name + "': min > max");
+    if (!(p.min <= p.max)) throw std::invalid_argument("ReconfigureServer: parameter '" + p.name + "': min > max");
     values_[p.name] = clampTo(p, p.value);
   }
 }
@@ -143,8 +150,8 @@ bool ReconfigureServer::onSet(dynamic_reconfigure::Reconfigure::Request& req,
       }
       const double c = clampTo(*p, v);
       if (c != v)
-        ROS_WARN("%s: set_parameters: %s = %g is outside [%g, %g]; clamped to %g", ns_.c_str(), name.c_str(), v,
-                 p->min, p->max, c);
+        ROS_WARN("%s: set_parameters: %s = %g is outside [%g, %g]; clamped to %g", ns_.c_str(), name.c_str(), v, p->min,
+                 p->max, c);
       if (c != proposed[name]) {
         proposed[name] = c;
         if (std::find(changed.begin(), changed.end(), name) == changed.end()) changed.push_back(name);
@@ -161,8 +168,7 @@ bool ReconfigureServer::onSet(dynamic_reconfigure::Reconfigure::Request& req,
       if (apply_(changed, proposed, why)) {
         // apply_ may have adjusted values that were not in the request (e.g. gains following a blend).
         for (const auto& kv : proposed)
-          if (values_[kv.first] != kv.second &&
-              std::find(changed.begin(), changed.end(), kv.first) == changed.end())
+          if (values_[kv.first] != kv.second && std::find(changed.begin(), changed.end(), kv.first) == changed.end())
             changed.push_back(kv.first);
         values_ = proposed;
       } else {
@@ -243,7 +249,8 @@ dynamic_reconfigure::ConfigDescription ReconfigureServer::description() const {
     pd.description = p.description;
     pd.edit_method = "";
     std::size_t g = 0;
-    if (!p.group.empty()) g = static_cast<std::size_t>(std::find(groups_.begin(), groups_.end(), p.group) - groups_.begin()) + 1;
+    if (!p.group.empty())
+      g = static_cast<std::size_t>(std::find(groups_.begin(), groups_.end(), p.group) - groups_.begin()) + 1;
     groups[g].parameters.push_back(pd);
     mins[p.name] = p.min;
     maxs[p.name] = p.max;

@@ -142,7 +142,7 @@ TEST(RosConversions, ToleranceConventions) {
   in[0].name = "a";
   in[0].position = 0.05;  // set
   in[1].name = "b";
-  in[1].position = 0.0;   // default
+  in[1].position = 0.0;  // default
   in[2].name = "c";
   in[2].position = -1.0;  // off
   std::vector<JointTolerance> out;

@@ -52,14 +52,14 @@ using compliant_control_ros::SwitchProfile;
 
 // What the node built for one arm; all of it outlives the ArmInterface.
 struct ArmContext {
-  std::string name;                // the arm (ArmRuntime name)
-  std::string ns;                  // ROS namespace of the arm (default: the name)
-  const RobotModel* model = nullptr;       // the chain the controller runs on (from robot_description)
-  const ArmSetup* setup = nullptr;         // options and gain profiles
+  std::string name;                   // the arm (ArmRuntime name)
+  std::string ns;                     // ROS namespace of the arm (default: the name)
+  const RobotModel* model = nullptr;  // the chain the controller runs on (from robot_description)
+  const ArmSetup* setup = nullptr;    // options and gain profiles
   ArmRuntime* runtime = nullptr;
-  FollowerConfig follower_config;          // as given to the runtime (limits, default tolerances)
+  FollowerConfig follower_config;  // as given to the runtime (limits, default tolerances)
   std::string initial_profile;
-  std::string root_frame;                  // the URDF's root link (accepted as a target_pose frame)
+  std::string root_frame;  // the URDF's root link (accepted as a target_pose frame)
 };
 
 struct ArmInterfaceOptions {
@@ -156,7 +156,7 @@ class ArmInterface {
   ros::Time latest_stamp_;
   std::string profile_name_;
   double blend_value_ = std::numeric_limits<double>::quiet_NaN();
-  ControllerState state_msg_;  // publisher thread only
+  ControllerState state_msg_;                   // publisher thread only
   std::unique_ptr<KinematicsData> kinematics_;  // publisher thread only (tool poses)
 };
 

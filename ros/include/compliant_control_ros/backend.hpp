@@ -32,8 +32,8 @@ class BackendError : public std::runtime_error {
 
 // `params` is the backend's own parameter namespace (~<backend name>/, e.g. ~sim/); `arms` the arms the
 // loop will drive, in loop order. The returned hardware must report exactly these arms, with these joints.
-using BackendFactory = std::function<std::unique_ptr<HardwareInterface>(
-    const ros::NodeHandle& params, const std::vector<ArmDescription>& arms)>;
+using BackendFactory = std::function<std::unique_ptr<HardwareInterface>(const ros::NodeHandle& params,
+                                                                        const std::vector<ArmDescription>& arms)>;
 
 // Non-real-time. Registering a name twice replaces the factory.
 void registerBackend(const std::string& name, BackendFactory factory);

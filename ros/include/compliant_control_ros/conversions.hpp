@@ -22,10 +22,10 @@ namespace compliant::ros_bridge {
 // Limits the ROS side enforces on incoming commands, on top of the URDF limits the follower checks.
 // Tuned at runtime through dynamic_reconfigure. Vectors (n), the arm's joint order.
 struct InputLimits {
-  Eigen::VectorXd lower, upper;   // URDF position limits [rad]
-  std::vector<bool> continuous;   // position limits do not apply
-  Eigen::VectorXd max_velocity;   // [rad/s], ≤ the URDF's
-  double position_margin = 0.0;   // [rad] keep commands this far inside [lower, upper]
+  Eigen::VectorXd lower, upper;  // URDF position limits [rad]
+  std::vector<bool> continuous;  // position limits do not apply
+  Eigen::VectorXd max_velocity;  // [rad/s], ≤ the URDF's
+  double position_margin = 0.0;  // [rad] keep commands this far inside [lower, upper]
 };
 
 // Outcome of a conversion: ok, or why not (and which FollowJointTrajectory error code it maps to).
@@ -46,8 +46,8 @@ Check toJointTrajectory(const trajectory_msgs::JointTrajectory& msg, const std::
 // FollowJointTrajectory tolerances → the follower's: a positive value sets the bound, 0 keeps the server's
 // default (from `defaults`, follower order), −1 (any negative value) switches that check off.
 Check toTolerances(const std::vector<control_msgs::JointTolerance>& in, const std::vector<std::string>& arm_joints,
-                   const Eigen::VectorXd& default_position, const Eigen::VectorXd& default_velocity,
-                   const char* field, std::vector<JointTolerance>& out);
+                   const Eigen::VectorXd& default_position, const Eigen::VectorXd& default_velocity, const char* field,
+                   std::vector<JointTolerance>& out);
 
 // Checks a converted trajectory against the ROS-side limits (margin inside the position limits, tuned
 // velocity limits). Unnamed joints are not checked.

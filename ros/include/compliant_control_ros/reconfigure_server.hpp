@@ -24,7 +24,7 @@ namespace compliant::ros_bridge {
 
 struct ReconfigureParam {
   enum class Type { kDouble, kInt, kBool };
-  std::string name;         // unique in the server
+  std::string name;  // unique in the server
   Type type = Type::kDouble;
   double min = 0.0, max = 1.0;
   double value = 0.0;       // initial / default (bool: 0 or 1)

@@ -20,15 +20,15 @@ class RecordingHardware;
 
 // One arm in one cycle. Vectors (n), the arm's joint order.
 struct ArmSnapshot {
-  Eigen::VectorXd q_d, dq_d, ddq_d;  // desired [rad, rad/s, rad/s²]
-  Eigen::VectorXd q, dq;             // measured [rad, rad/s]
-  Eigen::VectorXd tau_J;             // measured joint torque, robot sign convention [N·m]
+  Eigen::VectorXd q_d, dq_d, ddq_d;          // desired [rad, rad/s, rad/s²]
+  Eigen::VectorXd q, dq;                     // measured [rad, rad/s]
+  Eigen::VectorXd tau_J;                     // measured joint torque, robot sign convention [N·m]
   Eigen::VectorXd tau, tau_q, tau_x, tau_f;  // command and its parts [N·m]
-  ArmFeedback status;                // the arm's status as of this cycle (goal, mode, counters)
+  ArmFeedback status;                        // the arm's status as of this cycle (goal, mode, counters)
   ControlStatus control_status = ControlStatus::kOk;
   GainSet gains_target, gains_active;
   bool gains_ramping = false;
-  char last_rejection[192] = {0};    // the follower's reason for the last refused command
+  char last_rejection[192] = {0};  // the follower's reason for the last refused command
 
   ArmSnapshot() = default;
   explicit ArmSnapshot(const GainSet& gains_shape);
@@ -36,7 +36,7 @@ struct ArmSnapshot {
 
 struct LoopSnapshot {
   std::uint64_t cycle = 0;
-  double t = 0.0;                // [s] loop clock
+  double t = 0.0;                 // [s] loop clock
   bool for_joint_states = false;  // taken on a /joint_states cycle
   bool for_state = false;         // taken on a controller-state cycle
   std::vector<ArmSnapshot> arms;
