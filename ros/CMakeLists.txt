@@ -43,6 +43,16 @@ if(NOT TARGET compliant::runtime)
   add_message_files(DIRECTORY msg FILES GainSet.msg ControllerState.msg)
   add_service_files(DIRECTORY srv FILES SwitchProfile.srv)
   generate_messages(DEPENDENCIES ${_compliant_ros_msg_deps})
+  # frank_sim.launch finds models/ and config/ through COMPLIANT_CONTROL_ROOT: the installed
+  # share/compliant_control when there is one, else the repository this package sits in (symlinks resolved).
+  get_filename_component(_share "${compliant_control_DIR}/../../../share/compliant_control" ABSOLUTE)
+  get_filename_component(_repo "${CMAKE_CURRENT_SOURCE_DIR}/.." REALPATH)
+  if(EXISTS "${_share}/config/frank.yaml")
+    set(COMPLIANT_CONTROL_ROOT "${_share}")
+  else()
+    set(COMPLIANT_CONTROL_ROOT "${_repo}")
+  endif()
+  catkin_add_env_hooks(50.compliant_control_root SHELLS sh DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/env-hooks)
   catkin_package(CATKIN_DEPENDS message_runtime ${_compliant_ros_components} control_msgs)
 
   add_library(compliant_ros_bridge STATIC ${_compliant_ros_sources})

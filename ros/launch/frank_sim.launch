@@ -2,10 +2,10 @@
 <!-- The simulated Frank (two Gen3 arms, MuJoCo in-process) under compliant control:
        roslaunch compliant_control_ros frank_sim.launch [rviz:=true]
      compliant_control_node (1 kHz loop, topics / action / dynamic_reconfigure per arm) + robot_state_publisher.
-     `repo` is the compliant_control repository (models/, config/): ros/.. by default; pass it when the package
-     is used from a catkin workspace through a symlink. -->
+     `repo` holds compliant_control's models/ and config/: $COMPLIANT_CONTROL_ROOT (set by build/ros_devel/setup.sh,
+     or by the package's catkin environment hook), else ros/.. . -->
 <launch>
-  <arg name="repo" default="$(find compliant_control_ros)/.."/>
+  <arg name="repo" default="$(eval optenv('COMPLIANT_CONTROL_ROOT', find('compliant_control_ros') + '/..'))"/>
   <arg name="urdf" default="$(arg repo)/models/frank.urdf"/>
   <arg name="mjcf" default="$(arg repo)/models/frank.xml"/>
   <arg name="controller_config" default="$(arg repo)/config/frank.yaml"/>
