@@ -168,6 +168,18 @@ def max_abs(values):
 
 # --------------------------------------------------------------------------------------------------------
 
+def test_message_definitions(_mon):
+    # The Python side of the control_msgs stand-in (or the system's control_msgs): published MD5 sums.
+    import control_msgs.msg as cm
+    expected = {"FollowJointTrajectoryAction": "bc4f9b743838566551c0390c65f1a248",
+                "FollowJointTrajectoryActionGoal": "cff5c1d533bf2f82dd0138d57f4304bb",
+                "FollowJointTrajectoryActionResult": "c4fb3b000dc9da4fd99699380efcc5d9",
+                "FollowJointTrajectoryActionFeedback": "d8920dc4eae9fc107e00999cce4be641",
+                "JointTolerance": "f544fe9c16cf04547e135dd6063ff5be"}
+    wrong = {k: getattr(cm, k)._md5sum for k, v in expected.items() if getattr(cm, k)._md5sum != v}
+    check("control_msgs (Python) MD5 sums match the published ones", not wrong, str(wrong) if wrong else "")
+
+
 def test_joint_states(mon):
     deadline = time.time() + 10.0
     while mon.js_last is None and time.time() < deadline:
@@ -509,7 +521,7 @@ def main():
     time.sleep(1.0)
     write_node_pids(args.pid_file)
     started = time.time()
-    for test in (test_joint_states, test_slow_subscriber, test_dynparam, test_profiles, test_streaming, test_command,
+    for test in (test_message_definitions, test_joint_states, test_slow_subscriber, test_dynparam, test_profiles, test_streaming, test_command,
                  test_action, test_target_pose, test_bad_input):
         try:
             test(mon)
