@@ -125,6 +125,7 @@ struct ScenarioRun::Impl {
     return -1;
   }
   void sendDue(double t);
+  void expectStatic();
   void record(const ControlLoop& l);
   static void hook(void* user, const ControlLoop& l, std::uint64_t) { static_cast<Impl*>(user)->record(l); }
 
@@ -142,6 +143,8 @@ struct ScenarioRun::Impl {
   PinInsertionSource* pin = nullptr;
   int pin_arm = -1, tip_site = -1, pin_body = -1;
   double real_hole_z = 0.0, max_depth = 0.0, max_force = 0.0;
+  // The first disturbance's static response predicted by the controller's linearised spring [m].
+  double expected_tool = -1.0, expected_point = -1.0;
   // Record.
   std::vector<Sample> samples;
   std::vector<float> controller_us, cycle_us;
@@ -293,12 +296,55 @@ ScenarioRun::Impl::Impl(const Scenario& scenario, int run, const VariantSpec* v)
   sendDue(plant->time() + 1e-9);
 
   for (const auto& d : s.disturbances) dist_body.push_back(plant->bodyId(d.body));
+  if (!s.disturbances.empty()) expectStatic();
 
   total = static_cast<std::size_t>(std::llround(s.duration / period));
   samples.reserve(total + 2);
   controller_us.reserve(total + 2);
   cycle_us.reserve(total + 2);
   for (auto& p : prev_tau) p.setZero();
+}
+
+// The static response to the first disturbance that the controller's gains predict at the initial
+// configuration (the arm's linearised spring; gravity is compensated and friction observed, so neither
+// enters):  (K_q' + J_tᵀ K_x J_t) δq = J_pᵀ F,  δx_tool = J_t,pos δq,  δp = J_p δq,
+// with J_t the tool Jacobian (controller model, base-aligned), J_p the point Jacobian of the push point
+// (MuJoCo, rotated into the base frame), K_q' = (I − J_t⁺J_t) K_q with null-space projection, else K_q.
+void ScenarioRun::Impl::expectStatic() {
+  const DisturbanceSpec& ds = s.disturbances.front();
+  const int ai = armIndex(prefixOf(ds.body));
+  if (ai < 0) return;
+  const Arm& a = arms[static_cast<std::size_t>(ai)];
+  const PlantArm& pa = plant->arm(static_cast<std::size_t>(ai));
+  const mjModel* m = plant->model();
+  const mjData* d = plant->data();
+  Eigen::VectorXd q(kN);
+  for (int j = 0; j < kN; ++j) q[j] = d->qpos[pa.qpos_adr[static_cast<std::size_t>(j)]];
+  KinematicsData kin(a.setup->model);
+  kin.compute(q, KinematicsData::kJacobian);
+  const Jacobian& Jt = kin.jacobian();
+  const int b = dist_body.front();
+  Eigen::Matrix3d R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R(r, c) = d->xmat[9 * b + 3 * r + c];
+  const Eigen::Vector3d point = Eigen::Vector3d(d->xpos + 3 * b) + R * ds.offset;
+  std::vector<mjtNum> jp(3 * static_cast<std::size_t>(m->nv)), jr(jp.size());
+  mj_jac(m, d, jp.data(), jr.data(), point.data(), b);
+  const Eigen::Matrix3d Rb = a.base.linear();  // world → base: Rbᵀ
+  Eigen::Matrix<double, 3, kN> Jp_world;
+  for (int r = 0; r < 3; ++r)
+    for (int j = 0; j < kN; ++j) Jp_world(r, j) = jp[static_cast<std::size_t>(r * m->nv + pa.dof_adr[static_cast<std::size_t>(j)])];
+  const Eigen::Matrix<double, 3, kN> Jp = Rb.transpose() * Jp_world;
+  const GainSet& g = a.controller->activeGains();
+  Eigen::MatrixXd Kq = g.joint_stiffness.asDiagonal();
+  if (a.controller->options().null_space_projection) {
+    const Eigen::Matrix<double, 6, 6> JJt = Jt * Jt.transpose();
+    Kq = (Eigen::MatrixXd::Identity(kN, kN) - Jt.transpose() * JJt.inverse() * Jt) * Kq;
+  }
+  const Eigen::MatrixXd K = Kq + Jt.transpose() * g.task_stiffness * Jt;
+  const Eigen::VectorXd dq = K.fullPivLu().solve(Jp.transpose() * (Rb.transpose() * ds.force));
+  expected_tool = (Jt.topRows<3>() * dq).norm();
+  expected_point = (Jp * dq).norm();
 }
 
 // Sends every schedule event due at or before t (the hook sends those of the next cycle).
@@ -498,6 +544,10 @@ void Runner::evaluateRun(ScenarioRun::Impl& sim, int run, const VariantSpec* var
       per_run_["tool_peak_deviation_mm"].push_back(dev_peak * 1e3);
       per_run_["elbow_peak_displacement_mm"].push_back(body_peak * 1e3);
       per_run_["joint_return_error_rad"].push_back(joint_ret);
+      if (sim.expected_tool >= 0.0) {
+        per_run_["expected_tool_deviation_mm"].push_back(sim.expected_tool * 1e3);
+        per_run_["expected_elbow_displacement_mm"].push_back(sim.expected_point * 1e3);
+      }
       // Expected spring deflection |F| / (dᵀ K_x d), with the arm's task stiffness (position block).
       const Eigen::Matrix3d K = sim.arms[ai].controller->activeGains().task_stiffness.topLeftCorner<3, 3>();
       const double f = ds.force.norm();
@@ -649,7 +699,7 @@ RunReport Runner::run() {
   for (const auto& kv : per_run_) {
     const std::string& k = kv.first;
     if (k == "success_rate" || k == "insertion_depth_mm" || k.rfind("rmse_mm_", 0) == 0 ||
-        k == "expected_deflection_mm" || k.find("follow_rmse") != std::string::npos) {
+        k.rfind("expected_", 0) == 0 || k.find("follow_rmse") != std::string::npos) {
       all.emplace_back(k, mean(kv.second));
     } else if (k == "searches") {
       double s = 0;

@@ -28,9 +28,9 @@ void minimumJerk(double tau, double& s, double& ds, double& dds) {
 // ---- WorldPoseTracker ----
 
 CartesianFrontEndOptions WorldPoseTracker::defaultOptions() {
+  // The front-end's own speed limits (0.25 m/s, 1 rad/s): no scenario path is faster, except the pin
+  // routine's 3 mm step of z* at contact, which the limit spreads over 12 cycles instead of one.
   CartesianFrontEndOptions o;
-  o.max_linear_speed = 1.0;   // [m/s] far above any scenario motion: the limit never shapes a scenario path
-  o.max_angular_speed = 3.0;  // [rad/s]
   o.posture_gain = 10.0;      // [1/s]
   return o;
 }

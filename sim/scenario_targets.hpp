@@ -47,7 +47,7 @@ class WorldPoseTracker {
   const Eigen::Isometry3d& base() const { return base_; }  // base link in the world
   const CartesianFrontEnd& frontEnd() const { return front_end_; }
 
-  // Options the scenarios use: speed limits well above any scenario motion, posture gain 10 /s.
+  // Options the scenarios use: the front-end's default speed limits, posture gain 10 /s.
   static CartesianFrontEndOptions defaultOptions();
 
  private:
