@@ -5,7 +5,7 @@
 
 # The arms: each gets /<namespace>/compliant_controller/... . base_link / tip_link / profile default to the
 # controller configuration's arm of the same name (or `config_arm`); `joints`, when given, must equal the
-# chain base_link → tip_link of robot_description (a check, not a choice).
+# chain base_link -> tip_link of robot_description (a check, not a choice).
 arms:
   - name: left
     base_link: left_base_link
@@ -42,9 +42,8 @@ constraints:
   goal_time: 1.0
   stopped_velocity_tolerance: 0.0
 
-cartesian:                   # target_pose → CartesianFrontEnd (damped least squares, null-space posture)
-  rate: 250                  # [Hz]
-  timeout: 0.5               # [s] without a pose: stop smoothly and hold
+cartesian:                   # target_pose -> CartesianFrontEnd in the loop (damped least squares, null-space posture)
+  timeout: 0.5               # [s] without a pose: hand back to the follower, stop smoothly and hold
   pose_gain: 10.0            # [1/s]
   max_linear_speed: 0.25     # [m/s]
   max_angular_speed: 1.0     # [rad/s]

@@ -49,8 +49,7 @@ ArmInterface::ArmInterface(const ros::NodeHandle& node, ArmContext context, cons
       options_(std::move(options)),
       joints_(ctx_.runtime->jointNames()),
       nh_(node, (ctx_.ns.empty() ? ctx_.name : ctx_.ns) + "/compliant_controller"),
-      setpoint_(),
-      cartesian_target_(static_cast<Eigen::Index>(joints_.size())) {
+      setpoint_() {
   nh_.setCallbackQueue(&queue_);
   const std::size_t n = joints_.size();
   const FollowerConfig& fc = ctx_.follower_config;
@@ -68,7 +67,7 @@ ArmInterface::ArmInterface(const ros::NodeHandle& node, ArmContext context, cons
   if (ctx_.initial_profile == ctx_.setup->blend_joint_profile) blend_value_ = 0.0;
   if (ctx_.initial_profile == ctx_.setup->blend_task_profile) blend_value_ = 1.0;
 
-  cartesian_ = std::make_unique<CartesianFrontEnd>(*ctx_.model, options_.cartesian);
+  cartesian_ = std::make_unique<CartesianPoseSource>(*ctx_.model, options_.cartesian, options_.loop_period);
 
   command_sub_ = nh_.subscribe("command", 10, &ArmInterface::onCommand, this);
   setpoint_sub_ = nh_.subscribe("setpoint", 10, &ArmInterface::onSetpoint, this, ros::TransportHints().tcpNoDelay());
@@ -97,8 +96,6 @@ void ArmInterface::start() {
   reconfigure_->start();
   action_server_->start();
   monitor_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / options_.monitor_rate), &ArmInterface::onMonitor, this);
-  cartesian_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / options_.cartesian_rate),
-                                         &ArmInterface::onCartesianStep, this, false, false);
   spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
   spinner_->start();
   ROS_INFO("[%s] serving %s (%zu joints: %s), initial profile '%s'", ctx_.name.c_str(), nh_.getNamespace().c_str(),
@@ -111,7 +108,6 @@ void ArmInterface::shutdown() {
     spinner_.reset();
   }
   monitor_timer_.stop();
-  cartesian_timer_.stop();
   if (has_goal_) {
     Result r;
     r.error_code = Result::INVALID_GOAL;
@@ -153,13 +149,13 @@ void ArmInterface::onCommand(const trajectory_msgs::JointTrajectory::ConstPtr& m
     ROS_ERROR("[%s] command rejected: %s; the arm keeps its current motion", ctx_.name.c_str(), c.reason.c_str());
     return;
   }
+  stopCartesian(false, "a trajectory on command");  // the trajectory runs once the hand-back is over
   std::uint64_t seq = 0;
   const Validation v = ctx_.runtime->sendTrajectory(traj, &seq);
   if (!v) {
     ROS_ERROR("[%s] command rejected: %s; the arm keeps its current motion", ctx_.name.c_str(), v.reason.c_str());
     return;
   }
-  stopCartesian(false, "a trajectory on command");
   if (has_goal_) cancelGoal("preempted by a trajectory on the command topic");
   ROS_DEBUG("[%s] trajectory %llu accepted (%zu points)", ctx_.name.c_str(), static_cast<unsigned long long>(seq),
             traj.points.size());
@@ -186,49 +182,15 @@ void ArmInterface::onTargetPose(const geometry_msgs::PoseStamped::ConstPtr& msg)
     reportRefused("target_pose", c.reason);
     return;
   }
-  if (!cartesian_active_) {
-    Eigen::VectorXd q;
-    {
-      std::lock_guard<std::mutex> lock(shared_mutex_);
-      if (!have_snapshot_) {
-        ROS_WARN_THROTTLE(1.0, "[%s] target_pose ignored: no state from the loop yet", ctx_.name.c_str());
-        return;
-      }
-      q = latest_.q_d;
-    }
-    cartesian_->reset(q);
-  }
-  if (!cartesian_->setTarget(pose)) {
-    reportRefused("target_pose", "rotation not orthonormal (refused by the Cartesian front-end)");
-    return;
-  }
-  const ros::WallTime now = ros::WallTime::now();
-  cartesian_last_msg_ = now;
+  cartesian_->setTarget(pose);
+  cartesian_last_msg_ = ros::WallTime::now();
   if (!cartesian_active_) {
     if (has_goal_) cancelGoal("preempted by target_pose");
+    ctx_.runtime->setReferenceSource(cartesian_.get());
     cartesian_active_ = true;
-    cartesian_last_step_ = now;
-    cartesian_timer_.start();
-    ROS_INFO("[%s] target_pose: Cartesian streaming started (base frame %s)", ctx_.name.c_str(),
+    ROS_INFO("[%s] target_pose: Cartesian control started in the loop (poses in %s)", ctx_.name.c_str(),
              ctx_.model->baseLink().c_str());
   }
-}
-
-void ArmInterface::onCartesianStep(const ros::WallTimerEvent&) {
-  if (!cartesian_active_) return;
-  const ros::WallTime now = ros::WallTime::now();
-  if ((now - cartesian_last_msg_).toSec() > options_.cartesian_timeout) {
-    stopCartesian(true, "no target_pose");
-    return;
-  }
-  const double dt = std::min(std::max((now - cartesian_last_step_).toSec(), 1e-4), 0.05);
-  cartesian_last_step_ = now;
-  cartesian_->step(dt, cartesian_target_);
-  setpoint_.positions = cartesian_target_.q;
-  setpoint_.velocities = cartesian_target_.dq;
-  setpoint_.has_velocities = true;
-  setpoint_.time_from_start = 1.0 / options_.cartesian_rate;
-  ctx_.runtime->sendSetpoint(setpoint_);
 }
 
 void ArmInterface::reportRefused(const char* input, const std::string& reason) {
@@ -240,16 +202,17 @@ void ArmInterface::reportRefused(const char* input, const std::string& reason) {
   ROS_ERROR("[%s] %s rejected: %s; the arm keeps its current motion", ctx_.name.c_str(), input, reason.c_str());
 }
 
-void ArmInterface::stopCartesian(bool request_stop, const char* why) {
+void ArmInterface::stopCartesian(bool timed_out, const char* why) {
   if (!cartesian_active_) return;
   cartesian_active_ = false;
-  cartesian_timer_.stop();
-  if (request_stop) {
-    ctx_.runtime->requestStop();
+  // Hand back to the follower: a smooth stop from the source's last output, then hold. Commands sent after
+  // this wait in their channels until the follower holds (ArmRuntime's reference-source semantics).
+  ctx_.runtime->setReferenceSource(nullptr);
+  if (timed_out) {
     ROS_INFO("[%s] target_pose: %s for %.2f s; stopping smoothly and holding", ctx_.name.c_str(), why,
              options_.cartesian_timeout);
   } else {
-    ROS_INFO("[%s] target_pose: Cartesian streaming ended by %s", ctx_.name.c_str(), why);
+    ROS_INFO("[%s] target_pose: Cartesian control ended by %s", ctx_.name.c_str(), why);
   }
 }
 
@@ -296,13 +259,13 @@ void ArmInterface::onGoal(GoalHandle gh) {
     gh.setSucceeded(r, r.error_string);
     return;
   }
+  stopCartesian(false, "a follow_joint_trajectory goal");
   std::uint64_t seq = 0;
   const Validation v = ctx_.runtime->sendTrajectory(traj, &seq);
   if (!v) {
     reject(Result::INVALID_GOAL, v.reason);
     return;
   }
-  stopCartesian(false, "a follow_joint_trajectory goal");
   if (has_goal_) cancelGoal("preempted by a newer goal");
   gh.setAccepted();
   goal_ = gh;
@@ -356,6 +319,8 @@ void ArmInterface::endGoal(int error_code, const std::string& text, bool succeed
 // Feedback from the loop
 
 void ArmInterface::onMonitor(const ros::WallTimerEvent&) {
+  if (cartesian_active_ && (ros::WallTime::now() - cartesian_last_msg_).toSec() > options_.cartesian_timeout)
+    stopCartesian(true, "no target_pose");
   if (ctx_.runtime->pollFeedback(feedback_)) have_feedback_ = true;
   if (!have_feedback_) return;
   const ArmFeedback& fb = feedback_;
@@ -464,7 +429,9 @@ void ArmInterface::onSnapshot(const ArmSnapshot& a, const ros::Time& stamp, bool
   toPoseMsg(kinematics_->tipPose(), m.tool_pose_desired);
   m.cycle = a.status.cycle;
   m.loop_time = a.status.t;
-  m.mode = toString(a.status.mode);
+  m.mode = a.status.reference_source_active ? "cartesian"
+           : a.status.handing_back          ? "stopping"
+                                            : toString(a.status.mode);
   m.goal_state = toString(a.status.goal.state);
   m.goal_reason = a.status.goal.reason;
   m.stream_stale = a.status.stream_stale;

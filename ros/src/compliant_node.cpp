@@ -138,7 +138,7 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   ArmInterfaceOptions iface;
   iface.allow_partial_joints_goal = param(pnh_, "allow_partial_joints_goal", false);
   iface.monitor_rate = positiveParam(pnh_, "monitor_rate", 100.0);
-  iface.cartesian_rate = positiveParam(pnh_, "cartesian/rate", 250.0);
+  iface.loop_period = period;
   iface.cartesian_timeout = positiveParam(pnh_, "cartesian/timeout", 0.5);
   iface.cartesian.pose_gain = positiveParam(pnh_, "cartesian/pose_gain", iface.cartesian.pose_gain);
   iface.cartesian.max_linear_speed =

@@ -79,6 +79,8 @@ void SnapshotRecorder::record(const ControlLoop& loop, std::uint64_t cycle) {
     a.status.mode = m.mode;
     a.status.goal = arm.follower().result();
     a.status.stream_stale = m.stream_stale;
+    a.status.reference_source_active = arm.referenceSource() != nullptr;
+    a.status.handing_back = arm.handingBack();
     a.control_status = m.status;
     const GainSchedule& schedule = arm.controller().gainSchedule();
     a.gains_target = schedule.target();

@@ -417,10 +417,14 @@ def test_target_pose(mon):
     target.pose = st.tool_pose
     target.pose.position.z += 0.03
     t0 = time.time()
+    mode = None
     while time.time() - t0 < 3.0:
         target.header.stamp = rospy.Time.now()
         pub.publish(target)
         time.sleep(0.02)
+        if mode is None and time.time() - t0 > 1.0:
+            mode = mon.latest(arm).mode
+    check("target_pose: the Cartesian source drives the arm in the loop", mode == "cartesian", "mode %s" % mode)
     m = mon.latest(arm)
     p, q = m.tool_pose.position, target.pose.position
     err = math.sqrt((p.x - q.x) ** 2 + (p.y - q.y) ** 2 + (p.z - q.z) ** 2)

@@ -9,7 +9,15 @@
 
 #include "compliant_control_ros/ControllerState.h"
 #include "compliant_control_ros/arm_tuning.hpp"
+#include "compliant_control_ros/backend.hpp"
+#include "compliant_control_ros/cartesian_source.hpp"
 #include "compliant_control_ros/conversions.hpp"
+#include "compliant_control_ros/snapshot.hpp"
+#include "control/config_loader.hpp"
+#include "model/kinematics.hpp"
+#include "runtime/control_loop.hpp"
+#include "runtime/mock_hardware.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace compliant::ros_bridge {
 namespace {
@@ -215,6 +223,75 @@ TEST(RosTuning, LayoutFollowsTheJoints) {
     EXPECT_TRUE(touchesGains({"arm_joint_1_observer_Li"}));
     EXPECT_FALSE(touchesGains({"blend", "ramp_time", "arm_joint_1_velocity_limit", "position_limit_margin"}));
   }
+}
+
+// The parts of the adapter that run in the loop — the snapshot hook (behind RecordingHardware) and the
+// in-loop Cartesian source of target_pose — on Frank's two arms with MockHardware: no allocation per cycle,
+// and the source brings the tool to its target.
+TEST(RosLoopSide, SnapshotHookAndCartesianSourceRunWithoutAllocating) {
+  const ControllerSetup setup = loadControllerSetup(COMPLIANT_SOURCE_DIR "/config/frank.yaml");
+  std::vector<std::unique_ptr<CompliantController>> controllers;
+  std::vector<std::unique_ptr<ArmRuntime>> runtimes;
+  std::vector<ArmRuntime*> arms;
+  std::vector<MockArmConfig> mock;
+  Eigen::VectorXd q0(7);
+  q0 << 0.1, 0.4, -0.2, 1.3, 0.2, 0.7, -0.1;
+  for (const ArmSetup& a : setup.arms) {
+    ControllerOptions o = a.options;
+    o.gravity_source = GravitySource::kNone;  // the mock has no gravity
+    o.torque_sensor_sign = 1.0;
+    controllers.push_back(std::make_unique<CompliantController>(a.model, o, a.profile("joint")));
+    controllers.back()->setBlendProfiles(a.profile(a.blend_joint_profile), a.profile(a.blend_task_profile));
+    runtimes.push_back(std::make_unique<ArmRuntime>(a.name, *controllers.back(), followerConfigFor(a.model, 16)));
+    arms.push_back(runtimes.back().get());
+    MockArmConfig m;
+    m.description = {a.name, a.model.jointNames()};
+    m.q0 = q0;
+    m.damping = Eigen::VectorXd::Constant(7, 0.5);
+    mock.push_back(m);
+  }
+  RecordingHardware hw(std::make_unique<MockHardware>(mock, ClockKind::kSimulated));
+  LoopOptions lo;
+  lo.telemetry_decimation = 0;
+  ControlLoop loop(hw, arms, lo);
+  SnapshotRecorder recorder(loop, hw, 1, 10, 32);
+  recorder.attach(loop);
+  const RobotModel& model = setup.arms[0].model;
+  CartesianPoseSource source(model, CartesianFrontEndOptions{}, lo.period);
+  KinematicsData kin(model);
+  kin.compute(q0, KinematicsData::kPose);
+  Eigen::Isometry3d target = kin.tipPose();
+  target.translation() += Eigen::Vector3d(0.0, 0.0, 0.02);
+
+  auto drain = [&recorder](std::size_t& seen) {
+    while (recorder.queue().front() != nullptr) {
+      ++seen;
+      recorder.queue().pop();
+    }
+  };
+  std::size_t snapshots = 0;
+  for (int k = 0; k < 20; ++k) loop.cycle();
+  drain(snapshots);
+  source.setTarget(target);
+  runtimes[0]->setReferenceSource(&source);
+  for (int k = 0; k < 20; ++k) loop.cycle();  // adopt the source, first steps
+  drain(snapshots);
+  std::size_t allocations = 0;
+  for (int k = 0; k < 3000; ++k) {
+    {
+      test::ScopedAllocationCount count;
+      loop.cycle();
+      allocations += count.count();
+    }
+    if (k % 16 == 0) drain(snapshots);
+  }
+  drain(snapshots);
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_GT(snapshots, 3000u);
+  EXPECT_EQ(recorder.dropped(), 0u);
+  kin.compute(runtimes[0]->desired().q, KinematicsData::kPose);
+  EXPECT_LT((kin.tipPose().translation() - target.translation()).norm(), 1e-3);
+  EXPECT_NE(runtimes[0]->referenceSource(), nullptr);
 }
 
 }  // namespace

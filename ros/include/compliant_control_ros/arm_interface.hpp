@@ -2,7 +2,7 @@
 //
 //   command                  trajectory_msgs/JointTrajectory        → ArmRuntime::sendTrajectory
 //   setpoint                 trajectory_msgs/JointTrajectoryPoint   → ArmRuntime::sendSetpoint (stream)
-//   target_pose              geometry_msgs/PoseStamped              → CartesianFrontEnd → sendSetpoint
+//   target_pose              geometry_msgs/PoseStamped              → CartesianPoseSource, in the loop
 //   follow_joint_trajectory  control_msgs/FollowJointTrajectory action (feedback, tolerances, result codes)
 //   state                    compliant_control_ros/ControllerState
 //   switch_profile           compliant_control_ros/SwitchProfile service → sendGains(profile, ramp)
@@ -36,6 +36,7 @@
 #include "compliant_control_ros/ControllerState.h"
 #include "compliant_control_ros/SwitchProfile.h"
 #include "compliant_control_ros/arm_tuning.hpp"
+#include "compliant_control_ros/cartesian_source.hpp"
 #include "compliant_control_ros/conversions.hpp"
 #include "compliant_control_ros/loop_clock.hpp"
 #include "compliant_control_ros/reconfigure_server.hpp"
@@ -65,8 +66,8 @@ struct ArmContext {
 struct ArmInterfaceOptions {
   bool allow_partial_joints_goal = false;  // accept trajectories that name only some of the joints
   double monitor_rate = 100.0;             // [Hz] feedback polling, goal bookkeeping, action feedback
-  double cartesian_rate = 250.0;           // [Hz] CartesianFrontEnd steps while target_pose streams
-  double cartesian_timeout = 0.5;          // [s] without a target_pose: stop smoothly and hold
+  double loop_period = 0.001;              // [s] of the control loop (the Cartesian source's first dt)
+  double cartesian_timeout = 0.5;          // [s] without a target_pose: hand back, stop smoothly and hold
   CartesianFrontEndOptions cartesian;
 };
 
@@ -81,7 +82,7 @@ class ArmInterface {
 
   // Starts the dynamic_reconfigure server, the action server and the arm's spinner thread.
   void start();
-  // Stops the spinner; the action server aborts an active goal.
+  // Stops the spinner; the action server aborts an active goal. Call before the loop stops.
   void shutdown();
 
   // Publisher thread: a new snapshot of this arm, taken at ROS time `stamp`. Publishes the state message
@@ -105,14 +106,13 @@ class ArmInterface {
   bool onSwitchProfile(SwitchProfile::Request& req, SwitchProfile::Response& res);
   bool applyTuning(const std::vector<std::string>& changed, ParamValues& values, std::string& why);
   void onMonitor(const ros::WallTimerEvent&);
-  void onCartesianStep(const ros::WallTimerEvent&);
 
   // Converts and checks a trajectory (joint names, stamp, limits); `kind` says which error code applies.
   Check prepareTrajectory(const trajectory_msgs::JointTrajectory& msg, JointTrajectory& out) const;
   double loopStartTime(const ros::Time& stamp) const;
   void endGoal(int error_code, const std::string& text, bool succeeded);
   void cancelGoal(const std::string& text);
-  void stopCartesian(bool request_stop, const char* why);
+  void stopCartesian(bool timed_out, const char* why);
   // ROS_ERROR for a refused input; a stream of the same refusal is logged once a second.
   void reportRefused(const char* input, const std::string& reason);
 
@@ -129,7 +129,7 @@ class ArmInterface {
   ros::ServiceServer profile_srv_;
   std::unique_ptr<ActionServer> action_server_;
   std::unique_ptr<ReconfigureServer> reconfigure_;
-  ros::WallTimer monitor_timer_, cartesian_timer_;
+  ros::WallTimer monitor_timer_;
 
   // Arm-thread state.
   InputLimits limits_;
@@ -142,10 +142,9 @@ class ArmInterface {
   bool have_feedback_ = false;
   std::uint64_t reported_rejections_ = 0, reported_faults_ = 0;
   bool reported_stale_ = false;
-  std::unique_ptr<CartesianFrontEnd> cartesian_;
+  std::unique_ptr<CartesianPoseSource> cartesian_;  // lives as long as the loop may call it
   bool cartesian_active_ = false;
-  ros::WallTime cartesian_last_msg_, cartesian_last_step_;
-  JointTarget cartesian_target_;
+  ros::WallTime cartesian_last_msg_;
   std::string last_refusal_;
   ros::WallTime last_refusal_time_;
 
