@@ -7,9 +7,8 @@
 //   gains            LatestValue<GainCommand>               latest value, ramped in by the controller
 //   blend            LatestValue<BlendCommand>              latest value, ramped in by the controller
 //   stop             atomic sequence number                 latest request
+//   reference source LatestValue<ReferenceSourceCommand>   latest value, adopted at the start of a cycle
 //   feedback (out)   LatestValue<ArmFeedback>               latest value, published every cycle
-//
-//   reference source LatestValue<ReferenceSourceCommand>     latest value, adopted at the start of a cycle
 //
 // Every command gets a sequence number from one per-arm counter at sending time; commands that reach the
 // loop in the same cycle are applied in that order, so "trajectory then setpoint" means the setpoint wins.
