@@ -125,17 +125,4 @@ std::unique_ptr<HardwareInterface> makeBackend(const std::string& name, const ro
   return hw;
 }
 
-RecordingHardware::RecordingHardware(std::unique_ptr<HardwareInterface> inner) : inner_(std::move(inner)) {
-  for (const ArmDescription& a : inner_->arms())
-    tau_J_.push_back(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(a.joint_names.size())));
-}
-
-bool RecordingHardware::read(std::vector<JointState>& states) {
-  const bool ok = inner_->read(states);
-  for (std::size_t i = 0; i < tau_J_.size() && i < states.size(); ++i) {
-    if (states[i].tau_J.size() == tau_J_[i].size()) tau_J_[i] = states[i].tau_J;  // same size: no allocation
-  }
-  return ok;
-}
-
 }  // namespace compliant::ros_bridge

@@ -195,8 +195,7 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
 
   // 4. Backend and loop.
   backend_name_ = param<std::string>(pnh_, "backend", "sim");
-  hardware_ = std::make_unique<RecordingHardware>(
-      makeBackend(backend_name_, ros::NodeHandle(pnh_, backend_name_), descriptions));
+  hardware_ = makeBackend(backend_name_, ros::NodeHandle(pnh_, backend_name_), descriptions);
   LoopOptions lo;
   lo.period = period;
   lo.realtime.lock_memory = param(pnh_, "realtime/lock_memory", true);
@@ -216,7 +215,7 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   const int state_decimation = param(pnh_, "state_decimation", 10);
   if (js_decimation < 0 || state_decimation < 0)
     throw NodeSetupError(pnh_.resolveName("joint_states_decimation") + " / state_decimation: expected >= 0 (0 = off)");
-  recorder_ = std::make_unique<SnapshotRecorder>(*loop_, *hardware_, static_cast<std::size_t>(js_decimation),
+  recorder_ = std::make_unique<SnapshotRecorder>(*loop_, static_cast<std::size_t>(js_decimation),
                                                  static_cast<std::size_t>(state_decimation));
   recorder_->attach(*loop_);
 

@@ -2,8 +2,6 @@
 
 #include <cstring>
 
-#include "compliant_control_ros/backend.hpp"
-
 namespace compliant::ros_bridge {
 
 ArmSnapshot::ArmSnapshot(const GainSet& g)
@@ -30,13 +28,9 @@ LoopSnapshot prototype(const ControlLoop& loop) {
 
 }  // namespace
 
-SnapshotRecorder::SnapshotRecorder(const ControlLoop& loop, const RecordingHardware& hardware,
-                                   std::size_t joint_states_decimation, std::size_t state_decimation,
-                                   std::size_t capacity)
-    : hardware_(&hardware),
-      js_decimation_(joint_states_decimation),
-      state_decimation_(state_decimation),
-      queue_(capacity, prototype(loop)) {}
+SnapshotRecorder::SnapshotRecorder(const ControlLoop& loop, std::size_t joint_states_decimation,
+                                   std::size_t state_decimation, std::size_t capacity)
+    : js_decimation_(joint_states_decimation), state_decimation_(state_decimation), queue_(capacity, prototype(loop)) {}
 
 void SnapshotRecorder::attach(ControlLoop& loop) { loop.setCycleHook(&SnapshotRecorder::hook, this); }
 
@@ -68,7 +62,7 @@ void SnapshotRecorder::record(const ControlLoop& loop, std::uint64_t cycle) {
     a.ddq_d = arm.desired().ddq;
     a.q = m.q;
     a.dq = m.dq;
-    a.tau_J = hardware_->measuredTorque(i);
+    a.tau_J = loop.measuredState(i).tau_J;
     a.tau = m.tau;
     a.tau_q = m.tau_q;
     a.tau_x = m.tau_x;

@@ -9,7 +9,6 @@
 
 #include "compliant_control_ros/ControllerState.h"
 #include "compliant_control_ros/arm_tuning.hpp"
-#include "compliant_control_ros/backend.hpp"
 #include "compliant_control_ros/cartesian_source.hpp"
 #include "compliant_control_ros/conversions.hpp"
 #include "compliant_control_ros/snapshot.hpp"
@@ -225,7 +224,7 @@ TEST(RosTuning, LayoutFollowsTheJoints) {
   }
 }
 
-// The parts of the adapter that run in the loop — the snapshot hook (behind RecordingHardware) and the
+// The parts of the adapter that run in the loop — the snapshot hook (the loop's cycle hook) and the
 // in-loop Cartesian source of target_pose — on Frank's two arms with MockHardware: no allocation per cycle,
 // and the source brings the tool to its target.
 TEST(RosLoopSide, SnapshotHookAndCartesianSourceRunWithoutAllocating) {
@@ -250,11 +249,11 @@ TEST(RosLoopSide, SnapshotHookAndCartesianSourceRunWithoutAllocating) {
     m.damping = Eigen::VectorXd::Constant(7, 0.5);
     mock.push_back(m);
   }
-  RecordingHardware hw(std::make_unique<MockHardware>(mock, ClockKind::kSimulated));
+  MockHardware hw(mock, ClockKind::kSimulated);
   LoopOptions lo;
   lo.telemetry_decimation = 0;
   ControlLoop loop(hw, arms, lo);
-  SnapshotRecorder recorder(loop, hw, 1, 10, 32);
+  SnapshotRecorder recorder(loop, 1, 10, 32);
   recorder.attach(loop);
   const RobotModel& model = setup.arms[0].model;
   CartesianPoseSource source(model, CartesianFrontEndOptions{}, lo.period);

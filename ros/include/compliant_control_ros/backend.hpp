@@ -43,26 +43,4 @@ std::vector<std::string> registeredBackends();
 std::unique_ptr<HardwareInterface> makeBackend(const std::string& name, const ros::NodeHandle& params,
                                                const std::vector<ArmDescription>& arms);
 
-// Decorator the node puts around every backend: forwards all calls and, in read(), keeps a copy of each
-// arm's measured joint torque (tau_J) so that the loop's cycle hook can publish it. Real-time safe.
-class RecordingHardware final : public HardwareInterface {
- public:
-  explicit RecordingHardware(std::unique_ptr<HardwareInterface> inner);
-
-  const std::vector<ArmDescription>& arms() const override { return inner_->arms(); }
-  ClockKind clockKind() const override { return inner_->clockKind(); }
-  bool read(std::vector<JointState>& states) override;
-  bool write(const std::vector<Eigen::VectorXd>& torques) override { return inner_->write(torques); }
-  double time() const override { return inner_->time(); }
-  void advance(double dt) override { inner_->advance(dt); }
-
-  // Loop thread only: the tau_J of arm i read in the current cycle (n_i) [N·m], robot sign convention.
-  const Eigen::VectorXd& measuredTorque(std::size_t i) const { return tau_J_[i]; }
-  HardwareInterface& inner() { return *inner_; }
-
- private:
-  std::unique_ptr<HardwareInterface> inner_;
-  std::vector<Eigen::VectorXd> tau_J_;
-};
-
 }  // namespace compliant::ros_bridge

@@ -2,7 +2,7 @@
 //
 //   robot_description (URDF) + ~controller_config (compliant_control YAML: options, gain profiles) + ~arms
 //     → per arm: RobotModel (from robot_description), CompliantController, ArmRuntime, ArmInterface
-//   ~backend (default "sim") → HardwareInterface (backend.hpp), wrapped in RecordingHardware
+//   ~backend (default "sim") → HardwareInterface (backend.hpp)
 //   ControlLoop on the wall clock at ~loop_rate (1 kHz) in its own thread (runtime/, real-time safe)
 //   SnapshotRecorder (the loop's cycle hook) → lock-free queue → publisher thread:
 //     /joint_states (every ~joint_states_decimation-th cycle), per-arm state, the loop-clock mapping
@@ -60,7 +60,7 @@ class CompliantNode {
   std::vector<std::unique_ptr<RobotModel>> models_;
   std::vector<std::unique_ptr<CompliantController>> controllers_;
   std::vector<std::unique_ptr<ArmRuntime>> runtimes_;
-  std::unique_ptr<RecordingHardware> hardware_;
+  std::unique_ptr<HardwareInterface> hardware_;
   std::unique_ptr<ControlLoop> loop_;
   std::unique_ptr<SnapshotRecorder> recorder_;
   std::unique_ptr<TelemetryLogger> telemetry_;

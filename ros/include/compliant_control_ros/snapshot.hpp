@@ -16,8 +16,6 @@
 
 namespace compliant::ros_bridge {
 
-class RecordingHardware;
-
 // One arm in one cycle. Vectors (n), the arm's joint order.
 struct ArmSnapshot {
   Eigen::VectorXd q_d, dq_d, ddq_d;          // desired [rad, rad/s, rad/s²]
@@ -46,9 +44,8 @@ class SnapshotRecorder {
  public:
   // ---- Non-real-time ----
   // A snapshot every `joint_states_decimation`-th cycle and every `state_decimation`-th cycle (0 = never).
-  // `hardware` is the RecordingHardware the loop drives (for the measured torques).
-  SnapshotRecorder(const ControlLoop& loop, const RecordingHardware& hardware, std::size_t joint_states_decimation,
-                   std::size_t state_decimation, std::size_t capacity = 256);
+  SnapshotRecorder(const ControlLoop& loop, std::size_t joint_states_decimation, std::size_t state_decimation,
+                   std::size_t capacity = 256);
   // Installs hook() on the loop (before it starts).
   void attach(ControlLoop& loop);
 
@@ -62,7 +59,6 @@ class SnapshotRecorder {
  private:
   void record(const ControlLoop& loop, std::uint64_t cycle);
 
-  const RecordingHardware* hardware_;
   std::size_t js_decimation_, state_decimation_;
   SpscQueue<LoopSnapshot> queue_;
   std::atomic<std::uint64_t> dropped_{0};
