@@ -64,7 +64,6 @@ ArmRuntime::ArmRuntime(std::string name, CompliantController& controller, Follow
       feedback_(ArmFeedback{}),
       source_cmd_(ReferenceSourceCommand{}),
       desired_(follower_.makeDesired()),
-      target_(static_cast<Eigen::Index>(follower_.numJoints())),
       hand_back_(follower_.numJoints()) {}
 
 // ---- Non-real-time side ----
@@ -323,12 +322,8 @@ const ControlOutput& ArmRuntime::step(const JointState& state, double t, double 
     follower_.sample(t, desired_);
     follower_.check(state.q, state.dq, t);
   }
-  // DesiredJointState and JointTarget carry the same fields; same sizes, so these copies do not allocate.
-  target_.q = desired_.q;
-  target_.dq = desired_.dq;
-  target_.ddq = desired_.ddq;
   const std::int64_t t0 = monotonicNanos();
-  const ControlOutput& out = controller_->update(state, target_, dt);
+  const ControlOutput& out = controller_->update(state, desired_, dt);
   controller_seconds_ = static_cast<double>(monotonicNanos() - t0) * 1e-9;
   return out;
 }

@@ -217,7 +217,6 @@ class ArmRuntime {
   // Loop side.
   int held_ = TrajectoryPool::kNone;  // buffer applied this cycle, released in finishCycle()
   DesiredJointState desired_;
-  JointTarget target_;
   ArmFeedback status_;
   ReferenceSource* source_ = nullptr;  // in use
   double source_t_ = 0.0;              // [s] loop time of the source's last output (desired_)

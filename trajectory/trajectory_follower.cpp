@@ -60,10 +60,6 @@ const char* toString(GoalState s) {
   return "unknown";
 }
 
-DesiredJointState::DesiredJointState(std::size_t n)
-    : q(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))),
-      dq(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))),
-      ddq(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))) {}
 
 // ---------------------------------------------------------------------------------------------------
 // Set-up
@@ -153,7 +149,7 @@ StreamSetpoint TrajectoryFollower::makeSetpoint() const {
   return s;
 }
 
-DesiredJointState TrajectoryFollower::makeDesired() const { return DesiredJointState(n_); }
+DesiredJointState TrajectoryFollower::makeDesired() const { return DesiredJointState(static_cast<Eigen::Index>(n_)); }
 
 Validation TrajectoryFollower::prepare(const JointTrajectory& in, TrajectoryBuffer& out) const {
   out.clear();

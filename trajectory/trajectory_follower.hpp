@@ -31,6 +31,8 @@
 // Call reset(q) once before the loop; per cycle: [setTrajectory / setSetpoint], sample(t), check(q, q̇, t).
 #pragma once
 
+#include "control/joint_state.hpp"
+
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
@@ -67,13 +69,7 @@ struct FollowerConfig {
 };
 
 // Desired joint state, follower joint order.
-struct DesiredJointState {
-  Eigen::VectorXd q;    // (n) [rad or m]
-  Eigen::VectorXd dq;   // (n) [rad/s or m/s]
-  Eigen::VectorXd ddq;  // (n) [rad/s² or m/s²]
-  DesiredJointState() = default;
-  explicit DesiredJointState(std::size_t n);
-};
+using DesiredJointState = JointTarget;  // q*, q̇*, q̈* (n each), what the controller consumes
 
 // A streamed setpoint for all n joints, follower order. Make it with TrajectoryFollower::makeSetpoint().
 struct StreamSetpoint {
