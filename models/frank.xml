@@ -15,36 +15,45 @@
 
   Plant choices:
   - Arm joints: armature 0.40 (J1-J4) / 0.22 (J5-J7) kg m^2 = reflected rotor inertia Ir*N^2 derived from
-    [MCK] (fact sheet 3.1); defaults the simulator may override per scenario. No damping / frictionloss
-    here: the simulator applies motor-side friction itself. One motor per joint, gear 1, not ctrllimited
-    (the sim layer saturates torques).
-  - Integrator "implicit" (implicitfast does not exist in 2.2), timestep 0.5 ms = 2 substeps per 1 kHz cycle.
-  - Only the grippers, the pin, the hole block, the table and the floor collide (contype/conaffinity 1);
-    arm links and the platform have contype = conaffinity = 0, so there are no self-collisions to exclude.
+    [MCK] (fact sheet 3.1); defaults the simulator may override per scenario. Rigid: models/frank_flexible.xml
+    is the same plant with a rotor hinge and a spring per joint.
+  - No damping / frictionloss on the joints: the simulator applies motor-side friction itself. One motor per
+    joint, gear 1, not ctrllimited (the sim layer saturates torques).
+  - Integrator "implicit" (implicitfast does not exist in 2.2; the simulator switches to Euler, whose
+    implicit dof damping carries the friction's slope), timestep 1 ms = 1 substep(s) per
+    1 kHz cycle.
+  - collision="predefined": the <contact> pairs below are the only contacts (grippers, pin, hole block,
+    table, floor). MuJoCo 2.2's dynamic broad phase cost ~6 us per step for Frank's 31 bodies even with
+    nothing near; the pairs cost a bounding-sphere test each. Arm links and the platform never collide.
+    (contype/conaffinity bits give the same set should someone switch collision to "all".)
   - Gripper: rigid, fingers are boxes welded to right_/left_robotiq_2f85 and frozen at a 29 mm opening;
     the right one holds the pin rigidly (right_pin is a jointless child body). The pin is massless.
-  - Pin: head box 29 x 29 x 24 mm, shaft cylinder r 4.0 mm, 30.2 mm long below the head including a 3 mm
-    chamfer that narrows to r 2.45 mm at the tip; the chamfer is an exact cone frustum (convex mesh with
-    inline vertices), not a stepped cylinder or a capsule. Tip site right_pin_tip, 0.0602 m out along tool z.
+  - Pin: head box 29 x 29 x 24 mm, shaft r 4.0 mm, 30.2 mm long below the head including a 3 mm
+    chamfer that narrows to r 2.45 mm at the tip. The chamfer is an exact cone frustum: one convex mesh
+    (inline vertices, 32 sides) holding the cone and the last 2 mm of the cylinder, so the
+    cone-shaft edge is inside one convex hull, not a seam between two geoms. The rest of the shaft is a
+    capsule whose lower cap lies inside that mesh (capsule-box is analytic in MuJoCo 2.2, with up to two
+    contacts; cylinder-box and mesh-box go through libccd). Tip site right_pin_tip, 0.060200000000000004 m out along tool z.
   - Hole: MuJoCo has no boolean geometry, so the block is 4 outline boxes (40 x 40 x 33 mm) plus a ring of
-    24 boxes whose inner faces are tangent to the r = 4.2 mm circle: the hole is a regular 24-gon with
-    inradius 4.2 mm (circumradius 4.2362 mm), i.e. 0.2 mm radial clearance to the 8.0 mm shaft.
+    12 boxes whose inner faces are tangent to the r = 4.2 mm circle: the hole is a regular 12-gon with
+    inradius 4.2 mm (circumradius 4.3482 mm), i.e. 0.2 mm radial clearance to the 8.0 mm shaft (the pin
+    centre can move 0.200 mm towards a face, 0.207 mm towards a corner).
   - Pin/hole contact (class "pinhole"): condim 3 (torsional friction about the radial contact normals does
-    not matter for insertion), friction 0.3 (MuJoCo uses the max of the two geoms, both are 0.3),
-    elliptic cone. solref "0.002 1": 2 ms time constant, the smallest MuJoCo accepts at dt = 0.5 ms without
-    clamping it (timeconst >= 2 dt), critically damped; solimp "0.99 0.999 0.0005 0.5 2": impedance 0.99..0.999
-    reached within 0.5 mm of penetration. That makes the contact hard: under tens of newtons the
-    penetration stays around 10 micrometres, far below the 0.2 mm clearance, so a pin that is laterally off
-    by more than the chamfer capture (4.2 - 2.45 = 1.75 mm) lands on the block face and a tilted pin wedges
-    (jams) instead of being squeezed through, while an aligned pin slides in, resisted only by friction.
-    See models/README.md for the push test behind this.
+    not matter for insertion), friction 0.3, elliptic cone. solref "0.002 1": 2 ms time constant, the
+    smallest MuJoCo accepts at dt = 1 ms without clamping it (timeconst >= 2 dt), critically damped; solimp
+    "0.99 0.999 0.0005 0.5 2": impedance 0.99..0.999 reached within 0.5 mm of penetration. That makes the contact
+    hard: under tens of newtons the penetration stays around 10 micrometres, far below the 0.2 mm
+    clearance, so a pin that is laterally off by more than the chamfer capture (4.2 - 2.45 = 1.75 mm) lands
+    on the block face and a tilted pin wedges (jams) instead of being squeezed through, while an aligned pin
+    slides in, resisted only by friction. See models/README.md for the push tests behind this
+    (tests/sim/test_plant_pinhole.cpp).
   - hole_block is a static body; the simulator can move it by editing model->body_pos at load time.
   - Keyframe "home": IK (tools/generate_models.py) puts the right pin tip 0.030 m above hole_top with the pin
     pointing straight down; the left arm is the mirror image (target reflected through y = 0).
   - base_link is the world origin; the floor plane is at z = -0.0259 (Ridgeback wheel radius below the axle [RB]).
 -->
   <compiler angle="radian" inertiafromgeom="false"/>
-  <option timestep="0.0005" integrator="implicit" gravity="0 0 -9.81" cone="elliptic"/>
+  <option timestep="0.001" integrator="implicit" gravity="0 0 -9.81" cone="elliptic" collision="predefined"/>
   <size njmax="4000" nconmax="1000"/>
   <visual>
     <global offwidth="1280" offheight="960"/>
@@ -64,14 +73,22 @@
     <material name="pin" rgba="0.85 0.65 0.2 1" specular="0.8"/>
     <material name="block" rgba="0.2 0.45 0.8 1"/>
     <material name="table" rgba="0.55 0.42 0.3 1"/>
-    <mesh name="pin_chamfer" vertex="0.004 0 0.0512 0.00392314112 0.000780361288 0.0512 0.00369551813 0.00153073373 0.0512 0.00332587845 0.00222228093 0.0512 0.00282842712 0.00282842712 0.0512 0.00222228093 0.00332587845 0.0512 0.00153073373 0.00369551813 0.0512 0.000780361288 0.00392314112 0.0512 2.4492936e-19 0.004 0.0512 -0.000780361288 0.00392314112 0.0512 -0.00153073373 0.00369551813 0.0512 -0.00222228093 0.00332587845 0.0512 -0.00282842712 0.00282842712 0.0512 -0.00332587845 0.00222228093 0.0512 -0.00369551813 0.00153073373 0.0512 -0.00392314112 0.000780361288 0.0512 -0.004 4.8985872e-19 0.0512 -0.00392314112 -0.000780361288 0.0512 -0.00369551813 -0.00153073373 0.0512 -0.00332587845 -0.00222228093 0.0512 -0.00282842712 -0.00282842712 0.0512 -0.00222228093 -0.00332587845 0.0512 -0.00153073373 -0.00369551813 0.0512 -0.000780361288 -0.00392314112 0.0512 -7.34788079e-19 -0.004 0.0512 0.000780361288 -0.00392314112 0.0512 0.00153073373 -0.00369551813 0.0512 0.00222228093 -0.00332587845 0.0512 0.00282842712 -0.00282842712 0.0512 0.00332587845 -0.00222228093 0.0512 0.00369551813 -0.00153073373 0.0512 0.00392314112 -0.000780361288 0.0512 0.0024618545 0 0.0542 0.00241455066 0.000480283988 0.0542 0.00227445699 0.000942110931 0.0542 0.00204695721 0.00136773308 0.0542 0.00174079401 0.00174079401 0.0542 0.00136773308 0.00204695721 0.0542 0.000942110931 0.00227445699 0.0542 0.000480283988 0.00241455066 0.0542 1.50745112e-19 0.0024618545 0.0542 -0.000480283988 0.00241455066 0.0542 -0.000942110931 0.00227445699 0.0542 -0.00136773308 0.00204695721 0.0542 -0.00174079401 0.00174079401 0.0542 -0.00204695721 0.00136773308 0.0542 -0.00227445699 0.000942110931 0.0542 -0.00241455066 0.000480283988 0.0542 -0.0024618545 3.01490224e-19 0.0542 -0.00241455066 -0.000480283988 0.0542 -0.00227445699 -0.000942110931 0.0542 -0.00204695721 -0.00136773308 0.0542 -0.00174079401 -0.00174079401 0.0542 -0.00136773308 -0.00204695721 0.0542 -0.000942110931 -0.00227445699 0.0542 -0.000480283988 -0.00241455066 0.0542 -4.52235335e-19 -0.0024618545 0.0542 0.000480283988 -0.00241455066 0.0542 0.000942110931 -0.00227445699 0.0542 0.00136773308 -0.00204695721 0.0542 0.00174079401 -0.00174079401 0.0542 0.00204695721 -0.00136773308 0.0542 0.00227445699 -0.000942110931 0.0542 0.00241455066 -0.000480283988 0.0542" normal="0.888426 0.000000 0.459020 0.871355 0.173323 0.459020 0.820799 0.339986 0.459020 0.738699 0.493583 0.459020 0.628212 0.628212 0.459020 0.493583 0.738699 0.459020 0.339986 0.820799 0.459020 0.173323 0.871355 0.459020 0.000000 0.888426 0.459020 -0.173323 0.871355 0.459020 -0.339986 0.820799 0.459020 -0.493583 0.738699 0.459020 -0.628212 0.628212 0.459020 -0.738699 0.493583 0.459020 -0.820799 0.339986 0.459020 -0.871355 0.173323 0.459020 -0.888426 0.000000 0.459020 -0.871355 -0.173323 0.459020 -0.820799 -0.339986 0.459020 -0.738699 -0.493583 0.459020 -0.628212 -0.628212 0.459020 -0.493583 -0.738699 0.459020 -0.339986 -0.820799 0.459020 -0.173323 -0.871355 0.459020 -0.000000 -0.888426 0.459020 0.173323 -0.871355 0.459020 0.339986 -0.820799 0.459020 0.493583 -0.738699 0.459020 0.628212 -0.628212 0.459020 0.738699 -0.493583 0.459020 0.820799 -0.339986 0.459020 0.871355 -0.173323 0.459020 0.888426 0.000000 0.459020 0.871355 0.173323 0.459020 0.820799 0.339986 0.459020 0.738699 0.493583 0.459020 0.628212 0.628212 0.459020 0.493583 0.738699 0.459020 0.339986 0.820799 0.459020 0.173323 0.871355 0.459020 0.000000 0.888426 0.459020 -0.173323 0.871355 0.459020 -0.339986 0.820799 0.459020 -0.493583 0.738699 0.459020 -0.628212 0.628212 0.459020 -0.738699 0.493583 0.459020 -0.820799 0.339986 0.459020 -0.871355 0.173323 0.459020 -0.888426 0.000000 0.459020 -0.871355 -0.173323 0.459020 -0.820799 -0.339986 0.459020 -0.738699 -0.493583 0.459020 -0.628212 -0.628212 0.459020 -0.493583 -0.738699 0.459020 -0.339986 -0.820799 0.459020 -0.173323 -0.871355 0.459020 -0.000000 -0.888426 0.459020 0.173323 -0.871355 0.459020 0.339986 -0.820799 0.459020 0.493583 -0.738699 0.459020 0.628212 -0.628212 0.459020 0.738699 -0.493583 0.459020 0.820799 -0.339986 0.459020 0.871355 -0.173323 0.459020"/>
+    <mesh name="pin_chamfer" vertex="0.004 0 0.0492 0.00392314112 0.000780361288 0.0492 0.00369551813 0.00153073373 0.0492 0.00332587845 0.00222228093 0.0492 0.00282842712 0.00282842712 0.0492 0.00222228093 0.00332587845 0.0492 0.00153073373 0.00369551813 0.0492 0.000780361288 0.00392314112 0.0492 2.4492936e-19 0.004 0.0492 -0.000780361288 0.00392314112 0.0492 -0.00153073373 0.00369551813 0.0492 -0.00222228093 0.00332587845 0.0492 -0.00282842712 0.00282842712 0.0492 -0.00332587845 0.00222228093 0.0492 -0.00369551813 0.00153073373 0.0492 -0.00392314112 0.000780361288 0.0492 -0.004 4.8985872e-19 0.0492 -0.00392314112 -0.000780361288 0.0492 -0.00369551813 -0.00153073373 0.0492 -0.00332587845 -0.00222228093 0.0492 -0.00282842712 -0.00282842712 0.0492 -0.00222228093 -0.00332587845 0.0492 -0.00153073373 -0.00369551813 0.0492 -0.000780361288 -0.00392314112 0.0492 -7.34788079e-19 -0.004 0.0492 0.000780361288 -0.00392314112 0.0492 0.00153073373 -0.00369551813 0.0492 0.00222228093 -0.00332587845 0.0492 0.00282842712 -0.00282842712 0.0492 0.00332587845 -0.00222228093 0.0492 0.00369551813 -0.00153073373 0.0492 0.00392314112 -0.000780361288 0.0492 0.004 0 0.0512 0.00392314112 0.000780361288 0.0512 0.00369551813 0.00153073373 0.0512 0.00332587845 0.00222228093 0.0512 0.00282842712 0.00282842712 0.0512 0.00222228093 0.00332587845 0.0512 0.00153073373 0.00369551813 0.0512 0.000780361288 0.00392314112 0.0512 2.4492936e-19 0.004 0.0512 -0.000780361288 0.00392314112 0.0512 -0.00153073373 0.00369551813 0.0512 -0.00222228093 0.00332587845 0.0512 -0.00282842712 0.00282842712 0.0512 -0.00332587845 0.00222228093 0.0512 -0.00369551813 0.00153073373 0.0512 -0.00392314112 0.000780361288 0.0512 -0.004 4.8985872e-19 0.0512 -0.00392314112 -0.000780361288 0.0512 -0.00369551813 -0.00153073373 0.0512 -0.00332587845 -0.00222228093 0.0512 -0.00282842712 -0.00282842712 0.0512 -0.00222228093 -0.00332587845 0.0512 -0.00153073373 -0.00369551813 0.0512 -0.000780361288 -0.00392314112 0.0512 -7.34788079e-19 -0.004 0.0512 0.000780361288 -0.00392314112 0.0512 0.00153073373 -0.00369551813 0.0512 0.00222228093 -0.00332587845 0.0512 0.00282842712 -0.00282842712 0.0512 0.00332587845 -0.00222228093 0.0512 0.00369551813 -0.00153073373 0.0512 0.00392314112 -0.000780361288 0.0512 0.0024618545 0 0.0542 0.00241455066 0.000480283988 0.0542 0.00227445699 0.000942110931 0.0542 0.00204695721 0.00136773308 0.0542 0.00174079401 0.00174079401 0.0542 0.00136773308 0.00204695721 0.0542 0.000942110931 0.00227445699 0.0542 0.000480283988 0.00241455066 0.0542 1.50745112e-19 0.0024618545 0.0542 -0.000480283988 0.00241455066 0.0542 -0.000942110931 0.00227445699 0.0542 -0.00136773308 0.00204695721 0.0542 -0.00174079401 0.00174079401 0.0542 -0.00204695721 0.00136773308 0.0542 -0.00227445699 0.000942110931 0.0542 -0.00241455066 0.000480283988 0.0542 -0.0024618545 3.01490224e-19 0.0542 -0.00241455066 -0.000480283988 0.0542 -0.00227445699 -0.000942110931 0.0542 -0.00204695721 -0.00136773308 0.0542 -0.00174079401 -0.00174079401 0.0542 -0.00136773308 -0.00204695721 0.0542 -0.000942110931 -0.00227445699 0.0542 -0.000480283988 -0.00241455066 0.0542 -4.52235335e-19 -0.0024618545 0.0542 0.000480283988 -0.00241455066 0.0542 0.000942110931 -0.00227445699 0.0542 0.00136773308 -0.00204695721 0.0542 0.00174079401 -0.00174079401 0.0542 0.00204695721 -0.00136773308 0.0542 0.00227445699 -0.000942110931 0.0542 0.00241455066 -0.000480283988 0.0542" normal="1.000000 0.000000 0.000000 0.980785 0.195090 0.000000 0.923880 0.382683 0.000000 0.831470 0.555570 0.000000 0.707107 0.707107 0.000000 0.555570 0.831470 0.000000 0.382683 0.923880 0.000000 0.195090 0.980785 0.000000 0.000000 1.000000 0.000000 -0.195090 0.980785 0.000000 -0.382683 0.923880 0.000000 -0.555570 0.831470 0.000000 -0.707107 0.707107 0.000000 -0.831470 0.555570 0.000000 -0.923880 0.382683 0.000000 -0.980785 0.195090 0.000000 -1.000000 0.000000 0.000000 -0.980785 -0.195090 0.000000 -0.923880 -0.382683 0.000000 -0.831470 -0.555570 0.000000 -0.707107 -0.707107 0.000000 -0.555570 -0.831470 0.000000 -0.382683 -0.923880 0.000000 -0.195090 -0.980785 0.000000 -0.000000 -1.000000 0.000000 0.195090 -0.980785 0.000000 0.382683 -0.923880 0.000000 0.555570 -0.831470 0.000000 0.707107 -0.707107 0.000000 0.831470 -0.555570 0.000000 0.923880 -0.382683 0.000000 0.980785 -0.195090 0.000000 0.968214 0.000000 0.250122 0.949610 0.188889 0.250122 0.894513 0.370520 0.250122 0.805041 0.537911 0.250122 0.684631 0.684631 0.250122 0.537911 0.805041 0.250122 0.370520 0.894513 0.250122 0.188889 0.949610 0.250122 0.000000 0.968214 0.250122 -0.188889 0.949610 0.250122 -0.370520 0.894513 0.250122 -0.537911 0.805041 0.250122 -0.684631 0.684631 0.250122 -0.805041 0.537911 0.250122 -0.894513 0.370520 0.250122 -0.949610 0.188889 0.250122 -0.968214 0.000000 0.250122 -0.949610 -0.188889 0.250122 -0.894513 -0.370520 0.250122 -0.805041 -0.537911 0.250122 -0.684631 -0.684631 0.250122 -0.537911 -0.805041 0.250122 -0.370520 -0.894513 0.250122 -0.188889 -0.949610 0.250122 -0.000000 -0.968214 0.250122 0.188889 -0.949610 0.250122 0.370520 -0.894513 0.250122 0.537911 -0.805041 0.250122 0.684631 -0.684631 0.250122 0.805041 -0.537911 0.250122 0.894513 -0.370520 0.250122 0.949610 -0.188889 0.250122 0.888426 0.000000 0.459020 0.871355 0.173323 0.459020 0.820799 0.339986 0.459020 0.738699 0.493583 0.459020 0.628212 0.628212 0.459020 0.493583 0.738699 0.459020 0.339986 0.820799 0.459020 0.173323 0.871355 0.459020 0.000000 0.888426 0.459020 -0.173323 0.871355 0.459020 -0.339986 0.820799 0.459020 -0.493583 0.738699 0.459020 -0.628212 0.628212 0.459020 -0.738699 0.493583 0.459020 -0.820799 0.339986 0.459020 -0.871355 0.173323 0.459020 -0.888426 0.000000 0.459020 -0.871355 -0.173323 0.459020 -0.820799 -0.339986 0.459020 -0.738699 -0.493583 0.459020 -0.628212 -0.628212 0.459020 -0.493583 -0.738699 0.459020 -0.339986 -0.820799 0.459020 -0.173323 -0.871355 0.459020 -0.000000 -0.888426 0.459020 0.173323 -0.871355 0.459020 0.339986 -0.820799 0.459020 0.493583 -0.738699 0.459020 0.628212 -0.628212 0.459020 0.738699 -0.493583 0.459020 0.820799 -0.339986 0.459020 0.871355 -0.173323 0.459020"/>
   </asset>
   <default>
     <geom contype="0" conaffinity="0" condim="3"/>
     <default class="visual"><geom contype="0" conaffinity="0"/></default>
-    <default class="env"><geom contype="1" conaffinity="1" friction="0.6 0.005 0.0001"/></default>
-    <default class="gripper"><geom contype="1" conaffinity="1" friction="0.6 0.005 0.0001"/></default>
-    <default class="pinhole"><geom contype="1" conaffinity="1" condim="3" friction="0.3 0.005 0.0001" solref="0.002 1" solimp="0.99 0.999 0.0005 0.5 2"/></default>
+    <default class="env"><geom contype="1" conaffinity="1" friction="0.6 0.005 0.0001"/>
+      <pair condim="3" friction="0.6 0.6 0.005 0.0001 0.0001" solref="0.02 1" solimp="0.9 0.95 0.001 0.5 2"/>
+    </default>
+    <default class="gripper"><geom contype="3" conaffinity="1" friction="0.6 0.005 0.0001"/></default>
+    <default class="pinhole"><geom condim="3" friction="0.3 0.005 0.0001" solref="0.002 1" solimp="0.99 0.999 0.0005 0.5 2"/>
+      <pair condim="3" friction="0.3 0.3 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.99 0.999 0.0005 0.5 2"/>
+      <default class="pin"><geom contype="7" conaffinity="0"/></default>
+      <default class="pin_head"><geom contype="3" conaffinity="0"/></default>
+      <default class="block_face"><geom contype="0" conaffinity="2"/></default>
+      <default class="bore"><geom contype="0" conaffinity="4"/></default>
+    </default>
     <default class="large"><joint type="hinge" axis="0 0 1" armature="0.4" damping="0" frictionloss="0"/></default>
     <default class="small"><joint type="hinge" axis="0 0 1" armature="0.22" damping="0" frictionloss="0"/></default>
   </default>
@@ -142,9 +159,9 @@
                                   <geom name="right_robotiq_2f85_pad_b" class="gripper" type="box" size="0.011 0.003175 0.01875" pos="0 -0.017675 0.13032" material="gripper"/>
                                   <body name="right_pin" pos="0 0 0.126">
                                     <!-- massless on purpose: the controller's URDF has no pin, so gravity of URDF and MJCF agree; a payload scenario can set body_mass/body_inertia of right_pin at load time -->
-                                    <geom name="right_pin_head" class="pinhole" type="box" size="0.0145 0.0145 0.012" pos="0 0 0.012" material="pin"/>
-                                    <geom name="right_pin_shaft" class="pinhole" type="cylinder" size="0.004 0.013600000000000001" pos="0 0 0.0376" material="pin"/>
-                                    <geom name="right_pin_chamfer" class="pinhole" type="mesh" mesh="pin_chamfer" material="pin"/>
+                                    <geom name="right_pin_head" class="pin_head" type="box" size="0.0145 0.0145 0.012" pos="0 0 0.012" material="pin"/>
+                                    <geom name="right_pin_shaft" class="pin" type="capsule" size="0.004 0.0126" pos="0 0 0.0366" material="pin"/>
+                                    <geom name="right_pin_chamfer" class="pin" type="mesh" mesh="pin_chamfer" material="pin"/>
                                     <site name="right_pin_tip" pos="0 0 0.0542" size="0.0015" rgba="1 0 0 1"/>
                                   </body>
                                   <body name="right_tool_frame" pos="0 0 0.12" quat="0.7073882691671998 0 0 -0.706825181105366">
@@ -230,37 +247,223 @@
     <body name="hole_block" pos="0.32 -0.42 0.533">
       <!-- static body (no joint, no mocap): the simulator may move it by editing model->body_pos; the body frame is the centre of the hole's top face -->
       <site name="hole_top" pos="0 0 0" size="0.002" rgba="0 1 0 1"/>
-      <geom name="hole_outline_0" class="pinhole" type="box" size="0.02 0.006 0.0165" pos="0 0.014 -0.0165" material="block"/>
-      <geom name="hole_outline_1" class="pinhole" type="box" size="0.02 0.006 0.0165" pos="0 -0.014 -0.0165" material="block"/>
-      <geom name="hole_outline_2" class="pinhole" type="box" size="0.006 0.008 0.0165" pos="0.014 0 -0.0165" material="block"/>
-      <geom name="hole_outline_3" class="pinhole" type="box" size="0.006 0.008 0.0165" pos="-0.014 0 -0.0165" material="block"/>
-      <geom name="hole_ring_0" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="0.007899999999999999 0 -0.0165" quat="1 0 0 0" material="block"/>
-      <geom name="hole_ring_1" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="0.007630814027683639 0.0020446704563099136 -0.0165" quat="0.9914448613738104 0 0 0.13052619222005157" material="block"/>
-      <geom name="hole_ring_2" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="0.006841600689897065 0.003949999999999999 -0.0165" quat="0.9659258262890683 0 0 0.25881904510252074" material="block"/>
-      <geom name="hole_ring_3" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="0.005586143571373725 0.005586143571373724 -0.0165" quat="0.9238795325112867 0 0 0.3826834323650898" material="block"/>
-      <geom name="hole_ring_4" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="0.00395 0.006841600689897064 -0.0165" quat="0.8660254037844387 0 0 0.49999999999999994" material="block"/>
-      <geom name="hole_ring_5" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="0.0020446704563099136 0.007630814027683639 -0.0165" quat="0.7933533402912352 0 0 0.6087614290087207" material="block"/>
-      <geom name="hole_ring_6" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="4.837354856632044e-19 0.007899999999999999 -0.0165" quat="0.7071067811865476 0 0 0.7071067811865475" material="block"/>
-      <geom name="hole_ring_7" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-0.0020446704563099128 0.007630814027683639 -0.0165" quat="0.6087614290087207 0 0 0.7933533402912352" material="block"/>
-      <geom name="hole_ring_8" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-0.003949999999999998 0.006841600689897065 -0.0165" quat="0.5000000000000001 0 0 0.8660254037844386" material="block"/>
-      <geom name="hole_ring_9" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-0.005586143571373724 0.005586143571373725 -0.0165" quat="0.38268343236508984 0 0 0.9238795325112867" material="block"/>
-      <geom name="hole_ring_10" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-0.006841600689897065 0.003949999999999999 -0.0165" quat="0.25881904510252074 0 0 0.9659258262890683" material="block"/>
-      <geom name="hole_ring_11" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-0.007630814027683638 0.002044670456309916 -0.0165" quat="0.1305261922200517 0 0 0.9914448613738104" material="block"/>
-      <geom name="hole_ring_12" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-0.007899999999999999 9.674709713264089e-19 -0.0165" quat="6.123233995736766e-17 0 0 1" material="block"/>
-      <geom name="hole_ring_13" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-0.007630814027683639 -0.002044670456309914 -0.0165" quat="-0.1305261922200516 0 0 0.9914448613738104" material="block"/>
-      <geom name="hole_ring_14" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-0.0068416006898970655 -0.003949999999999997 -0.0165" quat="-0.25881904510252063 0 0 0.9659258262890683" material="block"/>
-      <geom name="hole_ring_15" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-0.005586143571373728 -0.005586143571373722 -0.0165" quat="-0.3826834323650895 0 0 0.9238795325112868" material="block"/>
-      <geom name="hole_ring_16" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-0.003950000000000003 -0.006841600689897062 -0.0165" quat="-0.4999999999999998 0 0 0.8660254037844387" material="block"/>
-      <geom name="hole_ring_17" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-0.0020446704563099128 -0.007630814027683639 -0.0165" quat="-0.6087614290087207 0 0 0.7933533402912352" material="block"/>
-      <geom name="hole_ring_18" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="-1.4512064569896132e-18 -0.007899999999999999 -0.0165" quat="-0.7071067811865475 0 0 0.7071067811865476" material="block"/>
-      <geom name="hole_ring_19" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="0.00204467045630991 -0.00763081402768364 -0.0165" quat="-0.793353340291235 0 0 0.6087614290087209" material="block"/>
-      <geom name="hole_ring_20" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="0.00395 -0.006841600689897064 -0.0165" quat="-0.8660254037844387 0 0 0.49999999999999994" material="block"/>
-      <geom name="hole_ring_21" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="0.0055861435713737235 -0.005586143571373726 -0.0165" quat="-0.9238795325112867 0 0 0.3826834323650899" material="block"/>
-      <geom name="hole_ring_22" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="0.006841600689897062 -0.003950000000000003 -0.0165" quat="-0.9659258262890682 0 0 0.258819045102521" material="block"/>
-      <geom name="hole_ring_23" class="pinhole" type="box" size="0.0036999999999999997 0.0016035274206144812 0.0165" pos="0.007630814027683637 -0.00204467045630992 -0.0165" quat="-0.9914448613738104 0 0 0.130526192220052" material="block"/>
+      <geom name="hole_outline_0" class="block_face" type="box" size="0.02 0.006 0.0165" pos="0 0.014 -0.0165" material="block"/>
+      <geom name="hole_outline_1" class="block_face" type="box" size="0.02 0.006 0.0165" pos="0 -0.014 -0.0165" material="block"/>
+      <geom name="hole_outline_2" class="block_face" type="box" size="0.006 0.008 0.0165" pos="0.014 0 -0.0165" material="block"/>
+      <geom name="hole_outline_3" class="block_face" type="box" size="0.006 0.008 0.0165" pos="-0.014 0 -0.0165" material="block"/>
+      <geom name="hole_ring_0" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="0.007899999999999999 0 -0.0165" quat="1 0 0 0" material="block"/>
+      <geom name="hole_ring_1" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="0.006841600689897065 0.003949999999999999 -0.0165" quat="0.9659258262890683 0 0 0.25881904510252074" material="block"/>
+      <geom name="hole_ring_2" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="0.00395 0.006841600689897064 -0.0165" quat="0.8660254037844387 0 0 0.49999999999999994" material="block"/>
+      <geom name="hole_ring_3" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="4.837354856632044e-19 0.007899999999999999 -0.0165" quat="0.7071067811865476 0 0 0.7071067811865475" material="block"/>
+      <geom name="hole_ring_4" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="-0.003949999999999998 0.006841600689897065 -0.0165" quat="0.5000000000000001 0 0 0.8660254037844386" material="block"/>
+      <geom name="hole_ring_5" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="-0.006841600689897065 0.003949999999999999 -0.0165" quat="0.25881904510252074 0 0 0.9659258262890683" material="block"/>
+      <geom name="hole_ring_6" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="-0.007899999999999999 9.674709713264089e-19 -0.0165" quat="6.123233995736766e-17 0 0 1" material="block"/>
+      <geom name="hole_ring_7" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="-0.0068416006898970655 -0.003949999999999997 -0.0165" quat="-0.25881904510252063 0 0 0.9659258262890683" material="block"/>
+      <geom name="hole_ring_8" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="-0.003950000000000003 -0.006841600689897062 -0.0165" quat="-0.4999999999999998 0 0 0.8660254037844387" material="block"/>
+      <geom name="hole_ring_9" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="-1.4512064569896132e-18 -0.007899999999999999 -0.0165" quat="-0.7071067811865475 0 0 0.7071067811865476" material="block"/>
+      <geom name="hole_ring_10" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="0.00395 -0.006841600689897064 -0.0165" quat="-0.8660254037844387 0 0 0.49999999999999994" material="block"/>
+      <geom name="hole_ring_11" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="0.006841600689897062 -0.003950000000000003 -0.0165" quat="-0.9659258262890682 0 0 0.258819045102521" material="block"/>
       <camera name="insertion" pos="0.22 0.05 0.07" xyaxes="-0.221621 0.975133 0.000000 -0.210991 -0.047952 0.976311" fovy="30"/>
     </body>
   </worldbody>
+
+  <contact>
+    <!-- collision="predefined": these are the only contacts. pinhole: the pin/hole parameters; env: table, floor, grippers (MuJoCo's default solref/solimp) -->
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_0"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_1"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_2"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_3"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_4"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_5"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_6"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_7"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_8"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_9"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_10"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_ring_11"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_0"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_1"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_2"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_3"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_4"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_5"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_6"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_7"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_8"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_9"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_10"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_ring_11"/>
+    <pair class="pinhole" geom1="right_pin_head" geom2="hole_outline_0"/>
+    <pair class="pinhole" geom1="right_pin_head" geom2="hole_outline_1"/>
+    <pair class="pinhole" geom1="right_pin_head" geom2="hole_outline_2"/>
+    <pair class="pinhole" geom1="right_pin_head" geom2="hole_outline_3"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_outline_0"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_outline_1"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_outline_2"/>
+    <pair class="pinhole" geom1="right_pin_shaft" geom2="hole_outline_3"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_outline_0"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_outline_1"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_outline_2"/>
+    <pair class="pinhole" geom1="right_pin_chamfer" geom2="hole_outline_3"/>
+    <pair class="env" geom1="right_pin_head" geom2="table_top"/>
+    <pair class="env" geom1="right_pin_head" geom2="table_leg_0"/>
+    <pair class="env" geom1="right_pin_head" geom2="table_leg_1"/>
+    <pair class="env" geom1="right_pin_head" geom2="table_leg_2"/>
+    <pair class="env" geom1="right_pin_head" geom2="table_leg_3"/>
+    <pair class="env" geom1="right_pin_head" geom2="floor"/>
+    <pair class="env" geom1="right_pin_shaft" geom2="table_top"/>
+    <pair class="env" geom1="right_pin_shaft" geom2="table_leg_0"/>
+    <pair class="env" geom1="right_pin_shaft" geom2="table_leg_1"/>
+    <pair class="env" geom1="right_pin_shaft" geom2="table_leg_2"/>
+    <pair class="env" geom1="right_pin_shaft" geom2="table_leg_3"/>
+    <pair class="env" geom1="right_pin_shaft" geom2="floor"/>
+    <pair class="env" geom1="right_pin_chamfer" geom2="table_top"/>
+    <pair class="env" geom1="right_pin_chamfer" geom2="table_leg_0"/>
+    <pair class="env" geom1="right_pin_chamfer" geom2="table_leg_1"/>
+    <pair class="env" geom1="right_pin_chamfer" geom2="table_leg_2"/>
+    <pair class="env" geom1="right_pin_chamfer" geom2="table_leg_3"/>
+    <pair class="env" geom1="right_pin_chamfer" geom2="floor"/>
+    <pair class="env" geom1="right_pin_head" geom2="left_robotiq_2f85_housing"/>
+    <pair class="env" geom1="right_pin_head" geom2="left_robotiq_2f85_finger_a"/>
+    <pair class="env" geom1="right_pin_head" geom2="left_robotiq_2f85_finger_b"/>
+    <pair class="env" geom1="right_pin_head" geom2="left_robotiq_2f85_pad_a"/>
+    <pair class="env" geom1="right_pin_head" geom2="left_robotiq_2f85_pad_b"/>
+    <pair class="env" geom1="right_pin_shaft" geom2="left_robotiq_2f85_housing"/>
+    <pair class="env" geom1="right_pin_shaft" geom2="left_robotiq_2f85_finger_a"/>
+    <pair class="env" geom1="right_pin_shaft" geom2="left_robotiq_2f85_finger_b"/>
+    <pair class="env" geom1="right_pin_shaft" geom2="left_robotiq_2f85_pad_a"/>
+    <pair class="env" geom1="right_pin_shaft" geom2="left_robotiq_2f85_pad_b"/>
+    <pair class="env" geom1="right_pin_chamfer" geom2="left_robotiq_2f85_housing"/>
+    <pair class="env" geom1="right_pin_chamfer" geom2="left_robotiq_2f85_finger_a"/>
+    <pair class="env" geom1="right_pin_chamfer" geom2="left_robotiq_2f85_finger_b"/>
+    <pair class="env" geom1="right_pin_chamfer" geom2="left_robotiq_2f85_pad_a"/>
+    <pair class="env" geom1="right_pin_chamfer" geom2="left_robotiq_2f85_pad_b"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="hole_outline_0"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="hole_outline_1"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="hole_outline_2"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="hole_outline_3"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="table_top"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="table_leg_0"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="table_leg_1"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="table_leg_2"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="table_leg_3"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="floor"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="hole_outline_0"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="hole_outline_1"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="hole_outline_2"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="hole_outline_3"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="table_top"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="table_leg_0"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="table_leg_1"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="table_leg_2"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="table_leg_3"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="floor"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="hole_outline_0"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="hole_outline_1"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="hole_outline_2"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="hole_outline_3"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="table_top"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="table_leg_0"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="table_leg_1"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="table_leg_2"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="table_leg_3"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="floor"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="hole_outline_0"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="hole_outline_1"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="hole_outline_2"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="hole_outline_3"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="table_top"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="table_leg_0"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="table_leg_1"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="table_leg_2"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="table_leg_3"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="floor"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="hole_outline_0"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="hole_outline_1"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="hole_outline_2"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="hole_outline_3"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="table_top"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="table_leg_0"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="table_leg_1"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="table_leg_2"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="table_leg_3"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="floor"/>
+    <pair class="env" geom1="left_robotiq_2f85_housing" geom2="hole_outline_0"/>
+    <pair class="env" geom1="left_robotiq_2f85_housing" geom2="hole_outline_1"/>
+    <pair class="env" geom1="left_robotiq_2f85_housing" geom2="hole_outline_2"/>
+    <pair class="env" geom1="left_robotiq_2f85_housing" geom2="hole_outline_3"/>
+    <pair class="env" geom1="left_robotiq_2f85_housing" geom2="table_top"/>
+    <pair class="env" geom1="left_robotiq_2f85_housing" geom2="table_leg_0"/>
+    <pair class="env" geom1="left_robotiq_2f85_housing" geom2="table_leg_1"/>
+    <pair class="env" geom1="left_robotiq_2f85_housing" geom2="table_leg_2"/>
+    <pair class="env" geom1="left_robotiq_2f85_housing" geom2="table_leg_3"/>
+    <pair class="env" geom1="left_robotiq_2f85_housing" geom2="floor"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_a" geom2="hole_outline_0"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_a" geom2="hole_outline_1"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_a" geom2="hole_outline_2"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_a" geom2="hole_outline_3"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_a" geom2="table_top"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_a" geom2="table_leg_0"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_a" geom2="table_leg_1"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_a" geom2="table_leg_2"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_a" geom2="table_leg_3"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_a" geom2="floor"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_b" geom2="hole_outline_0"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_b" geom2="hole_outline_1"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_b" geom2="hole_outline_2"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_b" geom2="hole_outline_3"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_b" geom2="table_top"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_b" geom2="table_leg_0"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_b" geom2="table_leg_1"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_b" geom2="table_leg_2"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_b" geom2="table_leg_3"/>
+    <pair class="env" geom1="left_robotiq_2f85_finger_b" geom2="floor"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_a" geom2="hole_outline_0"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_a" geom2="hole_outline_1"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_a" geom2="hole_outline_2"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_a" geom2="hole_outline_3"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_a" geom2="table_top"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_a" geom2="table_leg_0"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_a" geom2="table_leg_1"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_a" geom2="table_leg_2"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_a" geom2="table_leg_3"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_a" geom2="floor"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_b" geom2="hole_outline_0"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_b" geom2="hole_outline_1"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_b" geom2="hole_outline_2"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_b" geom2="hole_outline_3"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_b" geom2="table_top"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_b" geom2="table_leg_0"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_b" geom2="table_leg_1"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_b" geom2="table_leg_2"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_b" geom2="table_leg_3"/>
+    <pair class="env" geom1="left_robotiq_2f85_pad_b" geom2="floor"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="left_robotiq_2f85_housing"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="left_robotiq_2f85_finger_a"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="left_robotiq_2f85_finger_b"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="left_robotiq_2f85_pad_a"/>
+    <pair class="env" geom1="right_robotiq_2f85_housing" geom2="left_robotiq_2f85_pad_b"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="left_robotiq_2f85_housing"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="left_robotiq_2f85_finger_a"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="left_robotiq_2f85_finger_b"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="left_robotiq_2f85_pad_a"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_a" geom2="left_robotiq_2f85_pad_b"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="left_robotiq_2f85_housing"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="left_robotiq_2f85_finger_a"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="left_robotiq_2f85_finger_b"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="left_robotiq_2f85_pad_a"/>
+    <pair class="env" geom1="right_robotiq_2f85_finger_b" geom2="left_robotiq_2f85_pad_b"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="left_robotiq_2f85_housing"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="left_robotiq_2f85_finger_a"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="left_robotiq_2f85_finger_b"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="left_robotiq_2f85_pad_a"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_a" geom2="left_robotiq_2f85_pad_b"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="left_robotiq_2f85_housing"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="left_robotiq_2f85_finger_a"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="left_robotiq_2f85_finger_b"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="left_robotiq_2f85_pad_a"/>
+    <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="left_robotiq_2f85_pad_b"/>
+  </contact>
 
   <actuator>
     <motor name="right_joint_1_motor" joint="right_joint_1" gear="1" ctrllimited="false"/>

@@ -59,13 +59,52 @@ void addPointMass(mjModel* m, int b, double mass, const Eigen::Vector3d& com) {
   m->body_iquat[4 * b + 3] = q.z();
 }
 
+// The actuator driving joint `jid` (throws if none or more than one).
+int actuatorOf(const mjModel* m, int jid, const std::string& name) {
+  int act = -1;
+  for (int k = 0; k < m->nu; ++k) {
+    if (m->actuator_trntype[k] == mjTRN_JOINT && m->actuator_trnid[2 * k] == jid) {
+      if (act >= 0) throw SimError("MJCF joint '" + name + "' has more than one actuator");
+      act = k;
+    }
+  }
+  return act;
+}
+
+// The fixed tendon `<joint>_spring` = coef_r·θ + coef_l·q with coef_r = 1, coef_l = −1 (throws otherwise).
+int springTendon(const mjModel* m, const std::string& joint, int rotor, int link) {
+  const std::string name = joint + "_spring";
+  const int t = mj_name2id(m, mjOBJ_TENDON, name.c_str());
+  if (t < 0) throw SimError("flexible MJCF: no tendon '" + name + "' coupling '" + joint + "_rotor' to '" + joint + "'");
+  const int adr = m->tendon_adr[t];
+  bool ok = m->tendon_num[t] == 2;
+  for (int w = adr; ok && w < adr + 2; ++w) {
+    ok = m->wrap_type[w] == mjWRAP_JOINT &&
+         ((m->wrap_objid[w] == rotor && m->wrap_prm[w] == 1.0) || (m->wrap_objid[w] == link && m->wrap_prm[w] == -1.0));
+  }
+  if (!ok) {
+    throw SimError("flexible MJCF: tendon '" + name + "': expected a fixed tendon (" + joint + "_rotor, coef 1) + (" +
+                   joint + ", coef -1)");
+  }
+  return t;
+}
+
 }  // namespace
+
+std::string plantModelPath(const PlantOptions& options) {
+  if (!options.flexible_joints) return options.model_path;
+  if (!options.flexible_model_path.empty()) return options.flexible_model_path;
+  const std::string& p = options.model_path;
+  if (p.size() > 4 && p.compare(p.size() - 4, 4, ".xml") == 0) return p.substr(0, p.size() - 4) + "_flexible.xml";
+  return p + "_flexible.xml";
+}
 
 MujocoPlant::MujocoPlant(const PlantOptions& options, std::vector<ArmDescription> arms)
     : options_(options), descriptions_(std::move(arms)), rng_(options.seed) {
   char error[1000] = "";
-  model_ = mj_loadXML(options_.model_path.c_str(), nullptr, error, sizeof(error));
-  if (!model_) throw SimError("cannot load MJCF '" + options_.model_path + "': " + error);
+  const std::string path = plantModelPath(options_);
+  model_ = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  if (!model_) throw SimError("cannot load MJCF '" + path + "': " + error);
   if (!(options_.control_period > 0.0)) throw SimError("plant.control_period: expected > 0");
   substeps_ = options_.substeps > 0
                   ? options_.substeps
@@ -92,32 +131,85 @@ MujocoPlant::MujocoPlant(const PlantOptions& options, std::vector<ArmDescription
       const int jid = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
       if (jid < 0) throw SimError("MJCF has no joint '" + name + "' (arm '" + desc.name + "')");
       if (model_->jnt_type[jid] != mjJNT_HINGE) throw SimError("MJCF joint '" + name + "' is not a hinge");
-      int act = -1;
-      for (int k = 0; k < model_->nu; ++k) {
-        if (model_->actuator_trntype[k] == mjTRN_JOINT && model_->actuator_trnid[2 * k] == jid) {
-          if (act >= 0) throw SimError("MJCF joint '" + name + "' has more than one actuator");
-          act = k;
-        }
-      }
-      if (act < 0) throw SimError("MJCF joint '" + name + "' has no actuator");
       a.joint_id.push_back(jid);
       a.qpos_adr.push_back(model_->jnt_qposadr[jid]);
       a.dof_adr.push_back(model_->jnt_dofadr[jid]);
-      a.actuator_id.push_back(act);
+      const std::string rotor_name = name + "_rotor";
+      const int rid = mj_name2id(model_, mjOBJ_JOINT, rotor_name.c_str());
+      if (rid >= 0) {
+        // Flexible joint: the motor drives the rotor hinge; a spring tendon couples it to the link.
+        if (model_->jnt_type[rid] != mjJNT_HINGE) throw SimError("MJCF joint '" + rotor_name + "' is not a hinge");
+        if (actuatorOf(model_, jid, name) >= 0) {
+          throw SimError("flexible MJCF: link joint '" + name + "' must not have an actuator (its rotor has)");
+        }
+        const int act = actuatorOf(model_, rid, rotor_name);
+        if (act < 0) throw SimError("MJCF joint '" + rotor_name + "' has no actuator");
+        a.actuator_id.push_back(act);
+        a.rotor_joint_id.push_back(rid);
+        a.rotor_qpos_adr.push_back(model_->jnt_qposadr[rid]);
+        a.motor_dof_adr.push_back(model_->jnt_dofadr[rid]);
+        a.tendon_id.push_back(springTendon(model_, name, rid, jid));
+      } else {
+        const int act = actuatorOf(model_, jid, name);
+        if (act < 0) throw SimError("MJCF joint '" + name + "' has no actuator");
+        a.actuator_id.push_back(act);
+        a.motor_dof_adr.push_back(model_->jnt_dofadr[jid]);
+      }
+    }
+    const bool flexible = !a.rotor_joint_id.empty();
+    if (flexible && a.rotor_joint_id.size() != n) {
+      throw SimError("MJCF: arm '" + desc.name + "' mixes rigid and flexible joints");
+    }
+    if (!arms_.empty() && flexible != flexible_) throw SimError("MJCF: some arms are flexible, some rigid");
+    flexible_ = flexible;
+    if (options_.flexible_joints && !flexible) {
+      throw SimError("plant.flexible_joints: '" + path + "' has no rotor hinges ('" + desc.joint_names[0] +
+                     "_rotor') for arm '" + desc.name + "'");
     }
     if (options_.rotor_inertia.size()) {
       const Eigen::VectorXd B = perJoint(options_.rotor_inertia, options_.rotor_inertia, n, "rotor_inertia");
-      for (std::size_t j = 0; j < n; ++j) model_->dof_armature[a.dof_adr[j]] = B[j];
+      for (std::size_t j = 0; j < n; ++j) model_->dof_armature[a.motor_dof_adr[j]] = B[j];
     }
     a.armature.resize(n);
     for (std::size_t j = 0; j < n; ++j) {
-      const int d = a.dof_adr[j];
+      const int d = a.motor_dof_adr[j];
       a.armature[j] = model_->dof_armature[d];
       // The simulator owns joint friction: anything the MJCF adds would be friction the sensor model misses.
-      model_->dof_frictionloss[d] = 0.0;
-      model_->dof_damping[d] = 0.0;
+      // (dof_damping of the motor dofs is rewritten every substep: the implicit part of the friction.)
+      for (int dd : {d, a.dof_adr[j]}) {
+        model_->dof_frictionloss[dd] = 0.0;
+        model_->dof_damping[dd] = 0.0;
+      }
     }
-    a.u = a.tau_f = a.tau_link = a.dq_prev = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+    if (flexible) {
+      if (options_.joint_stiffness.size()) {
+        const Eigen::VectorXd K = perJoint(options_.joint_stiffness, options_.joint_stiffness, n, "joint_stiffness");
+        for (std::size_t j = 0; j < n; ++j) {
+          if (!(K[j] > 0.0)) throw SimError("plant.joint_stiffness: expected > 0");
+          model_->tendon_stiffness[a.tendon_id[j]] = K[j];
+        }
+      }
+      if (options_.joint_spring_damping.size()) {
+        const Eigen::VectorXd D =
+            perJoint(options_.joint_spring_damping, options_.joint_spring_damping, n, "joint_spring_damping");
+        for (std::size_t j = 0; j < n; ++j) {
+          if (!(D[j] >= 0.0)) throw SimError("plant.joint_spring_damping: expected >= 0");
+          model_->tendon_damping[a.tendon_id[j]] = D[j];
+        }
+      }
+      a.stiffness.resize(n);
+      a.spring_damping.resize(n);
+      for (std::size_t j = 0; j < n; ++j) {
+        const int t = a.tendon_id[j];
+        if (!(model_->tendon_stiffness[t] > 0.0)) {
+          throw SimError("flexible MJCF: tendon of '" + desc.joint_names[j] + "' has no stiffness");
+        }
+        model_->tendon_lengthspring[t] = 0.0;  // spring at rest when θ = q
+        a.stiffness[j] = model_->tendon_stiffness[t];
+        a.spring_damping[j] = model_->tendon_damping[t];
+      }
+    }
+    a.u = a.tau_f = a.tau_link = a.dq_prev = a.f_lin = a.c_lin = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
     arms_.push_back(std::move(a));
   }
   body_pos0_.assign(model_->body_pos, model_->body_pos + 3 * model_->nbody);
@@ -158,14 +250,21 @@ void MujocoPlant::reset(const std::string& key, const std::vector<Eigen::VectorX
     }
     for (std::size_t j = 0; j < arms_[i].qpos_adr.size(); ++j) data_->qpos[arms_[i].qpos_adr[j]] = q[i][j];
   }
+  for (auto& a : arms_) {  // rotors at the links' angles, so the rotor's qpos0 of the MJCF does not leak in
+    for (std::size_t j = 0; j < a.rotor_qpos_adr.size(); ++j) data_->qpos[a.rotor_qpos_adr[j]] = data_->qpos[a.qpos_adr[j]];
+  }
   mj_forward(model_, data_);
   for (auto& a : arms_) {
     a.u.setZero();
     a.tau_f.setZero();
     // At rest the sensor carries the gravity load: τ_link = qfrc_bias (u = 0 would let the arm fall, and
-    // the first controller cycle reads this).
-    for (std::size_t j = 0; j < a.dof_adr.size(); ++j) a.tau_link[j] = data_->qfrc_bias[a.dof_adr[j]];
+    // the first controller cycle reads this). Flexible: each spring is pre-loaded to carry it, θ = q + g/K_s.
+    for (std::size_t j = 0; j < a.dof_adr.size(); ++j) {
+      a.tau_link[j] = data_->qfrc_bias[a.dof_adr[j]];
+      if (!a.rotor_qpos_adr.empty()) data_->qpos[a.rotor_qpos_adr[j]] += a.tau_link[j] / a.stiffness[j];
+    }
   }
+  if (flexible_) mj_forward(model_, data_);
   rng_.seed(options_.seed);
   noise_.reset();
 }
@@ -213,12 +312,17 @@ bool MujocoPlant::write(const std::vector<Eigen::VectorXd>& torques) {
 void MujocoPlant::substep() {
   const double vs = options_.stribeck_velocity;
   for (auto& a : arms_) {
-    for (std::size_t j = 0; j < a.dof_adr.size(); ++j) {
-      const int d = a.dof_adr[j];
+    for (std::size_t j = 0; j < a.motor_dof_adr.size(); ++j) {
+      const int d = a.motor_dof_adr[j];
       const double v = data_->qvel[d];
-      const double f = a.coulomb[j] * std::tanh(v / vs) + a.viscous[j] * v;
-      a.tau_f[j] = f;
-      data_->qfrc_applied[d] = -f;
+      const double th = std::tanh(v / vs);
+      const double f = a.coulomb[j] * th + a.viscous[j] * v;
+      const double c = a.coulomb[j] * (1.0 - th * th) / vs + a.viscous[j];  // ∂f/∂v ≥ 0
+      a.f_lin[j] = f;
+      a.c_lin[j] = c;
+      // Implicit part −c·v⁺ through MuJoCo's (implicit) dof damping, the rest explicitly.
+      model_->dof_damping[d] = c;
+      data_->qfrc_applied[d] = -(f - c * v);
     }
   }
   mj_step(model_, data_);
@@ -227,19 +331,28 @@ void MujocoPlant::substep() {
 void MujocoPlant::advance(double dt) {
   // The plant steps in whole control periods; dt other than the configured period is rounded to substeps.
   const int steps = std::max(1, static_cast<int>(std::lround(dt / model_->opt.timestep)));
+  const double h = model_->opt.timestep;
   for (auto& a : arms_) a.tau_link.setZero();
   for (int s = 0; s < steps; ++s) {
     for (auto& a : arms_) {
-      for (std::size_t j = 0; j < a.dof_adr.size(); ++j) a.dq_prev[j] = data_->qvel[a.dof_adr[j]];
+      for (std::size_t j = 0; j < a.motor_dof_adr.size(); ++j) a.dq_prev[j] = data_->qvel[a.motor_dof_adr[j]];
     }
     substep();
-    const double h = model_->opt.timestep;
     for (auto& a : arms_) {
-      for (std::size_t j = 0; j < a.dof_adr.size(); ++j) {
-        const double qdd = (data_->qvel[a.dof_adr[j]] - a.dq_prev[j]) / h;
-        // Average over the period: a torque sensor with a bandwidth of the control rate.
-        a.tau_link[j] += (a.u[j] - a.tau_f[j] - a.armature[j] * qdd) / steps;
+      for (std::size_t j = 0; j < a.motor_dof_adr.size(); ++j) {
+        const double qdd = (data_->qvel[a.motor_dof_adr[j]] - a.dq_prev[j]) / h;
+        a.tau_f[j] = a.f_lin[j] + a.c_lin[j] * h * qdd;  // the friction the step applied
+        // Rigid: average over the period, a torque sensor with a bandwidth of the control rate.
+        if (a.rotor_qpos_adr.empty()) a.tau_link[j] += (a.u[j] - a.tau_f[j] - a.armature[j] * qdd) / steps;
       }
+    }
+  }
+  for (auto& a : arms_) {
+    // Flexible: the spring's torque at the end of the period, when read() samples q and q̇.
+    for (std::size_t j = 0; j < a.rotor_qpos_adr.size(); ++j) {
+      const double defl = data_->qpos[a.rotor_qpos_adr[j]] - data_->qpos[a.qpos_adr[j]];
+      const double rate = data_->qvel[a.motor_dof_adr[j]] - data_->qvel[a.dof_adr[j]];
+      a.tau_link[j] = a.stiffness[j] * defl + a.spring_damping[j] * rate;
     }
   }
 }

@@ -127,9 +127,8 @@ void parsePlant(const Ctx& c, const YAML::Node& p, PlantOptions& o) {
   if (p["torque_noise_std"]) o.torque_noise_std = c.number(p["torque_noise_std"], "plant.torque_noise_std", 0.0, 10.0);
   if (p["seed"]) o.seed = static_cast<std::uint32_t>(c.number(p["seed"], "plant.seed", 0, 4294967295.0));
   if (p["substeps"]) o.substeps = static_cast<int>(c.number(p["substeps"], "plant.substeps", 1, 100));
-  if (p["flexible_joints"] && c.boolean(p["flexible_joints"], "plant.flexible_joints")) {
-    c.fail(p["flexible_joints"], "plant.flexible_joints", "not implemented: the plant's joints are rigid");
-  }
+  // true: the flexible-joint variant of plant.model (models/frank_flexible.xml for models/frank.xml).
+  if (p["flexible_joints"]) o.flexible_joints = c.boolean(p["flexible_joints"], "plant.flexible_joints");
   if (const YAML::Node pl = p["payload"]) {
     auto one = [&](const YAML::Node& n, const std::string& key) {
       c.allowKeys(n, key, {"body", "mass", "com"});

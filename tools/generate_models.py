@@ -188,6 +188,16 @@ def fmtv(v):
 LARGE = dict(effort=39.0, velocity=1.3963)   # J1-J4 [RK]
 SMALL = dict(effort=9.0, velocity=1.2218)    # J5-J7 [RK]
 ARMATURE = {"large": 0.40, "small": 0.22}    # reflected rotor inertia Ir*N^2, derived from [MCK] (fact sheet 3.1)
+# Flexible-joint plant (frank_flexible.xml): K_s = the [CC]/[EG] flexible-joint controller defaults (fact sheet 3.1,
+# "not a measured value"; Kinova publishes none); D_s = 2 % of critical damping of the rotor against a locked link.
+JOINT_STIFFNESS = {"large": 4000.0, "small": 3500.0}
+SPRING_DAMPING_RATIO = 0.02
+RIGID_TIMESTEP = 0.001        # 1 substep per 1 kHz cycle (contact solref 2 ms = 2 dt; friction integrated implicitly)
+FLEXIBLE_TIMESTEP = 0.0005    # 2 substeps: the stiffest spring mode (wrist, ~2000 rad/s) needs omega * dt < 2
+
+
+def spring_damping(cls):
+    return round(2 * SPRING_DAMPING_RATIO * math.sqrt(JOINT_STIFFNESS[cls] * ARMATURE[cls]), 4)
 
 # (joint, parent, child, xyz, rpy, lower/upper or None for continuous, actuator class)
 # The rpy noise terms of the xacro (1e-16 and below) are dropped: roll is exactly pi, +pi/2 or -pi/2.
@@ -595,13 +605,15 @@ PIN_TIP_RADIUS = 0.00245
 PIN_TIP_IN_PIN = 2 * PIN_HEAD_HALF[2] + PIN_SHAFT_LENGTH       # 0.0542
 PIN_TIP_IN_TOOL = PIN_BODY_Z + PIN_TIP_IN_PIN - TOOL_OFFSET    # 0.0602: tip is 6 cm out along tool z
 CHAMFER_SIDES = 32
+PIN_CAPSULE_CLEAR = 0.002     # capsule shaft ends 2 mm above the chamfer start; the tip mesh covers those 2 mm
+                              # (its lower cap, r 4 mm, then lies inside the cylinder band + cone: needs >= 1.84 mm)
 
 # Hole block: through hole 8.4 mm, 33 mm deep, block 40 x 40 x 33 mm. Body frame = centre of the hole's
 # top face, z up (so body_pos IS the hole-top position and the simulator can move the block by editing it).
 HOLE_RADIUS = 0.0042
 HOLE_DEPTH = 0.033
 BLOCK_HALF = 0.020
-RING_BOXES = 24               # hole wall: 24 boxes, each with its inner face tangent to the r = 4.2 mm circle
+RING_BOXES = 12               # hole wall: 12 boxes, each with its inner face tangent to the r = 4.2 mm circle
 RING_OUTER = 0.0116           # ring boxes span r = 4.2 .. 11.6 mm (covers the 8 mm core square incl. corners)
 CORE_HALF = 0.008             # the outline boxes leave a 16 x 16 mm core square that the ring fills
 
@@ -615,6 +627,9 @@ HOVER = 0.03                  # home keyframe: pin tip 3 cm above hole_top, pin 
 PINHOLE_FRICTION = "0.3 0.005 0.0001"
 PINHOLE_SOLREF = "0.002 1"
 PINHOLE_SOLIMP = "0.99 0.999 0.0005 0.5 2"
+ENV_FRICTION = "0.6 0.005 0.0001"              # table, floor, grippers
+ENV_SOLREF = "0.02 1"                          # MuJoCo's defaults
+ENV_SOLIMP = "0.9 0.95 0.001 0.5 2"
 
 
 def quat_fmt(q):
@@ -755,42 +770,52 @@ def mjcf_geom(s, cls, name=None, ind=""):
 
 def pin_xml(ind):
     h = PIN_HEAD_HALF
-    shaft_len = PIN_SHAFT_LENGTH - PIN_CHAMFER_LENGTH
     shaft_z0 = 2 * h[2]
+    # Capsule shaft: its straight part runs from the head's bottom face (the upper cap is inside the head) to
+    # PIN_CAPSULE_CLEAR above the chamfer start; its lower cap lies inside the convex "tip" mesh, which
+    # carries the last PIN_CAPSULE_CLEAR of the cylinder and the chamfer cone. A capsule, not a cylinder:
+    # MuJoCo 2.2 collides capsule-box analytically (up to 2 contacts), cylinder-box only through libccd.
+    cap_z1 = shaft_z0 + PIN_SHAFT_LENGTH - PIN_CHAMFER_LENGTH - PIN_CAPSULE_CLEAR
     out = [ind + '<body name="right_pin" pos="0 0 %s">' % fmt(PIN_BODY_Z),
            ind + "  <!-- massless on purpose: the controller's URDF has no pin, so gravity of URDF and MJCF agree;"
                  " a payload scenario can set body_mass/body_inertia of right_pin at load time -->",
-           ind + '  <geom name="right_pin_head" class="pinhole" type="box" size="%s" pos="0 0 %s" material="pin"/>'
+           ind + '  <geom name="right_pin_head" class="pin_head" type="box" size="%s" pos="0 0 %s" material="pin"/>'
            % (fmtv(h), fmt(h[2])),
-           ind + '  <geom name="right_pin_shaft" class="pinhole" type="cylinder" size="%s %s" pos="0 0 %s" material="pin"/>'
-           % (fmt(PIN_RADIUS), fmt(shaft_len / 2), fmt(shaft_z0 + shaft_len / 2)),
-           ind + '  <geom name="right_pin_chamfer" class="pinhole" type="mesh" mesh="pin_chamfer" material="pin"/>',
+           ind + '  <geom name="right_pin_shaft" class="pin" type="capsule" size="%s %s" pos="0 0 %s" material="pin"/>'
+           % (fmt(PIN_RADIUS), fmt(round((cap_z1 - shaft_z0) / 2, 12)), fmt(round((shaft_z0 + cap_z1) / 2, 12))),
+           ind + '  <geom name="right_pin_chamfer" class="pin" type="mesh" mesh="pin_chamfer" material="pin"/>',
            ind + '  <site name="right_pin_tip" pos="0 0 %s" size="0.0015" rgba="1 0 0 1"/>' % fmt(PIN_TIP_IN_PIN),
            ind + "</body>"]
     return out
 
 
+def chamfer_rings():
+    """(radius, z) of the tip mesh's vertex rings in the pin frame: the cylinder band the capsule's lower cap
+    sits in, the chamfer start, the tip (circumscribed so the polygonal cone is never thinner than the round one)."""
+    z1 = 2 * PIN_HEAD_HALF[2] + PIN_SHAFT_LENGTH
+    z0 = z1 - PIN_CHAMFER_LENGTH
+    return [(PIN_RADIUS, z0 - PIN_CAPSULE_CLEAR, 0.0), (PIN_RADIUS, z0, 0.5),
+            (PIN_TIP_RADIUS / math.cos(PI / CHAMFER_SIDES), z1, 1.0)]
+
+
 def chamfer_vertices():
-    z0 = 2 * PIN_HEAD_HALF[2] + PIN_SHAFT_LENGTH - PIN_CHAMFER_LENGTH
-    z1 = z0 + PIN_CHAMFER_LENGTH
     v = []
-    for r, z in ((PIN_RADIUS, z0), (PIN_TIP_RADIUS, z1)):
+    for rr, z, _ in chamfer_rings():
         for k in range(CHAMFER_SIDES):
             a = 2 * PI * k / CHAMFER_SIDES
-            # circumscribe the circle so the polygonal cone is never thinner than the round one
-            rr = r / math.cos(PI / CHAMFER_SIDES) if r == PIN_TIP_RADIUS else r
             v += [rr * math.cos(a), rr * math.sin(a), z]
     return v
 
 
 def chamfer_normals():
-    """Per-vertex normals of the cone side (for shading only; collision uses the convex hull)."""
+    """Per-vertex normals (for shading only; collision uses the convex hull): radial on the band, tilted by
+    the cone slope on the chamfer, half of it on the ring where they meet."""
     slope = (PIN_RADIUS - PIN_TIP_RADIUS) / PIN_CHAMFER_LENGTH
     n = []
-    for _ in range(2):
+    for _, _, w in chamfer_rings():
         for k in range(CHAMFER_SIDES):
             a = 2 * PI * k / CHAMFER_SIDES
-            v = [math.cos(a), math.sin(a), slope]
+            v = [math.cos(a), math.sin(a), w * slope]
             n += scale(v, 1 / norm(v))
     return n
 
@@ -807,7 +832,7 @@ def hole_block_xml(ind):
     c = (BLOCK_HALF + CORE_HALF) / 2
     for i, (pos, half) in enumerate((((0, c, zc), (BLOCK_HALF, w, hz)), ((0, -c, zc), (BLOCK_HALF, w, hz)),
                                      ((c, 0, zc), (w, CORE_HALF, hz)), ((-c, 0, zc), (w, CORE_HALF, hz)))):
-        out.append(ind + '  <geom name="hole_outline_%d" class="pinhole" type="box" size="%s" pos="%s" material="block"/>'
+        out.append(ind + '  <geom name="hole_outline_%d" class="block_face" type="box" size="%s" pos="%s" material="block"/>'
                    % (i, fmtv(half), fmtv(pos)))
     # ring: box k has its radial axis at angle 2 pi k / N, inner face at r = HOLE_RADIUS
     t = (RING_OUTER - HOLE_RADIUS) / 2
@@ -815,13 +840,51 @@ def hole_block_xml(ind):
     for k in range(RING_BOXES):
         a = 2 * PI * k / RING_BOXES
         rc = HOLE_RADIUS + t
-        out.append(ind + '  <geom name="hole_ring_%d" class="pinhole" type="box" size="%s" pos="%s" quat="%s" material="block"/>'
+        out.append(ind + '  <geom name="hole_ring_%d" class="bore" type="box" size="%s" pos="%s" quat="%s" material="block"/>'
                    % (k, fmtv((t, half_w, hz)), fmtv((rc * math.cos(a), rc * math.sin(a), zc)),
                       quat_fmt((math.cos(a / 2), 0.0, 0.0, math.sin(a / 2)))))
     cam = (0.22, 0.05, 0.07)
     out.append(ind + '  <camera name="insertion" pos="%s" xyaxes="%s" fovy="30"/>'
                % (fmtv(cam), " ".join("%.6f" % v for v in look_at_xyaxes(cam, (0.0, 0.0, 0.02)))))
     out.append(ind + "</body>")
+    return out
+
+
+def pair_friction(f):
+    """Geom friction "slide torsion rolling" -> pair friction "slide slide torsion rolling rolling"."""
+    sl, to, ro = f.split()
+    return " ".join((sl, sl, to, ro, ro))
+
+
+def contact_pairs():
+    """Every geom pair that may touch, as (class, geom1, geom2). The model uses collision="predefined": MuJoCo
+    2.2's dynamic broad phase costs ~6 us per step for the 31 bodies of Frank even when nothing is near
+    (sweep-and-prune over bounding spheres, then a contype test per geom pair); these ~190 pairs cost a
+    bounding-sphere test each. Arm links never collide (as before). The pin's head is not paired with the
+    bore's boxes (it cannot reach into the 8.4 mm bore; it lands on the outer boxes' top faces)."""
+    grippers = {p: [p + "robotiq_2f85_" + b[0] for b in GRIPPER_BOXES] for p in ("right_", "left_")}
+    pin = ["right_pin_head", "right_pin_shaft", "right_pin_chamfer"]
+    bore = ["hole_ring_%d" % k for k in range(RING_BOXES)]
+    face = ["hole_outline_%d" % k for k in range(4)]
+    env = ["table_top"] + ["table_leg_%d" % k for k in range(4)] + ["floor"]
+    pairs = []
+    pairs += [("pinhole", g, b) for g in pin[1:] for b in bore]
+    pairs += [("pinhole", g, b) for g in pin for b in face]
+    pairs += [("env", g, e) for g in pin for e in env]
+    pairs += [("env", g, l) for g in pin for l in grippers["left_"]]
+    for p in ("right_", "left_"):
+        pairs += [("env", g, b) for g in grippers[p] for b in face + env]
+    pairs += [("env", g, l) for g in grippers["right_"] for l in grippers["left_"]]
+    return pairs
+
+
+def contact_pairs_xml(ind):
+    out = [ind + "<contact>",
+           ind * 2 + "<!-- collision=\"predefined\": these are the only contacts. pinhole: the pin/hole parameters;"
+                     " env: table, floor, grippers (MuJoCo's default solref/solimp) -->"]
+    for cls, g1, g2 in contact_pairs():
+        out.append(ind * 2 + '<pair class="%s" geom1="%s" geom2="%s"/>' % (cls, g1, g2))
+    out.append(ind + "</contact>")
     return out
 
 
@@ -842,52 +905,90 @@ def table_xml(ind):
 
 
 MJCF_HEADER = """<!--
-  frank.xml: MuJoCo 2.2 plant of Frank (Ridgeback + locked Ewellix lift + two Kinova Gen3 with rigid Robotiq
+  %(file)s: MuJoCo 2.2 plant of Frank (Ridgeback + locked Ewellix lift + two Kinova Gen3 with rigid Robotiq
   2F-85), a table and a pin-in-hole task. Written to match models/frank.urdf: body names = URDF link names,
   joint names = URDF joint names, body pos/quat computed exactly from the URDF origins (quat from rpy),
   inertials = URDF tensors (fullinertia), so FK and gravity of the two files agree.
-  %s
+  %(sources)s
 
   Plant choices:
-  - Arm joints: armature 0.40 (J1-J4) / 0.22 (J5-J7) kg m^2 = reflected rotor inertia Ir*N^2 derived from
-    [MCK] (fact sheet 3.1); defaults the simulator may override per scenario. No damping / frictionloss
-    here: the simulator applies motor-side friction itself. One motor per joint, gear 1, not ctrllimited
-    (the sim layer saturates torques).
-  - Integrator "implicit" (implicitfast does not exist in 2.2), timestep 0.5 ms = 2 substeps per 1 kHz cycle.
-  - Only the grippers, the pin, the hole block, the table and the floor collide (contype/conaffinity 1);
-    arm links and the platform have contype = conaffinity = 0, so there are no self-collisions to exclude.
+%(joints)s
+  - No damping / frictionloss on the joints: the simulator applies motor-side friction itself. One motor per
+    joint, gear 1, not ctrllimited (the sim layer saturates torques).
+  - Integrator "implicit" (implicitfast does not exist in 2.2; the simulator switches to Euler, whose
+    implicit dof damping carries the friction's slope), timestep %(dt_ms)g ms = %(substeps)d substep(s) per
+    1 kHz cycle.
+  - collision="predefined": the <contact> pairs below are the only contacts (grippers, pin, hole block,
+    table, floor). MuJoCo 2.2's dynamic broad phase cost ~6 us per step for Frank's 31 bodies even with
+    nothing near; the pairs cost a bounding-sphere test each. Arm links and the platform never collide.
+    (contype/conaffinity bits give the same set should someone switch collision to "all".)
   - Gripper: rigid, fingers are boxes welded to right_/left_robotiq_2f85 and frozen at a 29 mm opening;
     the right one holds the pin rigidly (right_pin is a jointless child body). The pin is massless.
-  - Pin: head box 29 x 29 x 24 mm, shaft cylinder r 4.0 mm, %.1f mm long below the head including a 3 mm
-    chamfer that narrows to r 2.45 mm at the tip; the chamfer is an exact cone frustum (convex mesh with
-    inline vertices), not a stepped cylinder or a capsule. Tip site right_pin_tip, %.4f m out along tool z.
+  - Pin: head box 29 x 29 x 24 mm, shaft r 4.0 mm, %(shaft_mm).1f mm long below the head including a 3 mm
+    chamfer that narrows to r 2.45 mm at the tip. The chamfer is an exact cone frustum: one convex mesh
+    (inline vertices, %(sides)d sides) holding the cone and the last %(clear_mm)g mm of the cylinder, so the
+    cone-shaft edge is inside one convex hull, not a seam between two geoms. The rest of the shaft is a
+    capsule whose lower cap lies inside that mesh (capsule-box is analytic in MuJoCo 2.2, with up to two
+    contacts; cylinder-box and mesh-box go through libccd). Tip site right_pin_tip, %(tip)s m out along tool z.
   - Hole: MuJoCo has no boolean geometry, so the block is 4 outline boxes (40 x 40 x 33 mm) plus a ring of
-    %d boxes whose inner faces are tangent to the r = 4.2 mm circle: the hole is a regular %d-gon with
-    inradius 4.2 mm (circumradius %.4f mm), i.e. 0.2 mm radial clearance to the 8.0 mm shaft.
+    %(ring)d boxes whose inner faces are tangent to the r = 4.2 mm circle: the hole is a regular %(ring)d-gon with
+    inradius 4.2 mm (circumradius %(circ).4f mm), i.e. 0.2 mm radial clearance to the 8.0 mm shaft (the pin
+    centre can move 0.200 mm towards a face, %(travel).3f mm towards a corner).
   - Pin/hole contact (class "pinhole"): condim 3 (torsional friction about the radial contact normals does
-    not matter for insertion), friction 0.3 (MuJoCo uses the max of the two geoms, both are 0.3),
-    elliptic cone. solref "%s": 2 ms time constant, the smallest MuJoCo accepts at dt = 0.5 ms without
-    clamping it (timeconst >= 2 dt), critically damped; solimp "%s": impedance 0.99..0.999
-    reached within 0.5 mm of penetration. That makes the contact hard: under tens of newtons the
-    penetration stays around 10 micrometres, far below the 0.2 mm clearance, so a pin that is laterally off
-    by more than the chamfer capture (4.2 - 2.45 = 1.75 mm) lands on the block face and a tilted pin wedges
-    (jams) instead of being squeezed through, while an aligned pin slides in, resisted only by friction.
-    See models/README.md for the push test behind this.
+    not matter for insertion), friction 0.3, elliptic cone. solref "%(solref)s": 2 ms time constant, the
+    smallest MuJoCo accepts at dt = 1 ms without clamping it (timeconst >= 2 dt), critically damped; solimp
+    "%(solimp)s": impedance 0.99..0.999 reached within 0.5 mm of penetration. That makes the contact
+    hard: under tens of newtons the penetration stays around 10 micrometres, far below the 0.2 mm
+    clearance, so a pin that is laterally off by more than the chamfer capture (4.2 - 2.45 = 1.75 mm) lands
+    on the block face and a tilted pin wedges (jams) instead of being squeezed through, while an aligned pin
+    slides in, resisted only by friction. See models/README.md for the push tests behind this
+    (tests/sim/test_plant_pinhole.cpp).
   - hole_block is a static body; the simulator can move it by editing model->body_pos at load time.
-  - Keyframe "home": IK (tools/generate_models.py) puts the right pin tip %.3f m above hole_top with the pin
-    pointing straight down; the left arm is the mirror image (target reflected through y = 0).
-  - base_link is the world origin; the floor plane is at z = %.4f (Ridgeback wheel radius below the axle [RB]).
+  - Keyframe "home": IK (tools/generate_models.py) puts the right pin tip %(hover).3f m above hole_top with the pin
+    pointing straight down; the left arm is the mirror image (target reflected through y = 0).%(key_note)s
+  - base_link is the world origin; the floor plane is at z = %(ground).4f (Ridgeback wheel radius below the axle [RB]).
 -->"""
 
 
-def write_mjcf(robot, path, q_home):
+def write_mjcf(robot, path, q_home, flexible=False, tau_home=None):
+    """Rigid joints (armature on the link hinge) or, with flexible=True, a rotor hinge per joint coupled to the
+    link hinge by a spring tendon. tau_home: gravity torque per joint at q_home (flexible keyframe)."""
     ind = "  "
-    out = ['<mujoco model="frank">']
-    out.append(MJCF_HEADER % ("\n  ".join(SOURCE_NOTE.split("\n")), PIN_SHAFT_LENGTH * 1000, PIN_TIP_IN_TOOL, RING_BOXES,
-                              RING_BOXES, HOLE_RADIUS * 1000 / math.cos(PI / RING_BOXES), PINHOLE_SOLREF, PINHOLE_SOLIMP,
-                              HOVER, GROUND_Z))
+    dt = FLEXIBLE_TIMESTEP if flexible else RIGID_TIMESTEP
+    if flexible:
+        joints = (
+            "  - FLEXIBLE JOINTS. Each arm joint <j> has a rotor: body <j>_rotor, a child of the joint's parent link,\n"
+            "    co-axial with it (same pos/quat as the link body), hinge <j>_rotor with armature 0.40 (J1-J4) /\n"
+            "    0.22 (J5-J7) kg m^2 = the reflected rotor inertia Ir*N^2 [MCK] (fact sheet 3.1). The rotor body is\n"
+            "    massless (1e-9 kg, 1e-12 kg m^2: MuJoCo needs a non-zero mass on a moving body), so the inertia acts\n"
+            "    on the rotor coordinate only and gravity is the link's (Spong's reduced flexible-joint model: no\n"
+            "    gyroscopic coupling). The link hinge <j> keeps its name and limits and has no armature.\n"
+            "  - Spring: fixed tendon <j>_spring = <j>_rotor - <j> (length theta - q), springlength 0, stiffness K_s =\n"
+            "    %s / %s N m/rad (J1-J4 / J5-J7) and damping D_s = %s / %s N m s/rad. K_s: the flexible-joint\n"
+            "    controller defaults of [CC]/[EG] (fact sheet 3.1: 'not a measured value', range 2000-9000);\n"
+            "    Kinova publishes no joint stiffness. D_s = 2 * 0.02 * sqrt(K_s B): 2 %% of critical for the rotor\n"
+            "    against a locked link, light structural damping as for a harmonic drive (a choice, not a measurement).\n"
+            "    The torque sensor is the spring: tau_link = K_s (theta - q) + D_s (dtheta - dq).\n"
+            "  - The motors <j>_motor drive the rotor hinges; the simulator applies the friction to the rotors."
+            % (fmt(JOINT_STIFFNESS["large"]), fmt(JOINT_STIFFNESS["small"]), fmt(spring_damping("large")),
+               fmt(spring_damping("small"))))
+        key_note = ("\n    Rotors at their static equilibrium theta = q + g(q) / K_s (the generator's own gravity of frank.urdf).")
+    else:
+        joints = ("  - Arm joints: armature 0.40 (J1-J4) / 0.22 (J5-J7) kg m^2 = reflected rotor inertia Ir*N^2 derived from\n"
+                  "    [MCK] (fact sheet 3.1); defaults the simulator may override per scenario. Rigid: models/frank_flexible.xml\n"
+                  "    is the same plant with a rotor hinge and a spring per joint.")
+        key_note = ""
+    out = ['<mujoco model="%s">' % ("frank_flexible" if flexible else "frank")]
+    out.append(MJCF_HEADER % dict(
+        file=os.path.basename(path), sources="\n  ".join(SOURCE_NOTE.split("\n")), joints=joints,
+        dt_ms=dt * 1000, substeps=int(round(0.001 / dt)), shaft_mm=PIN_SHAFT_LENGTH * 1000, sides=CHAMFER_SIDES,
+        clear_mm=PIN_CAPSULE_CLEAR * 1000, tip=fmt(PIN_TIP_IN_TOOL), ring=RING_BOXES,
+        circ=HOLE_RADIUS * 1000 / math.cos(PI / RING_BOXES),
+        travel=(HOLE_RADIUS - PIN_RADIUS) * 1000 / math.cos(PI / RING_BOXES),
+        solref=PINHOLE_SOLREF, solimp=PINHOLE_SOLIMP, hover=HOVER, key_note=key_note, ground=GROUND_Z))
     out.append(ind + '<compiler angle="radian" inertiafromgeom="false"/>')
-    out.append(ind + '<option timestep="0.0005" integrator="implicit" gravity="0 0 -9.81" cone="elliptic"/>')
+    out.append(ind + '<option timestep="%s" integrator="implicit" gravity="0 0 -9.81" cone="elliptic" collision="predefined"/>'
+               % fmt(dt))
     out.append(ind + '<size njmax="4000" nconmax="1000"/>')
     out.append(ind + "<visual>")
     out.append(ind * 2 + '<global offwidth="1280" offheight="960"/>')
@@ -909,13 +1010,28 @@ def write_mjcf(robot, path, q_home):
     out.append(ind + "<default>")
     out.append(ind * 2 + '<geom contype="0" conaffinity="0" condim="3"/>')
     out.append(ind * 2 + '<default class="visual"><geom contype="0" conaffinity="0"/></default>')
-    out.append(ind * 2 + '<default class="env"><geom contype="1" conaffinity="1" friction="0.6 0.005 0.0001"/></default>')
-    out.append(ind * 2 + '<default class="gripper"><geom contype="1" conaffinity="1" friction="0.6 0.005 0.0001"/></default>')
-    out.append(ind * 2 + '<default class="pinhole"><geom contype="1" conaffinity="1" condim="3" friction="%s" solref="%s" solimp="%s"/></default>'
+    out.append(ind * 2 + '<default class="env"><geom contype="1" conaffinity="1" friction="%s"/>' % ENV_FRICTION)
+    out.append(ind * 3 + '<pair condim="3" friction="%s" solref="%s" solimp="%s"/>' % (pair_friction(ENV_FRICTION), ENV_SOLREF, ENV_SOLIMP))
+    out.append(ind * 2 + '</default>')
+    # Collision bits (contype/conaffinity): 1 = table, floor, grippers; 2 = the block's outer boxes (top face,
+    # sides); 4 = the bore's wall boxes. The pin's shaft and tip collide with all three, its head and the
+    # grippers only with 1 and 2, so the bore's boxes are never tested against anything but the shaft and tip.
+    out.append(ind * 2 + '<default class="gripper"><geom contype="3" conaffinity="1" friction="%s"/></default>' % ENV_FRICTION)
+    out.append(ind * 2 + '<default class="pinhole"><geom condim="3" friction="%s" solref="%s" solimp="%s"/>'
                % (PINHOLE_FRICTION, PINHOLE_SOLREF, PINHOLE_SOLIMP))
+    out.append(ind * 3 + '<pair condim="3" friction="%s" solref="%s" solimp="%s"/>'
+               % (pair_friction(PINHOLE_FRICTION), PINHOLE_SOLREF, PINHOLE_SOLIMP))
+    out.append(ind * 3 + '<default class="pin"><geom contype="7" conaffinity="0"/></default>')
+    out.append(ind * 3 + '<default class="pin_head"><geom contype="3" conaffinity="0"/></default>')
+    out.append(ind * 3 + '<default class="block_face"><geom contype="0" conaffinity="2"/></default>')
+    out.append(ind * 3 + '<default class="bore"><geom contype="0" conaffinity="4"/></default>')
+    out.append(ind * 2 + '</default>')
     for cls, arm in ARMATURE.items():
         out.append(ind * 2 + '<default class="%s"><joint type="hinge" axis="0 0 1" armature="%s" damping="0" frictionloss="0"/></default>'
-                   % (cls, fmt(arm)))
+                   % (cls, fmt(0.0 if flexible else arm)))
+        if flexible:
+            out.append(ind * 2 + '<default class="rotor_%s"><joint type="hinge" axis="0 0 1" armature="%s" damping="0" '
+                       'frictionloss="0" limited="false"/></default>' % (cls, fmt(arm)))
     out.append(ind + "</default>")
     out.append("")
     out.append(ind + "<worldbody>")
@@ -964,6 +1080,17 @@ def write_mjcf(robot, path, q_home):
         if link == "right_robotiq_2f85":
             out.extend(pin_xml(b + ind))
         for cj in robot.children(link):
+            if flexible and cj.type != "fixed":
+                # the rotor: on the parent side, co-axial with the link hinge, before the link body
+                q = rpy_to_quat(cj.rpy)
+                attrs = 'name="%s_rotor" pos="%s"' % (cj.name, fmtv(cj.xyz))
+                if not (q[0] == 1.0 and q[1:] == (0.0, 0.0, 0.0)):
+                    attrs += ' quat="%s"' % quat_fmt(q)
+                out.append(b + ind + "<body %s>" % attrs)
+                out.append(b + ind * 2 + '<joint name="%s_rotor" class="rotor_%s"/>' % (cj.name, cj.cls))
+                out.append(b + ind * 2 + '<inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>')
+                out.append(b + ind + "</body>")
+                joint_order.append(cj.name + "_rotor")
             body(cj.child, cj.xyz, rpy_to_quat(cj.rpy), depth + 1)
         out.append(b + "</body>")
 
@@ -972,14 +1099,35 @@ def write_mjcf(robot, path, q_home):
     out.extend(hole_block_xml(w))
     out.append(ind + "</worldbody>")
     out.append("")
+    out.extend(contact_pairs_xml(ind))
+    out.append("")
+    links = [j for j in joint_order if not j.endswith("_rotor")]
+    if flexible:
+        out.append(ind + "<tendon>")
+        out.append(ind * 2 + "<!-- joint springs: length = rotor angle - link angle; the torque sensor reads K_s * length + D_s * rate -->")
+        cls = {j.name: j.cls for j in robot.joints}
+        for jn in links:
+            out.append(ind * 2 + '<fixed name="%s_spring" stiffness="%s" damping="%s" springlength="0">'
+                       % (jn, fmt(JOINT_STIFFNESS[cls[jn]]), fmt(spring_damping(cls[jn]))))
+            out.append(ind * 3 + '<joint joint="%s_rotor" coef="1"/>' % jn)
+            out.append(ind * 3 + '<joint joint="%s" coef="-1"/>' % jn)
+            out.append(ind * 2 + "</fixed>")
+        out.append(ind + "</tendon>")
+        out.append("")
     out.append(ind + "<actuator>")
-    for jn in joint_order:
-        out.append(ind * 2 + '<motor name="%s_motor" joint="%s" gear="1" ctrllimited="false"/>' % (jn, jn))
+    for jn in links:
+        out.append(ind * 2 + '<motor name="%s_motor" joint="%s" gear="1" ctrllimited="false"/>'
+                   % (jn, jn + "_rotor" if flexible else jn))
     out.append(ind + "</actuator>")
     out.append("")
+    q_key = dict(q_home)
+    if flexible:
+        cls = {j.name: j.cls for j in robot.joints}
+        for jn in links:
+            q_key[jn + "_rotor"] = q_home[jn] + tau_home[jn] / JOINT_STIFFNESS[cls[jn]]
     out.append(ind + "<keyframe>")
     out.append(ind * 2 + "<!-- qpos order: %s -->" % " ".join(joint_order))
-    out.append(ind * 2 + '<key name="home" qpos="%s"/>' % " ".join(repr(q_home[j]) for j in joint_order))
+    out.append(ind * 2 + '<key name="home" qpos="%s"/>' % " ".join(repr(q_key[j]) for j in joint_order))
     out.append(ind + "</keyframe>")
     out.append("</mujoco>")
     with open(path, "w") as f:
@@ -1028,11 +1176,11 @@ def mjcf_world_poses(path, qpos):
     return bodies, sites, masses
 
 
-def check_mjcf(q_home):
+def check_mjcf(q_home, name="frank.xml"):
     ok = True
     urdf = UrdfTree(os.path.join(MODELS, "frank.urdf"))
-    path = os.path.join(MODELS, "frank.xml")
-    print("frank.xml (pure-Python reading of the MJCF vs frank.urdf)")
+    path = os.path.join(MODELS, name)
+    print("%s (pure-Python reading of the MJCF vs frank.urdf)" % name)
     worst_p, worst_r = 0.0, 0.0
     for qset in ({}, q_home):
         bodies, sites, _ = mjcf_world_poses(path, qset)
@@ -1092,13 +1240,20 @@ def main(argv):
     q_home = dict(zip(["right_joint_%d" % i for i in range(1, 8)], q_right))
     q_home.update(zip(["left_joint_%d" % i for i in range(1, 8)], q_left))
     write_mjcf(build_frank(), os.path.join(MODELS, "frank.xml"), q_home)
-    print("wrote", ", ".join(os.path.join("models", f) for f in ("gen3.urdf", "gen3_2f85.urdf", "frank.urdf", "frank.xml")))
+    tau_home = {}
+    for side in ("right_", "left_"):
+        tau = frank_urdf.gravity("base_link", side + "tool_frame", q_home)
+        tau_home.update(zip([side + "joint_%d" % i for i in range(1, 8)], tau))
+    write_mjcf(build_frank(), os.path.join(MODELS, "frank_flexible.xml"), q_home, flexible=True, tau_home=tau_home)
+    print("wrote", ", ".join(os.path.join("models", f) for f in ("gen3.urdf", "gen3_2f85.urdf", "frank.urdf", "frank.xml",
+                                                                "frank_flexible.xml")))
     print("home keyframe (tool x axis yaw %.4f rad):" % yaw)
     print("  right: " + " ".join("%.6f" % v for v in q_right))
     print("  left:  " + " ".join("%.6f" % v for v in q_left))
     if "--check" in argv:
         ok = check_urdfs()
         ok = check_mjcf(q_home) and ok
+        ok = check_mjcf(q_home, "frank_flexible.xml") and ok
         if not ok:
             print("SELF-TEST FAILED")
             return 1

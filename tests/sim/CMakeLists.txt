@@ -14,3 +14,6 @@ compliant_add_test(test_plant_pinhole
 compliant_add_test(test_sim_allocations
   SOURCES test_sim_allocations.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   DEPS compliant::sim LABELS unit)
+compliant_add_test(test_plant_flexible
+  SOURCES test_plant_flexible.cpp
+  DEPS compliant::sim LABELS unit)
