@@ -17,3 +17,8 @@ compliant_add_test(test_sim_allocations
 compliant_add_test(test_plant_flexible
   SOURCES test_plant_flexible.cpp
   DEPS compliant::sim LABELS unit)
+if(TARGET compliant_sim_render)
+  compliant_add_test(test_plant_render
+    SOURCES test_plant_render.cpp
+    DEPS compliant_sim_render LABELS unit)
+endif()
