@@ -9,7 +9,7 @@
 //     r.snapshot(plant.data(), "out/start_overview.png", "overview");
 //
 // One Renderer per thread: the EGL context is made current on the constructing thread and on each
-// snapshot(). With llvmpipe (no GPU) a 640 × 480 frame takes ~40 ms.
+// snapshot(). With llvmpipe (no GPU) a 1280 × 960 frame takes ~0.2 s.
 #pragma once
 
 #include <mujoco/mujoco.h>

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # Generator for the robot description files in models/ (compliant_control).
 #
-# Writes models/gen3.urdf, models/gen3_2f85.urdf, models/frank.urdf and models/frank.xml from ONE
+# Writes models/gen3.urdf, models/gen3_2f85.urdf, models/frank.urdf, models/frank.xml and
+# models/frank_flexible.xml (the same plant with a rotor hinge + spring tendon per joint) from ONE
 # definition of the Kinova Gen3 7-DoF arm, so the two Frank arms, the single-arm URDFs and the MuJoCo
 # plant cannot drift apart. Standard library only; run from anywhere:
 #
