@@ -25,8 +25,8 @@
 // Friction is integrated semi-implicitly: per substep the tanh is linearised at the current velocity v,
 // its slope c = ∂τ_f/∂v goes into MuJoCo's dof_damping (which the Euler integrator treats implicitly) and
 // the rest, τ_f(v) − c·v, is applied explicitly; the force applied over the step is τ_f(v) + c·(v⁺ − v).
-// So the steep tanh (v_s = 5 mm/s·rad, slope 600 N·m·s/rad) is stable at a 1 ms step, where the explicit
-// form would flip the sign of v every step near rest.
+// So the steep tanh (v_s = 0.005 rad/s, slope 600 N·m·s/rad at rest) is stable at a 1 ms step, where the
+// explicit form would flip the sign of v every step near rest.
 //
 // The controller gets only q, q̇ and τ_J, once per control period; the physics runs `substeps` MuJoCo steps
 // per period with the friction recomputed each step. Mismatch knobs (plant only, never the controller):
@@ -61,14 +61,14 @@ struct PlantOptions {
   std::string model_path;          // MJCF file
   double control_period = 0.001;   // [s] one read/write cycle
   int substeps = 0;                // physics steps per period; 0 = period / MJCF timestep
-  // Semi-implicit Euler by default: the joints carry no MJCF damping (friction is applied explicitly
-  // here), so MuJoCo's "implicit" integrator buys nothing but costs twice the time per step in 2.2.
+  // Semi-implicit Euler by default: its implicit dof damping is all the friction needs (see the top of this
+  // file); MuJoCo's "implicit" integrator buys nothing more but costs twice the time per step in 2.2.
   bool implicit_integrator = false;
   // Motor-side friction per joint of an arm (7 values, J1..J7) [N·m], [N·m·s/rad]; scaled by friction_scale.
   Eigen::VectorXd coulomb;         // default 3.0 (J1-4) / 1.25 (J5-7), gen3_parameters.md §3.3
   Eigen::VectorXd viscous;         // default 2.416 / 1.1
   double friction_scale = 1.0;
-  double stribeck_velocity = 0.005;  // v_s [rad/s] of the tanh (steep, but stable at 0.5 ms explicit)
+  double stribeck_velocity = 0.005;  // v_s [rad/s] of the tanh (steep; stable at 1 ms, semi-implicit)
   Eigen::VectorXd rotor_inertia;   // armature override (7) [kg·m²]; empty = the MJCF's 0.40 / 0.22
   double torque_sign = -1.0;       // Kinova reports −τ_link
   double torque_noise_std = 0.0;   // σ of the sensor noise [N·m]

@@ -917,8 +917,8 @@ MJCF_HEADER = """<!--
   - No damping / frictionloss on the joints: the simulator applies motor-side friction itself. One motor per
     joint, gear 1, not ctrllimited (the sim layer saturates torques).
   - Integrator "implicit" (implicitfast does not exist in 2.2; the simulator switches to Euler, whose
-    implicit dof damping carries the friction's slope), timestep %(dt_ms)g ms = %(substeps)d substep(s) per
-    1 kHz cycle.
+    implicit dof damping carries the friction's slope), timestep %(dt_ms)g ms = %(substeps)s per 1 kHz
+    cycle.
   - collision="predefined": the <contact> pairs below are the only contacts (grippers, pin, hole block,
     table, floor). MuJoCo 2.2's dynamic broad phase cost ~6 us per step for Frank's 31 bodies even with
     nothing near; the pairs cost a bounding-sphere test each. Arm links and the platform never collide.
@@ -930,14 +930,15 @@ MJCF_HEADER = """<!--
     (inline vertices, %(sides)d sides) holding the cone and the last %(clear_mm)g mm of the cylinder, so the
     cone-shaft edge is inside one convex hull, not a seam between two geoms. The rest of the shaft is a
     capsule whose lower cap lies inside that mesh (capsule-box is analytic in MuJoCo 2.2, with up to two
-    contacts; cylinder-box and mesh-box go through libccd). Tip site right_pin_tip, %(tip)s m out along tool z.
+    contacts; cylinder-box and mesh-box go through libccd). Tip site right_pin_tip, %(tip).4f m out along tool z.
   - Hole: MuJoCo has no boolean geometry, so the block is 4 outline boxes (40 x 40 x 33 mm) plus a ring of
     %(ring)d boxes whose inner faces are tangent to the r = 4.2 mm circle: the hole is a regular %(ring)d-gon with
     inradius 4.2 mm (circumradius %(circ).4f mm), i.e. 0.2 mm radial clearance to the 8.0 mm shaft (the pin
     centre can move 0.200 mm towards a face, %(travel).3f mm towards a corner).
   - Pin/hole contact (class "pinhole"): condim 3 (torsional friction about the radial contact normals does
     not matter for insertion), friction 0.3, elliptic cone. solref "%(solref)s": 2 ms time constant, the
-    smallest MuJoCo accepts at dt = 1 ms without clamping it (timeconst >= 2 dt), critically damped; solimp
+    smallest MuJoCo accepts at the rigid plant's dt = 1 ms without clamping it (timeconst >= 2 dt),
+    critically damped (the same in the flexible file, whose dt is 0.5 ms); solimp
     "%(solimp)s": impedance 0.99..0.999 reached within 0.5 mm of penetration. That makes the contact
     hard: under tens of newtons the penetration stays around 10 micrometres, far below the 0.2 mm
     clearance, so a pin that is laterally off by more than the chamfer capture (4.2 - 2.45 = 1.75 mm) lands
@@ -976,14 +977,14 @@ def write_mjcf(robot, path, q_home, flexible=False, tau_home=None):
         key_note = ("\n    Rotors at their static equilibrium theta = q + g(q) / K_s (the generator's own gravity of frank.urdf).")
     else:
         joints = ("  - Arm joints: armature 0.40 (J1-J4) / 0.22 (J5-J7) kg m^2 = reflected rotor inertia Ir*N^2 derived from\n"
-                  "    [MCK] (fact sheet 3.1); defaults the simulator may override per scenario. Rigid: models/frank_flexible.xml\n"
-                  "    is the same plant with a rotor hinge and a spring per joint.")
+                  "    [MCK] (fact sheet 3.1); defaults the simulator may override per scenario. Rigid joints:\n"
+                  "    models/frank_flexible.xml is the same plant with a rotor hinge and a spring per joint.")
         key_note = ""
     out = ['<mujoco model="%s">' % ("frank_flexible" if flexible else "frank")]
     out.append(MJCF_HEADER % dict(
         file=os.path.basename(path), sources="\n  ".join(SOURCE_NOTE.split("\n")), joints=joints,
-        dt_ms=dt * 1000, substeps=int(round(0.001 / dt)), shaft_mm=PIN_SHAFT_LENGTH * 1000, sides=CHAMFER_SIDES,
-        clear_mm=PIN_CAPSULE_CLEAR * 1000, tip=fmt(PIN_TIP_IN_TOOL), ring=RING_BOXES,
+        dt_ms=dt * 1000, substeps="1 substep" if dt == 0.001 else "%d substeps" % round(0.001 / dt), shaft_mm=PIN_SHAFT_LENGTH * 1000, sides=CHAMFER_SIDES,
+        clear_mm=PIN_CAPSULE_CLEAR * 1000, tip=PIN_TIP_IN_TOOL, ring=RING_BOXES,
         circ=HOLE_RADIUS * 1000 / math.cos(PI / RING_BOXES),
         travel=(HOLE_RADIUS - PIN_RADIUS) * 1000 / math.cos(PI / RING_BOXES),
         solref=PINHOLE_SOLREF, solimp=PINHOLE_SOLIMP, hover=HOVER, key_note=key_note, ground=GROUND_Z))
