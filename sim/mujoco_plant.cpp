@@ -105,6 +105,19 @@ MujocoPlant::MujocoPlant(const PlantOptions& options, std::vector<ArmDescription
   const std::string path = plantModelPath(options_);
   model_ = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
   if (!model_) throw SimError("cannot load MJCF '" + path + "': " + error);
+  try {
+    configure();
+  } catch (...) {  // the destructor does not run for a constructor that throws
+    if (data_) mj_deleteData(data_);
+    mj_deleteModel(model_);
+    data_ = nullptr;
+    model_ = nullptr;
+    throw;
+  }
+}
+
+void MujocoPlant::configure() {
+  const std::string path = plantModelPath(options_);
   if (!(options_.control_period > 0.0)) throw SimError("plant.control_period: expected > 0");
   substeps_ = options_.substeps > 0
                   ? options_.substeps

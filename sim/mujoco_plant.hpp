@@ -153,6 +153,7 @@ class MujocoPlant final : public HardwareInterface {
 
  private:
   void substep();
+  void configure();  // the constructor's work after the MJCF is loaded
 
   PlantOptions options_;
   mjModel* model_ = nullptr;

@@ -132,7 +132,10 @@ void Renderer::release() {
     EGLDisplay dpy = static_cast<EGLDisplay>(display_);
     eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_) eglDestroyContext(dpy, static_cast<EGLContext>(context_));
-    eglTerminate(dpy);
+    // No eglTerminate: the display is process-wide (a second Renderer re-initialises the same one), and
+    // terminating it unloads Mesa's driver, orphaning two small driver allocations that LeakSanitizer
+    // then reports (the ASan build's unit tests run with detect_leaks=1).
+    eglReleaseThread();  // the per-thread EGL state (bound API, current context record)
     display_ = context_ = nullptr;
   }
 }

@@ -67,6 +67,11 @@ TEST(PlantRender, SnapshotFromEachCameraIsAPictureNotOneColour) {
     EXPECT_GT(static_cast<long>(f.tellg()), 5000L) << path;
   }
   EXPECT_THROW(r->render(model.d, "no_such_camera"), RenderError);
+  // A second renderer after the first is gone (the EGL display is process-wide and stays initialised).
+  r.reset();
+  Renderer again(model.m, 64, 48);
+  again.render(model.d, "overview");
+  EXPECT_EQ(again.pixels().size(), 64u * 48u * 3u);
 }
 
 }  // namespace
