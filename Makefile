@@ -8,7 +8,8 @@ export PATH := /usr/bin:$(PATH)
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 JOBS ?= 2
-CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
+  -DCOMPLIANT_BUILD_TESTS=ON -DCOMPLIANT_BUILD_BENCH=ON -DCOMPLIANT_BUILD_SIM=ON
 
 # Debian packages the build, the tests and the demo need: one list per layer in deps/*.txt
 # (ros/debian-packages.txt adds ROS 1 when that layer is present).

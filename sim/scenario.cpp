@@ -251,7 +251,7 @@ const std::vector<std::string>& knownMetrics() {
       "success_rate", "insertion_depth_mm", "min_insertion_depth_mm", "rmse_cm_x", "rmse_cm_y", "rmse_cm_z",
       "max_contact_force_n", "searches", "left_peak_deflection_mm", "expected_deflection_mm",
       "left_return_error_mm", "right_follow_rmse_mm", "tool_peak_deviation_mm", "elbow_peak_displacement_mm",
-      "joint_return_error_rad", "expected_tool_deviation_mm", "expected_elbow_displacement_mm", "max_torque_step_nm", "max_tool_jump_mm", "rmse_mm_<label>",
+      "joint_return_error_rad", "expected_tool_deviation_mm", "expected_elbow_displacement_mm", "max_torque_step_nm", "max_tool_jump_mm", "max_tool_error_change_mm", "rmse_mm_<label>",
       "rmse_mm_observer_<variant>", "observer_rmse_ratio", "joint_rmse_rad", "tool_rmse_mm"};
   return names;
 }

@@ -571,14 +571,15 @@ void Runner::evaluateRun(ScenarioRun::Impl& sim, int run, const VariantSpec* var
   }
 
   if (!s_.schedule.empty()) {
-    double max_step = 0.0, max_jump = 0.0, max_step_all = 0.0;
+    double max_step = 0.0, max_jump = 0.0, max_drift = 0.0, max_step_all = 0.0;
     for (std::size_t k = 0; k < s_.schedule.size(); ++k) {
       const ScheduleEvent& e = s_.schedule[k];
       const double ramp = e.ramp >= 0 ? e.ramp : sim.setup.arms.front().options.ramp_time;
       const double w_end = e.t + ramp + 0.2;
       const double seg_end = (k + 1 < s_.schedule.size()) ? s_.schedule[k + 1].t : s_.duration;
       Eigen::Vector3d e0[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-      bool have0 = false;
+      Eigen::Vector3d prev_err[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+      bool have0 = false, have_prev = false;
       double s2 = 0, n = 0;
       for (const Sample& r : sim.samples) {
         if (r.t >= e.t && r.t <= w_end) {
@@ -587,7 +588,13 @@ void Runner::evaluateRun(ScenarioRun::Impl& sim, int run, const VariantSpec* var
             have0 = true;
           }
           max_step = std::max(max_step, r.torque_step);
-          for (int i = 0; i < 2; ++i) max_jump = std::max(max_jump, ((r.arm[i].p - r.arm[i].p_des) - e0[i]).norm());
+          for (int i = 0; i < 2; ++i) {
+            const Eigen::Vector3d err = r.arm[i].p - r.arm[i].p_des;
+            max_drift = std::max(max_drift, (err - e0[i]).norm());
+            if (have_prev) max_jump = std::max(max_jump, (err - prev_err[i]).norm());
+            prev_err[i] = err;
+          }
+          have_prev = true;
         }
         if (!e.label.empty() && r.t >= e.t + ramp && r.t < seg_end) {
           for (int i = 0; i < 2; ++i) s2 += (r.arm[i].p - r.arm[i].p_des).squaredNorm();
@@ -603,7 +610,10 @@ void Runner::evaluateRun(ScenarioRun::Impl& sim, int run, const VariantSpec* var
     for (const Sample& r : sim.samples) max_step_all = std::max(max_step_all, r.torque_step);
     per_run_["max_torque_step_nm"].push_back(max_step);
     per_run_["max_torque_step_nm_whole_run"].push_back(max_step_all);
+    // A jump is a change of the tool's tracking error from one cycle to the next; the drift is how far
+    // that error moves over a whole switch (the new profile's own tracking error).
     per_run_["max_tool_jump_mm"].push_back(max_jump * 1e3);
+    per_run_["max_tool_error_change_mm"].push_back(max_drift * 1e3);
   }
 }
 

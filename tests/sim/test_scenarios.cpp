@@ -82,7 +82,10 @@ TEST(Scenario, ElbowPushStiffHandHoldsWithinFiveMillimetres) {
 TEST(Scenario, ModeBlend) {
   const RunReport r = run("mode_blend");
   EXPECT_LE(r.value("max_torque_step_nm"), 1.0);
-  EXPECT_LT(r.value("max_tool_jump_mm"), 30.0);
+  // No jump: the tool's tracking error changes by well under a millimetre from one cycle to the next
+  // while the profiles switch (it settles to each profile's own tracking error over the ramp).
+  EXPECT_LT(r.value("max_tool_jump_mm"), 0.5);
+  EXPECT_LT(r.value("max_tool_error_change_mm"), 30.0);
 }
 
 TEST(Scenario, FrictionAblation) {
