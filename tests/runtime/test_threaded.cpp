@@ -1,8 +1,8 @@
 // The threaded hand-over test of issue 3. A producer thread sends trajectories, gains, blend values and
 // streamed setpoints to both of Frank's arms as fast as it can while the loop runs 10 000 cycles on a
 // simulated clock against MockHardware, with a real CompliantController per arm. Proves:
-//   * no heap allocation or deallocation in the loop thread (counting global operator new/delete and, on
-//     glibc, malloc/free, enabled by a thread-local flag set only in the loop thread);
+//   * no heap allocation or deallocation in the loop thread (tests/support's counter: operator new/delete
+//     and, outside sanitizer builds, malloc/free, of the loop thread only);
 //   * no torn reads: every published value is self-checking (all its entries derive from its sequence
 //     number) and is verified on the consumer side, in the loop thread, every cycle;
 //   * no missed update: sequence numbers seen by the loop only increase, every accepted trajectory
@@ -12,85 +12,10 @@
 #include <array>
 #include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <thread>
 
 #include "frank_rig.hpp"
-
-namespace {
-thread_local bool t_counting = false;  // constant-initialised: safe to read inside malloc
-std::atomic<long> g_allocations{0};
-std::atomic<long> g_deallocations{0};
-inline void noteAllocation() {
-  if (t_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-inline void noteDeallocation(void* p) {
-  if (p != nullptr && t_counting) g_deallocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  noteAllocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  noteAllocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  noteAllocation();
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  noteAllocation();
-  return std::malloc(size == 0 ? 1 : size);
-}
-void operator delete(void* p) noexcept {
-  noteDeallocation(p);
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  noteDeallocation(p);
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  noteDeallocation(p);
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  noteDeallocation(p);
-  std::free(p);
-}
-
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-// Eigen allocates through malloc: count that too (operator new above also lands here, which only
-// over-counts, and the expected count is zero).
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void __libc_free(void*);
-void* malloc(std::size_t size) {
-  noteAllocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  noteAllocation();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  noteAllocation();
-  return __libc_realloc(p, size);
-}
-void free(void* p) {
-  noteDeallocation(p);
-  __libc_free(p);
-}
-}
-#endif
+#include "support/allocation_counter.hpp"
 
 namespace compliant {
 namespace {
@@ -225,14 +150,12 @@ TEST(ThreadedHandOver, TenThousandCyclesWithoutAllocationTearingOrLoss) {
   StopReason first_run = StopReason::kNone;
 
   std::thread loop_thread([&] {
-    const long a0 = g_allocations.load(), d0 = g_deallocations.load();
-    t_counting = true;
+    test::ScopedAllocationCount count;  // this thread only
     first_run = rig.loop->run(10000);
     while (!producer_done.load(std::memory_order_acquire)) std::this_thread::yield();
     rig.loop->run(50);  // the producer has stopped: its last values must arrive now
-    t_counting = false;
-    loop_allocations = g_allocations.load() - a0;
-    loop_deallocations = g_deallocations.load() - d0;
+    loop_allocations = static_cast<long>(count.count());
+    loop_deallocations = static_cast<long>(count.frees());
   });
 
   std::thread producer([&] {

@@ -8,15 +8,19 @@
 #include <new>
 
 namespace {
-thread_local bool counting = false;
-thread_local std::size_t allocations = 0;
+thread_local bool counting = false;  // constant-initialised: safe to read inside malloc
+thread_local std::size_t allocations = 0, deallocations = 0;
 inline void note() {
   if (counting) ++allocations;
+}
+inline void noteFree(void* p) {
+  if (counting && p != nullptr) ++deallocations;
 }
 }  // namespace
 
 namespace compliant::test {
 std::size_t allocationsOnThisThread() { return allocations; }
+std::size_t deallocationsOnThisThread() { return deallocations; }
 void setAllocationCounting(bool enabled) { counting = enabled; }
 }  // namespace compliant::test
 
@@ -53,7 +57,10 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
   *out = __libc_memalign(alignment, size);
   return *out ? 0 : 12;  // ENOMEM
 }
-void free(void* p) { __libc_free(p); }
+void free(void* p) {
+  noteFree(p);
+  __libc_free(p);
+}
 }
 // operator new goes through malloc above, so it is counted once.
 void* operator new(std::size_t size) {
@@ -68,7 +75,24 @@ void* operator new(std::size_t size) {
 }
 #endif
 void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#if defined(__SANITIZE_ADDRESS__)
+#define COMPLIANT_NOTE_FREE(p) noteFree(p)  // malloc/free are the sanitizer's: count at delete
+#else
+#define COMPLIANT_NOTE_FREE(p) (void)(p)  // counted in free() above
+#endif
+void operator delete(void* p) noexcept {
+  COMPLIANT_NOTE_FREE(p);
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  COMPLIANT_NOTE_FREE(p);
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  COMPLIANT_NOTE_FREE(p);
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  COMPLIANT_NOTE_FREE(p);
+  std::free(p);
+}
