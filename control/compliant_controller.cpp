@@ -77,7 +77,7 @@ std::vector<bool> continuousMask(const RobotModel& model) {
 }
 
 bool finiteGains(const GainSet& g) {
-  return g.joint_stiffness.allFinite() && g.joint_damping.allFinite() && g.task_stiffness.allFinite() &&
+  return g.gravity_scale >= 0.0 && g.gravity_scale <= 1.0 && g.joint_stiffness.allFinite() && g.joint_damping.allFinite() && g.task_stiffness.allFinite() &&
          g.task_damping.allFinite() && g.observer_gain.allFinite() && g.observer_proportional.allFinite() &&
          g.observer_integral.allFinite();
 }
@@ -88,7 +88,7 @@ const GainSet& checkedGains(const GainSet& g, const RobotModel& model) {
     throw std::invalid_argument("gains: expected " + std::to_string(n) + " entries per joint vector, got " +
                                 std::to_string(g.dof()));
   }
-  if (!finiteGains(g)) throw std::invalid_argument("gains: every gain must be finite");
+  if (!finiteGains(g)) throw std::invalid_argument("gains: every gain must be finite, gravity_scale in [0, 1]");
   return g;
 }
 
@@ -152,7 +152,9 @@ void CompliantController::start(const JointState& state) {
   if (!limiter_primed_) {
     kin_gravity_.compute(state.q, KinematicsData::kGravity);
     out_.tau.setZero();
-    if (options_.gravity_source == GravitySource::kController) out_.tau = kin_gravity_.gravityTorque();
+    if (options_.gravity_source == GravitySource::kController) {
+      out_.tau = schedule_.active().gravity_scale * kin_gravity_.gravityTorque();
+    }
     limiter_.reset(out_.tau);
   }
   started_ = limiter_primed_ = true;
@@ -227,7 +229,7 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
   }
   const bool add_gravity = options_.gravity_source == GravitySource::kController;
   out_.tau = out_.tau_joint + out_.tau_task + out_.tau_friction;
-  if (add_gravity) out_.tau += out_.gravity;
+  if (add_gravity) out_.tau += gains.gravity_scale * out_.gravity;
 
   // 6. Safety pipeline.
   if (!out_.tau.allFinite()) {

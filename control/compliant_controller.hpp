@@ -45,7 +45,7 @@ struct ControlOutput {
   Eigen::VectorXd tau_joint;     // τ_q (n) [N·m]
   Eigen::VectorXd tau_task;      // τ_x (n) [N·m]
   Eigen::VectorXd tau_friction;  // τ̂f, the friction compensation added (n) [N·m]
-  Eigen::VectorXd gravity;       // g (n) [N·m], whoever adds it
+  Eigen::VectorXd gravity;       // g (n) [N·m], whoever adds it (the controller adds gravity_scale · g)
   ControlStatus status = ControlStatus::kOk;
   bool saturated = false;     // a joint hit its torque limit this cycle
   bool rate_limited = false;  // a joint hit the torque-rate limit this cycle

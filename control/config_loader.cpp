@@ -209,6 +209,9 @@ GainSet readProfile(const Reader& r, const YAML::Node& node, const std::string& 
   g.task_stiffness = r.matrix6(r.child(node, k, "task_stiffness", true), k + ".task_stiffness", 0, 1e6);
   g.task_damping = r.matrix6(r.child(node, k, "task_damping", true), k + ".task_damping", 0, 1e5);
   readObserverGains(r, node, k, g, n, false);
+  if (auto v = r.child(node, k, "gravity_scale", false); v.IsDefined()) {
+    g.gravity_scale = r.number(v, k + ".gravity_scale", 0.0, 1.0);
+  }
   return g;
 }
 

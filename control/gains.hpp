@@ -21,6 +21,10 @@ struct GainSet {
   Eigen::VectorXd observer_gain;           // L [1/s]
   Eigen::VectorXd observer_proportional;   // L_p [1/s]
   Eigen::VectorXd observer_integral;       // L_i [1/s²]; zero gives the PD observer
+  // Fraction of g(q) the controller adds (1 = full compensation, 0 = none), ramped like every gain, so that
+  // gravity compensation can be switched at runtime without a torque step. Only acts with
+  // GravitySource::kController; the safe fault command always holds full gravity.
+  double gravity_scale = 1.0;
 
   GainSet() = default;
   explicit GainSet(Eigen::Index n)
@@ -54,6 +58,7 @@ inline void interpolate(const GainSet& a, const GainSet& b, double s, GainSet& o
   out.observer_gain = r * a.observer_gain + s * b.observer_gain;
   out.observer_proportional = r * a.observer_proportional + s * b.observer_proportional;
   out.observer_integral = r * a.observer_integral + s * b.observer_integral;
+  out.gravity_scale = r * a.gravity_scale + s * b.gravity_scale;
 }
 
 }  // namespace compliant

@@ -31,6 +31,8 @@ TuningLayout makeTuningLayout(const std::vector<std::string>& joints, const Gain
   L.params.push_back({"blend", T::kDouble, 0.0, 1.0, blend,
                       "Blend between the joint profile (0) and the task profile (1); replaces the tuned gains",
                       "motion"});
+  L.params.push_back({"gravity_compensation", T::kDouble, 0.0, 1.0, g.gravity_scale,
+                      "Fraction of g(q) the controller adds (1 on, 0 off), ramped over ramp_time", "motion"});
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
     const std::string& n = joints[j];
@@ -73,6 +75,7 @@ void gainsToValues(const GainSet& g, const std::vector<std::string>& joints, Par
     v[joints[j] + "_observer_Lp"] = g.observer_proportional[jj];
     v[joints[j] + "_observer_Li"] = g.observer_integral[jj];
   }
+  v["gravity_compensation"] = g.gravity_scale;
   for (int a = 0; a < 6; ++a) {
     v[std::string("task_stiffness_") + kTaskAxes[a]] = g.task_stiffness(a, a);
     v[std::string("task_damping_") + kTaskAxes[a]] = g.task_damping(a, a);
@@ -92,6 +95,7 @@ void valuesToGains(const ParamValues& v, const std::vector<std::string>& joints,
     g.observer_proportional[jj] = get(joints[j] + "_observer_Lp", g.observer_proportional[jj]);
     g.observer_integral[jj] = get(joints[j] + "_observer_Li", g.observer_integral[jj]);
   }
+  g.gravity_scale = std::clamp(get("gravity_compensation", g.gravity_scale), 0.0, 1.0);
   for (int a = 0; a < 6; ++a) {
     g.task_stiffness(a, a) = get(std::string("task_stiffness_") + kTaskAxes[a], g.task_stiffness(a, a));
     g.task_damping(a, a) = get(std::string("task_damping_") + kTaskAxes[a], g.task_damping(a, a));
@@ -109,6 +113,7 @@ void valuesToLimits(const ParamValues& v, const std::vector<std::string>& joints
 
 bool touchesGains(const std::vector<std::string>& names) {
   for (const auto& n : names) {
+    if (n == "gravity_compensation") return true;
     if (n.rfind("task_stiffness_", 0) == 0 || n.rfind("task_damping_", 0) == 0) return true;
     for (const char* s : kJointGainSuffixes)
       if (endsWith(n, s)) return true;

@@ -325,6 +325,37 @@ TEST_F(Gen3Controller, WhenTheDriverAddsGravityTheObserverStillSeesIt) {
   EXPECT_LT((controller.lastOutput().tau).norm(), 0.5 * controller.lastOutput().gravity.norm());
 }
 
+TEST_F(Gen3Controller, GravityCompensationSwitchesOffAndOnWithoutAStep) {
+  ControllerOptions options = arm.options;
+  options.observer_enabled = false;
+  options.torque_rate_limit = std::numeric_limits<double>::infinity();  // the ramp alone must do it
+  CompliantController controller = make("combined", options);
+  JointState state(7);
+  state.q = kHome;
+  JointTarget target(7);
+  target.q = kHome;
+  KinematicsData kin(arm.model);
+  kin.compute(kHome);
+  const Eigen::VectorXd g = kin.gravityTorque();
+  EXPECT_LT((controller.update(state, target, dt).tau - g).norm(), 1e-9);
+  GainSet off = arm.profile("combined");
+  off.gravity_scale = 0.0;
+  ASSERT_TRUE(controller.setGains(off, 0.5));
+  Eigen::VectorXd previous = controller.lastOutput().tau;
+  double largest = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    const ControlOutput& out = controller.update(state, target, dt);
+    largest = std::max(largest, (out.tau - previous).cwiseAbs().maxCoeff());
+    previous = out.tau;
+  }
+  EXPECT_LT(controller.lastOutput().tau.norm(), 1e-9);         // no gravity term any more
+  EXPECT_LT((controller.lastOutput().gravity - g).norm(), 1e-9);  // but still reported
+  EXPECT_LE(largest, 1.5 * g.cwiseAbs().maxCoeff() * dt / 0.5 + 1e-9);
+  GainSet invalid = off;
+  invalid.gravity_scale = 1.5;
+  EXPECT_FALSE(controller.setGains(invalid, 0.1));
+}
+
 TEST_F(Gen3Controller, TorqueIsSaturatedAndRateLimited) {
   ControllerOptions options = arm.options;
   options.torque_limit = Eigen::VectorXd::Constant(7, 5.0);

@@ -201,7 +201,7 @@ TEST(RosTuning, LayoutFollowsTheJoints) {
     InputLimits lim;
     lim.max_velocity = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n), 1.2);
     const TuningLayout layout = makeTuningLayout(joints, g, 0.0, 0.5, lim);
-    EXPECT_EQ(layout.params.size(), 2 + 6 * n + 12 + 1);
+    EXPECT_EQ(layout.params.size(), 3 + 6 * n + 12 + 1);
     EXPECT_EQ(layout.groups.size(), n + 3);
     ParamValues v;
     for (const auto& p : layout.params) {
@@ -211,8 +211,11 @@ TEST(RosTuning, LayoutFollowsTheJoints) {
     }
     v["arm_joint_2_stiffness"] = 42.0;
     v["task_damping_rz"] = 3.0;
+    v["gravity_compensation"] = 0.0;
     GainSet tuned = g;
     valuesToGains(v, joints, tuned);
+    EXPECT_EQ(tuned.gravity_scale, 0.0);
+    EXPECT_TRUE(touchesGains({"gravity_compensation"}));
     EXPECT_DOUBLE_EQ(tuned.joint_stiffness[1], 42.0);
     EXPECT_DOUBLE_EQ(tuned.task_damping(5, 5), 3.0);
     EXPECT_DOUBLE_EQ(tuned.task_stiffness(0, 1), 5.0);
