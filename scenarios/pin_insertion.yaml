@@ -31,9 +31,10 @@ pin_insertion:
   insert_depth_mm: 20.0
   hold_time: 1.0
   # RAMP's spiral r = 5 mm·e^(0.02θ) starts 5 mm off centre and grows to only 5.9 mm over its 120 steps, so
-  # it circles a hole that is 1 mm off without passing over it. Here it starts at 0.5 mm and grows faster
-  # (to 4 mm over the same 120 steps of 4°), covering the ±1 mm estimation error.
-  spiral: {r0_mm: 0.5, growth: 0.25, step_deg: 4, steps: 120, step_time: 0.05}
+  # it circles a hole that is closer than 5 mm without passing over it. Here r = 1 mm·e^(0.05θ): the chamfer
+  # catches the pin within ~1.75 mm of the hole axis, and at the outer radius (4.4 mm after 170 steps of 10°)
+  # the turns are 1.7 mm apart, so no hole within 4 mm of the estimate is stepped over.
+  spiral: {r0_mm: 1.0, growth: 0.05, step_deg: 10, steps: 170, step_time: 0.05}
   hole_error_mm: 1.0
   hole_seed: 7
 metrics: [success_rate, insertion_depth_mm, min_insertion_depth_mm, rmse_cm_x, rmse_cm_y, rmse_cm_z,

@@ -33,6 +33,15 @@ TEST(Scenario, PinInsertion) {
   EXPECT_LT(r.value("max_contact_force_n"), 60.0);
 }
 
+TEST(Scenario, PinInsertionWithSpiralSearch) {
+  // The hole up to 3 mm off the estimate, beyond the chamfer's reach: the search has to find it.
+  const RunReport r = run("pin_insertion_search");
+  EXPECT_EQ(r.value("success_rate"), 1.0);
+  EXPECT_GE(r.value("searches"), 2.0);
+  EXPECT_GT(r.value("min_insertion_depth_mm"), 5.0);
+  EXPECT_LT(r.value("max_contact_force_n"), 100.0);
+}
+
 TEST(Scenario, HumanPush) {
   const RunReport r = run("human_push");
   // A spring, not a wall: the peak is within 25 % of F / K_x (the small joint springs stiffen it a little,
