@@ -15,6 +15,7 @@ options:
   feedback: nominal               # q_fb = θn (Kim et al.)
   observer: {enabled: true, window: 1.0, integral_clamp: 0.005}
   flexible_joint_offset: false
+  motor_angle_from_torque: false  # true (with the offset) on flexible joints: θ = q + K_s⁻¹·τ_J feeds the observer
   joint_stiffness: [4000, 4000, 4000, 4000, 3500, 3500, 3500]   # K_s, used when flexible_joint_offset is true
   orientation_error: rotation_vector
   velocity_feedforward: true

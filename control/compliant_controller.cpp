@@ -46,7 +46,7 @@ ControllerOptions completed(ControllerOptions o, const RobotModel& model) {
   fillDefault(o.fault_damping, n, 2.0);
   requireSize(o.fault_damping, n, "fault_damping");
   requirePositive(o.fault_damping, "fault_damping", true);
-  if (o.flexible_joint_offset) {
+  if (o.flexible_joint_offset || o.motor_angle_from_torque) {
     requireSize(o.joint_stiffness, n, "joint_stiffness");
     requirePositive(o.joint_stiffness, "joint_stiffness");
   }
@@ -121,7 +121,8 @@ CompliantController::CompliantController(const RobotModel& model, ControllerOpti
       kin_des_(model),
       kin_gravity_(model) {
   const auto n = static_cast<Eigen::Index>(model.dof());
-  motor_torque_ = tau_link_ = last_valid_q_ = Eigen::VectorXd::Zero(n);
+  motor_torque_ = tau_link_ = previous_tau_link_ = last_valid_q_ = motor_q_ = motor_dq_ = link_fb_ =
+      Eigen::VectorXd::Zero(n);
   out_.tau = out_.tau_joint = out_.tau_task = out_.tau_friction = out_.gravity = Eigen::VectorXd::Zero(n);
 }
 
@@ -142,10 +143,12 @@ bool CompliantController::setBlend(double blend, double ramp_time) {
 }
 
 void CompliantController::start(const JointState& state) {
-  observer_.reset(state.q, state.dq);
   last_valid_q_ = state.q;
   tau_link_ = options_.torque_sensor_sign * state.tau_J;
   motor_torque_ = tau_link_;  // no information about the past: zero nominal acceleration
+  previous_tau_link_ = tau_link_;
+  motorAngle(state, options_.nominal_period);
+  observer_.reset(motor_q_, motor_dq_);
   out_.tau_friction.setZero();
   // The rate limiter continues from the command in force: gravity compensation, which a robot holds
   // while no controller runs (or the last command, after a fault).
@@ -191,13 +194,15 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
   }
   last_valid_q_ = state.q;
   tau_link_ = options_.torque_sensor_sign * state.tau_J;
+  motorAngle(state, dt);
+  previous_tau_link_ = tau_link_;
 
   // 2–3. Friction observer.
   const GainSet& gains = schedule_.active();
   const bool observe = options_.observer_enabled;
   if (observe) {
     if (integrate_next_) observer_.integrate(motor_torque_, tau_link_, dt);
-    observer_.update(state.q, state.dq, gains, dt);
+    observer_.update(motor_q_, motor_dq_, gains, dt);
     out_.tau_friction = observer_.compensation();
   } else {
     out_.tau_friction.setZero();
@@ -207,17 +212,23 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
   // 4. Gains and kinematics.
   schedule_.advance(dt);
   const bool nominal = observe && options_.feedback == Feedback::kNominal;
-  const Eigen::VectorXd& q_fb = nominal ? observer_.nominalPosition() : state.q;
-  const Eigen::VectorXd& dq_fb = nominal ? observer_.nominalVelocity() : state.dq;
+  const Eigen::VectorXd& q_fb = nominal ? observer_.nominalPosition() : motor_q_;
+  const Eigen::VectorXd& dq_fb = nominal ? observer_.nominalVelocity() : motor_dq_;
   const bool task_active = (gains.task_stiffness.array() != 0.0).any() || (gains.task_damping.array() != 0.0).any();
   const bool fb_needed = task_active || options_.null_space_projection;
   const Eigen::VectorXd& q_g = options_.gravity_at == GravityConfiguration::kMeasured ? state.q : target.q;
-  if (fb_needed) kin_fb_.compute(q_fb, KinematicsData::kPose | KinematicsData::kJacobian |
-                                           (&q_g == &q_fb ? KinematicsData::kGravity : 0u));
+  // The task term looks at the link: with a motor-angle estimate, the link angle it implies.
+  const Eigen::VectorXd* q_task = &q_fb;
+  if (options_.motor_angle_from_torque) {
+    link_fb_ = q_fb - tau_link_.cwiseQuotient(options_.joint_stiffness);
+    q_task = &link_fb_;
+  }
+  if (fb_needed) kin_fb_.compute(*q_task, KinematicsData::kPose | KinematicsData::kJacobian |
+                                              (&q_g == q_task ? KinematicsData::kGravity : 0u));
   const bool desired_jacobian = task_active && options_.velocity_feedforward;
   if (task_active) kin_des_.compute(target.q, (desired_jacobian ? KinematicsData::kJacobian : 0u) |
                                                   (&q_g == &target.q ? KinematicsData::kGravity : 0u));
-  computeGravity(q_g, q_fb, target.q, fb_needed, task_active);
+  computeGravity(q_g, *q_task, target.q, fb_needed, task_active);
 
   // 5. The law.
   jointImpedance(q_fb, dq_fb, target);
@@ -239,6 +250,16 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
   }
   finish(dt);
   return out_;
+}
+
+void CompliantController::motorAngle(const JointState& state, double dt) {
+  if (!options_.motor_angle_from_torque) {
+    motor_q_ = state.q;
+    motor_dq_ = state.dq;
+    return;
+  }
+  motor_q_ = state.q + tau_link_.cwiseQuotient(options_.joint_stiffness);
+  motor_dq_ = state.dq + (tau_link_ - previous_tau_link_).cwiseQuotient(options_.joint_stiffness) / dt;
 }
 
 void CompliantController::computeGravity(const Eigen::VectorXd& q_g, const Eigen::VectorXd& q_fb,

@@ -92,6 +92,7 @@ class CompliantController {
   bool inputsValid(const JointState& state, const JointTarget& target, double dt);
   void computeGravity(const Eigen::VectorXd& q_g, const Eigen::VectorXd& q_fb, const Eigen::VectorXd& q_des,
                       bool fb_evaluated, bool des_evaluated);
+  void motorAngle(const JointState& state, double dt);
   void jointImpedance(const Eigen::VectorXd& q_fb, const Eigen::VectorXd& dq_fb, const JointTarget& target);
   void taskImpedance(const Eigen::VectorXd& dq_fb, const JointTarget& target, bool desired_jacobian);
   void projectIntoNullSpace();
@@ -108,6 +109,9 @@ class CompliantController {
   Eigen::VectorXd motor_torque_;  // u applied over the last period, without friction compensation (n)
   Eigen::VectorXd tau_link_;      // link-side joint torque, sensor sign applied (n)
   Eigen::VectorXd last_valid_q_;  // for the safe command when the state is unusable (n)
+  Eigen::VectorXd previous_tau_link_;     // τ_link of the last cycle, for the motor-velocity estimate (n)
+  Eigen::VectorXd motor_q_, motor_dq_;    // motor-side angle and velocity the observer sees (n)
+  Eigen::VectorXd link_fb_;               // link angle implied by q_fb, for the task term (n)
   ControlOutput out_;
   bool started_ = false;         // the observer holds a valid nominal state
   bool limiter_primed_ = false;  // the rate limiter continues from the last command sent

@@ -146,9 +146,12 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
     }
   }
   if (auto v = get("flexible_joint_offset"); v.IsDefined()) o.flexible_joint_offset = r.flag(v, key("flexible_joint_offset"));
+  if (auto v = get("motor_angle_from_torque"); v.IsDefined()) {
+    o.motor_angle_from_torque = r.flag(v, key("motor_angle_from_torque"));
+  }
   if (auto v = get("joint_stiffness"); v.IsDefined()) o.joint_stiffness = r.vector(v, key("joint_stiffness"), n, 1.0, 1e7);
-  if (o.flexible_joint_offset && o.joint_stiffness.size() == 0) {
-    r.fail(node, key("joint_stiffness"), "required when flexible_joint_offset is true");
+  if ((o.flexible_joint_offset || o.motor_angle_from_torque) && o.joint_stiffness.size() == 0) {
+    r.fail(node, key("joint_stiffness"), "required when flexible_joint_offset or motor_angle_from_torque is true");
   }
   if (auto v = get("orientation_error"); v.IsDefined()) {
     o.orientation_error = r.choice<OrientationError>(
@@ -171,7 +174,7 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
   if (auto v = get("fault_damping"); v.IsDefined()) o.fault_damping = r.vector(v, key("fault_damping"), n, 0, 1e3);
   if (auto v = get("ramp_time"); v.IsDefined()) o.ramp_time = r.number(v, key("ramp_time"), 0, 60);
   std::set<std::string> known = {"rotor_inertia", "torque_sensor_sign", "torque_limit", "torque_rate_limit",
-                                 "gravity_source", "gravity_at", "feedback", "observer", "flexible_joint_offset",
+                                 "gravity_source", "gravity_at", "feedback", "observer", "flexible_joint_offset", "motor_angle_from_torque",
                                  "joint_stiffness", "orientation_error", "velocity_feedforward",
                                  "max_joint_damping_torque", "max_task_damping_wrench", "null_space_projection",
                                  "null_space_regularization", "nominal_period", "max_period", "fault_damping",

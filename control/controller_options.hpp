@@ -35,7 +35,11 @@ struct ControllerOptions {
   double observer_window = 1.0;              // T of ∫_{t−T}^{t} [s]
   double observer_integral_clamp = 0.005;    // bound on the window integral [rad·s]
   bool flexible_joint_offset = false;        // τ_q uses q* + K_s⁻¹·g (motor-side equilibrium)
-  Eigen::VectorXd joint_stiffness;           // K_s (n) [N·m/rad]; required when flexible_joint_offset
+  // Flexible joints whose robot reports only the link angle: the observer and the feedback use the
+  // motor-side angle estimated through the joint spring, θ = q + K_s⁻¹·τ_link (θ̇ likewise), and the task
+  // term evaluates FK at the link angle this implies, θn − K_s⁻¹·τ_link.
+  bool motor_angle_from_torque = false;
+  Eigen::VectorXd joint_stiffness;           // K_s (n) [N·m/rad]; required by the two options above
   OrientationError orientation_error = OrientationError::kRotationVector;
   bool velocity_feedforward = true;          // false: q̇* = ẋ* = 0 in the damping terms (passive)
   Eigen::VectorXd max_joint_damping_torque;  // |D_q (q̇_fb − q̇*)| bound (n) [N·m]; default: none

@@ -260,3 +260,72 @@ TEST(PlantFlexible, ControllerWithTheFlexibleOffsetHoldsTheArmsStill) {
 
 }  // namespace
 }  // namespace compliant
+
+namespace compliant {
+namespace {
+
+// Tracks a 0.5 Hz sweep on the flexible plant for 4 s and returns the RMS of the joint torques' fast part
+// (τ_J minus its 25 ms moving average, over the last 2 s, all joints of both arms) [N·m], and the joint
+// tracking RMS [rad] over the same window.
+std::pair<double, double> sweepOnFlexiblePlant(bool motor_angle_from_torque) {
+  PlantOptions po;
+  po.model_path = kRoot + "/models/frank.xml";
+  po.flexible_joints = true;
+  po.torque_noise_std = 0.02;
+  Frank f(po);
+  MujocoPlant& p = *f.plant;
+  p.reset("home", {});
+  const ControllerSetup setup = loadControllerSetup(kRoot + "/config/frank.yaml");
+  std::vector<std::unique_ptr<CompliantController>> ctl;
+  std::vector<JointState> s(2, JointState(7));
+  p.read(s);
+  const std::vector<JointState> s0 = s;
+  std::vector<JointTarget> target(2, JointTarget(7));
+  for (std::size_t i = 0; i < 2; ++i) {
+    const ArmSetup& arm = setup.arm(p.arms()[i].name);
+    ControllerOptions o = arm.options;
+    o.flexible_joint_offset = motor_angle_from_torque;
+    o.motor_angle_from_torque = motor_angle_from_torque;
+    ctl.push_back(std::make_unique<CompliantController>(arm.model, o, arm.profile("combined")));
+  }
+  const int n = 4000, window = 25;
+  std::vector<std::vector<Eigen::VectorXd>> history(2);
+  double fast2 = 0.0, track2 = 0.0;
+  int count = 0;
+  std::vector<Eigen::VectorXd> tau(2);
+  for (int k = 0; k < n; ++k) {
+    const double t = k * 0.001, w = 2 * M_PI * 0.5, a = 0.1 * std::min(1.0, t);
+    p.read(s);
+    for (std::size_t i = 0; i < 2; ++i) {
+      target[i].q = s0[i].q.array() + a * std::sin(w * t);
+      target[i].dq = Eigen::VectorXd::Constant(7, a * w * std::cos(w * t));
+      tau[i] = ctl[i]->update(s[i], target[i], 0.001).tau;
+      history[i].push_back(s[i].tau_J);
+      if (k >= n - 2000) {
+        Eigen::VectorXd mean = Eigen::VectorXd::Zero(7);
+        for (int j = 0; j < window; ++j) mean += history[i][static_cast<std::size_t>(k - j)];
+        mean /= window;
+        fast2 += (s[i].tau_J - mean).squaredNorm();
+        track2 += (s[i].q - target[i].q).squaredNorm();
+        count += 7;
+      }
+    }
+    p.write(tau);
+    p.advance(0.001);
+  }
+  return {std::sqrt(fast2 / count), std::sqrt(track2 / count)};
+}
+
+TEST(PlantFlexible, MotorAngleFromTheTorqueSensorKeepsTheObserverFromRingingTheSprings) {
+  // Fed the link angle, the observer closes its loop around the joint springs and excites them when the
+  // arm moves; fed θ = q + K_s⁻¹·τ_J (what a flexible joint's motor really does), it does not.
+  const auto [link_fast, link_track] = sweepOnFlexiblePlant(false);
+  const auto [motor_fast, motor_track] = sweepOnFlexiblePlant(true);
+  std::printf("[sweep, flexible plant] fast torque RMS %.3f N·m (link angle) vs %.3f N·m (motor angle); "
+              "tracking RMS %.4f vs %.4f rad\n", link_fast, motor_fast, link_track, motor_track);
+  EXPECT_LT(motor_fast, 0.25 * link_fast);
+  EXPECT_LT(motor_track, 0.02);
+}
+
+}  // namespace
+}  // namespace compliant
