@@ -66,6 +66,10 @@ TEST_F(Gen3Controller, NoHeapAllocationOver10000UpdatesInEveryMode) {
          o.velocity_feedforward = false;
        }},
       {"combined", [](ControllerOptions& o) { o.feedback = Feedback::kMeasured; }},
+      {"combined", [](ControllerOptions& o) {
+         o.motor_angle_from_torque = true;
+         o.flexible_joint_offset = true;
+       }},
       {"combined", [](ControllerOptions& o) { o.observer_enabled = false; }},
       {"task", [](ControllerOptions& o) { o.gravity_source = GravitySource::kDriver; }},
   };
