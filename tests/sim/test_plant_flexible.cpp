@@ -182,27 +182,45 @@ struct Hold {
   int faults = 0;
 };
 
-Hold holdStill(bool flexible, bool offset, const std::string& profile, double seconds = 3.0) {
-  PlantOptions po;
-  po.model_path = kRoot + "/models/frank.xml";
-  po.flexible_joints = flexible;
-  po.torque_noise_std = 0.02;
-  Frank f(po);
-  MujocoPlant& p = *f.plant;
-  p.reset("home", {});
-  const ControllerSetup setup = loadControllerSetup(kRoot + "/config/frank.yaml");
+// Frank in the (flexible or rigid) plant at its home keyframe, with one controller per arm from
+// config/frank.yaml in `profile`, `options` changed by `tweak`; `s` holds the state read at the start.
+struct ControlledFrank {
+  ControlledFrank(bool flexible, const std::string& profile, void (*tweak)(ControllerOptions&, bool), bool flag)
+      : f(plantOptions(flexible)), setup(loadControllerSetup(kRoot + "/config/frank.yaml")), s(2, JointState(7)) {
+    f.plant->reset("home", {});
+    f.plant->read(s);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const ArmSetup& arm = setup.arm(f.plant->arms()[i].name);
+      options.push_back(arm.options);
+      tweak(options.back(), flag);
+      ctl.push_back(std::make_unique<CompliantController>(arm.model, options.back(), arm.profile(profile)));
+    }
+  }
+  static PlantOptions plantOptions(bool flexible) {
+    PlantOptions po;
+    po.model_path = kRoot + "/models/frank.xml";
+    po.flexible_joints = flexible;
+    po.torque_noise_std = 0.02;
+    return po;
+  }
+  Frank f;
+  ControllerSetup setup;
+  std::vector<ControllerOptions> options;
   std::vector<std::unique_ptr<CompliantController>> ctl;
-  std::vector<JointState> s(2, JointState(7));
-  p.read(s);
+  std::vector<JointState> s;
+};
+
+Hold holdStill(bool flexible, bool offset, const std::string& profile, double seconds = 3.0) {
+  ControlledFrank rig(flexible, profile, [](ControllerOptions& o, bool on) { o.flexible_joint_offset = on; }, offset);
+  MujocoPlant& p = *rig.f.plant;
+  std::vector<JointState>& s = rig.s;
+  const auto& ctl = rig.ctl;
   std::vector<JointTarget> target(2, JointTarget(7));
   Hold h;
   for (std::size_t i = 0; i < 2; ++i) {
-    const ArmSetup& arm = setup.arm(p.arms()[i].name);
-    ControllerOptions o = arm.options;
-    o.flexible_joint_offset = offset;
-    ctl.push_back(std::make_unique<CompliantController>(arm.model, o, arm.profile(profile)));
     target[i].q = s[i].q;
-    h.predicted = std::max(h.predicted, (s[i].tau_J.cwiseQuotient(o.joint_stiffness)).cwiseAbs().maxCoeff());
+    h.predicted =
+        std::max(h.predicted, (s[i].tau_J.cwiseQuotient(rig.options[i].joint_stiffness)).cwiseAbs().maxCoeff());
   }
   const std::vector<JointState> s0 = s;
   std::vector<Eigen::VectorXd> tau(2), lo(2), hi(2);
@@ -258,36 +276,18 @@ TEST(PlantFlexible, ControllerWithTheFlexibleOffsetHoldsTheArmsStill) {
   }
 }
 
-}  // namespace
-}  // namespace compliant
-
-namespace compliant {
-namespace {
-
 // Tracks a 0.5 Hz sweep on the flexible plant for 4 s and returns the RMS of the joint torques' fast part
 // (τ_J minus its 25 ms moving average, over the last 2 s, all joints of both arms) [N·m], and the joint
 // tracking RMS [rad] over the same window.
 std::pair<double, double> sweepOnFlexiblePlant(bool motor_angle_from_torque) {
-  PlantOptions po;
-  po.model_path = kRoot + "/models/frank.xml";
-  po.flexible_joints = true;
-  po.torque_noise_std = 0.02;
-  Frank f(po);
-  MujocoPlant& p = *f.plant;
-  p.reset("home", {});
-  const ControllerSetup setup = loadControllerSetup(kRoot + "/config/frank.yaml");
-  std::vector<std::unique_ptr<CompliantController>> ctl;
-  std::vector<JointState> s(2, JointState(7));
-  p.read(s);
+  ControlledFrank rig(true, "combined",
+                      [](ControllerOptions& o, bool on) { o.flexible_joint_offset = o.motor_angle_from_torque = on; },
+                      motor_angle_from_torque);
+  MujocoPlant& p = *rig.f.plant;
+  std::vector<JointState>& s = rig.s;
+  const auto& ctl = rig.ctl;
   const std::vector<JointState> s0 = s;
   std::vector<JointTarget> target(2, JointTarget(7));
-  for (std::size_t i = 0; i < 2; ++i) {
-    const ArmSetup& arm = setup.arm(p.arms()[i].name);
-    ControllerOptions o = arm.options;
-    o.flexible_joint_offset = motor_angle_from_torque;
-    o.motor_angle_from_torque = motor_angle_from_torque;
-    ctl.push_back(std::make_unique<CompliantController>(arm.model, o, arm.profile("combined")));
-  }
   const int n = 4000, window = 25;
   std::vector<std::vector<Eigen::VectorXd>> history(2);
   double fast2 = 0.0, track2 = 0.0;
