@@ -4,6 +4,8 @@
 #   make bench   build and run the Google Benchmark suite
 SHELL := /bin/bash
 # ROS-era CMake modules (pulled in by kdl_parser) need Debian's python3, not a pyenv one first on PATH.
+# The caller's PATH is kept for tests that must see what a user sees (tests/package_consumer).
+export COMPLIANT_CALLER_PATH := $(PATH)
 export PATH := /usr/bin:$(PATH)
 BUILD ?= build
 ASAN_BUILD ?= build-asan

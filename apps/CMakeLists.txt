@@ -1,7 +1,7 @@
 # apps/: command-line executables, placed at the top of the build directory (build/compliant_replay).
 find_package(CLI11 REQUIRED)
 add_executable(compliant_replay compliant_replay.cpp)
-target_link_libraries(compliant_replay PRIVATE compliant::control CLI11::CLI11)
+target_link_libraries(compliant_replay PRIVATE compliant::setup CLI11::CLI11)
 target_compile_options(compliant_replay PRIVATE ${COMPLIANT_WARNINGS})
 set_target_properties(compliant_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 include(sim_app.cmake OPTIONAL)

@@ -14,8 +14,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "control/compliant_controller.hpp"
-#include "control/config_loader.hpp"
+#include "compliant/control/compliant_controller.hpp"
+#include "compliant/setup/controller_setup.hpp"
 
 namespace {
 

@@ -21,13 +21,13 @@
 #include <string>
 #include <vector>
 
-#include "control/config_loader.hpp"
-#include "model/robot_model.hpp"
-#include "sim/mujoco_plant.hpp"
+#include "compliant/setup/controller_setup.hpp"
+#include "compliant/model/robot_model.hpp"
+#include "compliant/sim/mujoco_plant.hpp"
 #ifdef COMPLIANT_HAVE_RENDERER
-#include "sim/renderer.hpp"
+#include "compliant/sim/renderer.hpp"
 #endif
-#include "sim/scenario_runner.hpp"
+#include "compliant/sim/scenario_runner.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cp
 add_executable(compliant_bench ${bench_sources} ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
 target_include_directories(compliant_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(compliant_bench PRIVATE COMPLIANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(compliant_bench PRIVATE compliant::control benchmark::benchmark)
+target_link_libraries(compliant_bench PRIVATE compliant::setup benchmark::benchmark)
 foreach(layer trajectory runtime)
   if(TARGET compliant_${layer})
     target_link_libraries(compliant_bench PRIVATE compliant::${layer})

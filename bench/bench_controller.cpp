@@ -6,8 +6,8 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
-#include "control/compliant_controller.hpp"
-#include "control/config_loader.hpp"
+#include "compliant/control/compliant_controller.hpp"
+#include "compliant/setup/controller_setup.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace compliant {

@@ -2,7 +2,7 @@
 // null-space posture).
 #include <benchmark/benchmark.h>
 
-#include "trajectory/cartesian_frontend.hpp"
+#include "compliant/trajectory/cartesian_frontend.hpp"
 
 namespace compliant {
 namespace {

@@ -4,7 +4,7 @@
 // Also a baseline: the two controller updates alone, so the runtime's own overhead reads as the difference.
 #include <benchmark/benchmark.h>
 
-#include "runtime/frank_rig.hpp"
+#include "support/frank_rig.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace compliant {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "trajectory/trajectory_follower.hpp"
+#include "compliant/trajectory/trajectory_follower.hpp"
 
 namespace {
 

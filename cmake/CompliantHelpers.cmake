@@ -1,24 +1,33 @@
-# compliant_add_library(<layer> SOURCES ... DEPS ...)
-# Creates compliant_<layer>, aliased compliant::<layer>, with the repository root as the include root
-# (headers are included as "control/controller.hpp").
+# compliant_add_library(<layer> SOURCES ... DEPS ... PRIVATE_DEPS ...)
+# Creates compliant_<layer>, aliased compliant::<layer>. Its public headers live in include/compliant/<layer>/
+# and are included as <compliant/<layer>/name.hpp>, in the build tree and once installed. Without SOURCES
+# the layer is header-only (an INTERFACE library).
 function(compliant_add_library layer)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   set(target compliant_${layer})
-  add_library(${target} ${ARG_SOURCES})
+  if(ARG_SOURCES)
+    add_library(${target} ${ARG_SOURCES})
+    set(scope PUBLIC)
+    target_compile_options(${target} PRIVATE ${COMPLIANT_WARNINGS})
+    target_link_libraries(${target} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+    set_target_properties(${target} PROPERTIES OUTPUT_NAME compliant_${layer})
+  else()
+    add_library(${target} INTERFACE)
+    set(scope INTERFACE)
+    target_link_libraries(${target} INTERFACE ${ARG_DEPS})
+  endif()
   add_library(compliant::${layer} ALIAS ${target})
-  set_target_properties(${target} PROPERTIES EXPORT_NAME ${layer} OUTPUT_NAME compliant_${layer})
-  target_include_directories(${target} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-    $<INSTALL_INTERFACE:include/compliant_control>)
-  target_compile_features(${target} PUBLIC cxx_std_17)
-  target_compile_options(${target} PRIVATE ${COMPLIANT_WARNINGS})
-  target_link_libraries(${target} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${layer})
+  target_include_directories(${target} ${scope}
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${target} ${scope} cxx_std_17)
   set_property(GLOBAL APPEND PROPERTY COMPLIANT_EXPORTED_TARGETS ${target})
-  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/compliant_control/${layer}
-          FILES_MATCHING PATTERN "*.hpp")
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/compliant/${layer} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/compliant)
 endfunction()
 
-# compliant_add_test(<name> SOURCES ... DEPS ...): a GoogleTest executable registered with CTest.
+# compliant_add_test(<name> SOURCES ... DEPS ... LABELS ...): a GoogleTest executable registered with CTest.
 # LABELS lets `ctest -L unit` pick the fast unit tests (the sanitizer build runs those).
 function(compliant_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})

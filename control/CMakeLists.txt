@@ -1,6 +1,5 @@
-# control/: the compliant law (pure maths over model/; no ROS, no MuJoCo, no I/O in the cycle).
+# control/: the compliant law (pure maths over model/; no files, no ROS, no MuJoCo, no I/O in the cycle).
 compliant_add_library(control
-  SOURCES gain_schedule.cpp sliding_window_integral.cpp friction_observer.cpp pose_error.cpp
-          torque_limiter.cpp compliant_controller.cpp config_loader.cpp
-  DEPS compliant::model
-  PRIVATE_DEPS yaml-cpp)
+  SOURCES gain_schedule.cpp sliding_window_integral.cpp friction_observer.cpp torque_limiter.cpp
+          controller_options.cpp compliant_controller.cpp
+  DEPS compliant::model)

@@ -1,95 +1,21 @@
-#include "control/compliant_controller.hpp"
+#include "compliant/control/compliant_controller.hpp"
+
+#include "compliant/core/error.hpp"
 
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "control/angles.hpp"
+#include "compliant/core/angles.hpp"
 
 namespace compliant {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-void requireSize(const Eigen::VectorXd& v, Eigen::Index n, const std::string& name) {
-  if (v.size() != n) {
-    throw std::invalid_argument(name + ": expected " + std::to_string(n) + " entries (one per joint), got " +
-                                std::to_string(v.size()));
-  }
-}
-
-void requirePositive(const Eigen::VectorXd& v, const std::string& name, bool allow_zero = false) {
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (!(allow_zero ? v[i] >= 0.0 : v[i] > 0.0)) {  // also rejects NaN
-      throw std::invalid_argument(name + "[" + std::to_string(i) + "]: expected a " +
-                                  (allow_zero ? "non-negative" : "positive") + " value, got " +
-                                  std::to_string(v[i]));
-    }
-  }
-}
-
-void fillDefault(Eigen::VectorXd& v, Eigen::Index n, double value) {
-  if (v.size() == 0) v = Eigen::VectorXd::Constant(n, value);
-}
-
-ControllerOptions completed(ControllerOptions o, const RobotModel& model) {
-  const auto n = static_cast<Eigen::Index>(model.dof());
-  requireSize(o.rotor_inertia, n, "rotor_inertia");
-  requirePositive(o.rotor_inertia, "rotor_inertia");
-  if (o.torque_limit.size() == 0) o.torque_limit = model.effortLimits();
-  requireSize(o.torque_limit, n, "torque_limit");
-  requirePositive(o.torque_limit, "torque_limit");
-  fillDefault(o.max_joint_damping_torque, n, kInf);
-  requireSize(o.max_joint_damping_torque, n, "max_joint_damping_torque");
-  requirePositive(o.max_joint_damping_torque, "max_joint_damping_torque");
-  fillDefault(o.fault_damping, n, 2.0);
-  requireSize(o.fault_damping, n, "fault_damping");
-  requirePositive(o.fault_damping, "fault_damping", true);
-  if (o.flexible_joint_offset || o.motor_angle_from_torque) {
-    requireSize(o.joint_stiffness, n, "joint_stiffness");
-    requirePositive(o.joint_stiffness, "joint_stiffness");
-  }
-  if (o.torque_sensor_sign != 1.0 && o.torque_sensor_sign != -1.0) {
-    throw std::invalid_argument("torque_sensor_sign: expected +1 or -1, got " + std::to_string(o.torque_sensor_sign));
-  }
-  if (!(o.torque_rate_limit > 0.0)) throw std::invalid_argument("torque_rate_limit: expected > 0");
-  if (!(o.nominal_period > 0.0 && std::isfinite(o.nominal_period))) {
-    throw std::invalid_argument("nominal_period: expected a positive period in seconds");
-  }
-  if (!(o.max_period >= o.nominal_period)) throw std::invalid_argument("max_period: expected >= nominal_period");
-  if (!(o.observer_window >= 0.0 && o.observer_window <= 60.0)) {
-    throw std::invalid_argument("observer_window: expected 0..60 s");
-  }
-  if (!(o.observer_integral_clamp >= 0.0)) throw std::invalid_argument("observer_integral_clamp: expected >= 0");
-  if (!(o.null_space_regularization > 0.0)) throw std::invalid_argument("null_space_regularization: expected > 0");
-  if (!(o.ramp_time >= 0.0 && std::isfinite(o.ramp_time))) throw std::invalid_argument("ramp_time: expected >= 0");
-  for (int i = 0; i < 6; ++i) {
-    if (!(o.max_task_damping_wrench[i] > 0.0)) throw std::invalid_argument("max_task_damping_wrench: expected > 0");
-  }
-  return o;
-}
 
 std::vector<bool> continuousMask(const RobotModel& model) {
   std::vector<bool> mask(model.dof());
   for (std::size_t i = 0; i < model.dof(); ++i) mask[i] = model.isContinuous(i);
   return mask;
-}
-
-bool finiteGains(const GainSet& g) {
-  return g.gravity_scale >= 0.0 && g.gravity_scale <= 1.0 && g.joint_stiffness.allFinite() && g.joint_damping.allFinite() && g.task_stiffness.allFinite() &&
-         g.task_damping.allFinite() && g.observer_gain.allFinite() && g.observer_proportional.allFinite() &&
-         g.observer_integral.allFinite();
-}
-
-const GainSet& checkedGains(const GainSet& g, const RobotModel& model) {
-  const auto n = static_cast<Eigen::Index>(model.dof());
-  if (g.dof() != n || !g.sameShape(g)) {
-    throw std::invalid_argument("gains: expected " + std::to_string(n) + " entries per joint vector, got " +
-                                std::to_string(g.dof()));
-  }
-  if (!finiteGains(g)) throw std::invalid_argument("gains: every gain must be finite, gravity_scale in [0, 1]");
-  return g;
 }
 
 }  // namespace
@@ -109,7 +35,7 @@ const char* toString(ControlStatus status) {
 CompliantController::CompliantController(const RobotModel& model, ControllerOptions options,
                                          const GainSet& initial_gains)
     : model_(&model),
-      options_(completed(std::move(options), model)),
+      options_(completeOptions(std::move(options), model)),
       observer_(options_.rotor_inertia, continuousMask(model), options_.observer_window,
                 options_.observer_integral_clamp, options_.nominal_period),
       schedule_(checkedGains(initial_gains, model)),
@@ -132,7 +58,7 @@ void CompliantController::setBlendProfiles(const GainSet& joint_profile, const G
 }
 
 bool CompliantController::setGains(const GainSet& gains, double ramp_time) {
-  if (!finiteGains(gains)) return false;
+  if (!validGains(gains)) return false;
   return schedule_.setTarget(gains, ramp_time < 0.0 ? options_.ramp_time : ramp_time);
 }
 

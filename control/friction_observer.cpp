@@ -1,6 +1,6 @@
-#include "control/friction_observer.hpp"
+#include "compliant/control/friction_observer.hpp"
 
-#include "control/angles.hpp"
+#include "compliant/core/angles.hpp"
 
 namespace compliant {
 

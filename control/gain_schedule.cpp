@@ -1,4 +1,4 @@
-#include "control/gain_schedule.hpp"
+#include "compliant/control/gain_schedule.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "control/sliding_window_integral.hpp"
+#include "compliant/control/sliding_window_integral.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "control/torque_limiter.hpp"
+#include "compliant/control/torque_limiter.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 # model/: robot description (URDF via urdfdom + KDL) and the allocation-free kinematics/gravity pass.
 compliant_add_library(model
   SOURCES robot_model.cpp kinematics.cpp
-  DEPS Eigen3::Eigen ${orocos_kdl_LIBRARIES}
-  PRIVATE_DEPS ${kdl_parser_LIBRARIES} urdfdom::urdfdom_model)
+  DEPS compliant::core ${orocos_kdl_LIBRARIES}
+  PRIVATE_DEPS compliant_kdl_parser urdfdom::urdfdom_model)
 target_include_directories(compliant_model SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})

@@ -1,4 +1,4 @@
-#include "model/kinematics.hpp"
+#include "compliant/model/kinematics.hpp"
 
 #include <kdl/chain.hpp>
 

@@ -1,4 +1,4 @@
-#include "model/robot_model.hpp"
+#include "compliant/model/robot_model.hpp"
 
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>

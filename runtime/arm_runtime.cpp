@@ -1,11 +1,11 @@
-#include "runtime/arm_runtime.hpp"
+#include "compliant/runtime/arm_runtime.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
 
-#include "runtime/realtime.hpp"
+#include "compliant/runtime/realtime.hpp"
 
 namespace compliant {
 

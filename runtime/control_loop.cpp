@@ -1,4 +1,4 @@
-#include "runtime/control_loop.hpp"
+#include "compliant/runtime/control_loop.hpp"
 
 #include <cmath>
 #include <cstdio>

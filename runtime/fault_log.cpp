@@ -1,11 +1,13 @@
-#include "runtime/fault_log.hpp"
+#include "compliant/runtime/fault_log.hpp"
+
+#include "compliant/core/error.hpp"
 
 #include <stdexcept>
 
 namespace compliant {
 
 FaultLog::FaultLog(std::size_t length, const CycleSample& prototype) {
-  if (length == 0) throw std::invalid_argument("FaultLog: length: expected >= 1, got 0");
+  if (length == 0) throw InvalidArgument("FaultLog: length: expected >= 1, got 0");
   ring_.assign(length, prototype);
   report_.samples.assign(length, prototype);
 }

@@ -1,9 +1,11 @@
-#include "runtime/mock_hardware.hpp"
+#include "compliant/runtime/mock_hardware.hpp"
+
+#include "compliant/core/error.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "runtime/realtime.hpp"
+#include "compliant/runtime/realtime.hpp"
 
 namespace compliant {
 
@@ -19,7 +21,7 @@ namespace {
 Eigen::VectorXd orDefault(const Eigen::VectorXd& v, Eigen::Index n, double fill, const std::string& what) {
   if (v.size() == 0) return Eigen::VectorXd::Constant(n, fill);
   if (v.size() != n) {
-    throw std::invalid_argument("MockHardware: " + what + ": expected " + std::to_string(n) + " values, got " +
+    throw InvalidArgument("MockHardware: " + what + ": expected " + std::to_string(n) + " values, got " +
                                 std::to_string(v.size()));
   }
   return v;
@@ -35,7 +37,7 @@ MockHardware::MockHardware(std::vector<MockArmConfig> arms, ClockKind clock)
     arm.q = orDefault(a.q0, n, 0.0, prefix + "q0");
     arm.inertia = orDefault(a.inertia, n, 1.0, prefix + "inertia");
     arm.damping = orDefault(a.damping, n, 0.0, prefix + "damping");
-    if ((arm.inertia.array() <= 0.0).any()) throw std::invalid_argument("MockHardware: " + prefix + "inertia must be > 0");
+    if ((arm.inertia.array() <= 0.0).any()) throw InvalidArgument("MockHardware: " + prefix + "inertia must be > 0");
     arm.dq = arm.tau = Eigen::VectorXd::Zero(n);
     descriptions_.push_back(a.description);
     arms_.push_back(std::move(arm));

@@ -1,4 +1,4 @@
-#include "runtime/telemetry.hpp"
+#include "compliant/runtime/telemetry.hpp"
 
 namespace compliant {
 

@@ -1,4 +1,4 @@
-#include "runtime/telemetry_logger.hpp"
+#include "compliant/runtime/telemetry_logger.hpp"
 
 #include <chrono>
 

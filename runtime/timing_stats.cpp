@@ -1,4 +1,6 @@
-#include "runtime/timing_stats.hpp"
+#include "compliant/runtime/timing_stats.hpp"
+
+#include "compliant/core/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +11,9 @@ namespace compliant {
 
 LatencyHistogram::LatencyHistogram(std::int64_t bin_width_ns, std::size_t bins) : width_(bin_width_ns) {
   if (bin_width_ns <= 0) {
-    throw std::invalid_argument("LatencyHistogram: bin width: expected > 0 ns, got " + std::to_string(bin_width_ns));
+    throw InvalidArgument("LatencyHistogram: bin width: expected > 0 ns, got " + std::to_string(bin_width_ns));
   }
-  if (bins == 0) throw std::invalid_argument("LatencyHistogram: bins: expected >= 1, got 0");
+  if (bins == 0) throw InvalidArgument("LatencyHistogram: bins: expected >= 1, got 0");
   counts_.assign(bins + 1, 0);
 }
 

@@ -6,5 +6,5 @@ if(NOT TARGET compliant::runtime)
 endif()
 compliant_add_library(sim
   SOURCES mujoco_plant.cpp scenario.cpp scenario_targets.cpp scenario_runner.cpp
-  DEPS compliant::control compliant::runtime compliant::trajectory mujoco::mujoco yaml-cpp)
+  DEPS compliant::setup compliant::runtime mujoco::mujoco)
 target_compile_definitions(compliant_sim PRIVATE COMPLIANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

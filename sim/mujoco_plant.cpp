@@ -1,4 +1,4 @@
-#include "sim/mujoco_plant.hpp"
+#include "compliant/sim/mujoco_plant.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>

@@ -1,4 +1,4 @@
-#include "sim/renderer.hpp"
+#include "compliant/sim/renderer.hpp"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>

@@ -1,8 +1,9 @@
-#include "sim/scenario.hpp"
+#include "compliant/sim/scenario.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include "compliant/setup/yaml_reader.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -10,89 +11,11 @@ namespace compliant {
 
 namespace {
 
-// Parsing context: the file name and the dotted key path, for error messages.
-struct Ctx {
-  std::string file;
+[[noreturn]] void raiseScenarioError(const std::string& message) { throw ScenarioError(message); }
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& what) const {
-    std::ostringstream s;
-    s << file;
-    if (node.IsDefined() && node.Mark().line >= 0) s << ":" << node.Mark().line + 1;
-    s << ": " << key << ": " << what;
-    throw ScenarioError(s.str());
-  }
-
-  std::string describe(const YAML::Node& node) const {
-    if (node.IsScalar()) return "'" + node.Scalar() + "'";
-    if (node.IsSequence()) return "a list";
-    if (node.IsMap()) return "a map";
-    return "nothing";
-  }
-
-  void allowKeys(const YAML::Node& map, const std::string& key, std::initializer_list<const char*> allowed) const {
-    if (!map.IsMap()) fail(map, key, "expected a map, got " + describe(map));
-    for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
-      if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; }) == allowed.end()) {
-        std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        fail(kv.first, key.empty() ? k : key + "." + k, "unknown key (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  double number(const YAML::Node& n, const std::string& key, double lo = -1e300, double hi = 1e300) const {
-    double v = 0.0;
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected a number, got " + describe(n));
-    }
-    if (!(v >= lo && v <= hi)) {
-      std::ostringstream s;
-      s << "expected a number in [" << lo << ", " << hi << "], got " << v;
-      fail(n, key, s.str());
-    }
-    return v;
-  }
-
-  std::string text(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a string, got " + describe(n));
-    return n.Scalar();
-  }
-
-  bool boolean(const YAML::Node& n, const std::string& key) const {
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected true or false, got " + describe(n));
-    }
-  }
-
-  std::vector<double> numbers(const YAML::Node& n, const std::string& key, std::size_t size = 0) const {
-    std::vector<double> v;
-    if (n.IsScalar() && size != 0) {
-      v.assign(size, number(n, key));
-      return v;
-    }
-    if (!n.IsSequence()) fail(n, key, "expected a list of numbers, got " + describe(n));
-    for (std::size_t i = 0; i < n.size(); ++i) v.push_back(number(n[i], key + "[" + std::to_string(i) + "]"));
-    if (size != 0 && v.size() != size) {
-      fail(n, key, "expected " + std::to_string(size) + " values, got " + std::to_string(v.size()));
-    }
-    return v;
-  }
-
-  Eigen::VectorXd vector(const YAML::Node& n, const std::string& key, std::size_t size = 0) const {
-    const std::vector<double> v = numbers(n, key, size);
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-  }
-
-  Eigen::Vector3d vec3(const YAML::Node& n, const std::string& key) const {
-    const std::vector<double> v = numbers(n, key, 3);
-    return Eigen::Vector3d(v[0], v[1], v[2]);
-  }
+// The shared YAML reader, raising ScenarioError, plus the scenario's own enumerations.
+struct Ctx : YamlReader {
+  explicit Ctx(std::string file) : YamlReader(std::move(file), &raiseScenarioError) {}
 
   ObserverMode observer(const YAML::Node& n, const std::string& key) const {
     const std::string s = text(n, key);
@@ -257,16 +180,12 @@ const std::vector<std::string>& knownMetrics() {
 }
 
 Scenario loadScenario(const std::string& path, const std::string& root_in) {
-  Ctx c;
-  c.file = path;
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ScenarioError(path + ": cannot open");
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const Ctx c(path);
+  std::ifstream file(path);
+  if (!file) throw ScenarioError(path + ": cannot open");
+  std::stringstream text;
+  text << file.rdbuf();
+  const YAML::Node doc = c.parse(text.str());
   std::string root = root_in;
   if (root.empty()) {
     const auto slash = path.find_last_of('/');
@@ -302,7 +221,8 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
       for (const auto& kv : g) {
         const std::string k = kv.first.as<std::string>();
         const std::size_t size = (k.rfind("task", 0) == 0) ? 6 : 7;
-        s.gains.values[k] = c.numbers(kv.second, "controller.gains." + k, size);
+        const Eigen::VectorXd v = c.vector(kv.second, "controller.gains." + k, size);
+        s.gains.values[k].assign(v.data(), v.data() + v.size());
       }
     }
   }

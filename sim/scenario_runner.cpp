@@ -1,4 +1,4 @@
-#include "sim/scenario_runner.hpp"
+#include "compliant/sim/scenario_runner.hpp"
 
 #include <unistd.h>
 
@@ -15,11 +15,11 @@
 #include <random>
 #include <sstream>
 
-#include "control/compliant_controller.hpp"
-#include "control/config_loader.hpp"
-#include "runtime/arm_runtime.hpp"
-#include "sim/mujoco_plant.hpp"
-#include "sim/scenario_targets.hpp"
+#include "compliant/control/compliant_controller.hpp"
+#include "compliant/setup/controller_setup.hpp"
+#include "compliant/runtime/arm_runtime.hpp"
+#include "compliant/sim/mujoco_plant.hpp"
+#include "compliant/sim/scenario_targets.hpp"
 
 #ifndef COMPLIANT_SOURCE_DIR
 #define COMPLIANT_SOURCE_DIR "."

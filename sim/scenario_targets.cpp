@@ -1,4 +1,4 @@
-#include "sim/scenario_targets.hpp"
+#include "compliant/sim/scenario_targets.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>

@@ -2,6 +2,7 @@
 # simulator scenarios carry "scenario".
 add_subdirectory(model)
 add_subdirectory(control)
+add_subdirectory(setup)
 foreach(layer trajectory runtime sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND TARGET compliant_${layer})
     add_subdirectory(${layer})

@@ -5,4 +5,4 @@ compliant_add_library(trajectory
     trajectory_follower.cpp
     cartesian_frontend.cpp
   DEPS
-    Eigen3::Eigen compliant::control)
+    compliant::core compliant::model)

@@ -1,10 +1,12 @@
-#include "trajectory/cartesian_frontend.hpp"
+#include "compliant/trajectory/cartesian_frontend.hpp"
+
+#include "compliant/core/error.hpp"
 
 #include <Eigen/Cholesky>
 #include <stdexcept>
 
-#include "control/gains.hpp"
-#include "control/pose_error.hpp"
+#include "compliant/core/spatial.hpp"
+#include "compliant/core/pose_error.hpp"
 
 namespace compliant {
 
@@ -13,15 +15,15 @@ CartesianFrontEnd::CartesianFrontEnd(const RobotModel& model, CartesianFrontEndO
   const auto n = static_cast<Eigen::Index>(model.dof());
   if (options_.max_velocity.size() == 0) options_.max_velocity = model.velocityLimits();
   if (options_.max_velocity.size() != n || !(options_.max_velocity.array() > 0).all()) {
-    throw std::invalid_argument("max_velocity: expected " + std::to_string(n) + " positive values");
+    throw InvalidArgument("max_velocity: expected " + std::to_string(n) + " positive values");
   }
   if (options_.posture.size() != 0 && options_.posture.size() != n) {
-    throw std::invalid_argument("posture: expected " + std::to_string(n) + " values");
+    throw InvalidArgument("posture: expected " + std::to_string(n) + " values");
   }
   if (!(options_.pose_gain > 0 && options_.damping > 0 && options_.manipulability_threshold > 0 &&
         options_.max_linear_speed > 0 && options_.max_angular_speed > 0 && options_.posture_gain >= 0 &&
         options_.limit_margin >= 0)) {
-    throw std::invalid_argument("CartesianFrontEndOptions: gains, speeds and damping must be positive");
+    throw InvalidArgument("CartesianFrontEndOptions: gains, speeds and damping must be positive");
   }
   q_ = dq_ = null_motion_ = Eigen::VectorXd::Zero(n);
   posture_from_reset_ = options_.posture.size() == 0;

@@ -1,4 +1,4 @@
-#include "trajectory/spline.hpp"
+#include "compliant/trajectory/spline.hpp"
 
 #include <algorithm>
 #include <cmath>

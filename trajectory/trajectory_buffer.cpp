@@ -1,4 +1,4 @@
-#include "trajectory/trajectory_buffer.hpp"
+#include "compliant/trajectory/trajectory_buffer.hpp"
 
 #include <utility>
 

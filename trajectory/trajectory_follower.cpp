@@ -1,4 +1,4 @@
-#include "trajectory/trajectory_follower.hpp"
+#include "compliant/trajectory/trajectory_follower.hpp"
 
 #include <algorithm>
 #include <cmath>

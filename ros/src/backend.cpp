@@ -5,7 +5,7 @@
 #include <sstream>
 
 #ifdef COMPLIANT_ROS_HAVE_SIM
-#include "sim/mujoco_plant.hpp"
+#include "compliant/sim/mujoco_plant.hpp"
 #endif
 
 namespace compliant::ros_bridge {

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "control/compliant_controller.hpp"
-#include "control/config_loader.hpp"
+#include "compliant/control/compliant_controller.hpp"
+#include "compliant/setup/controller_setup.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/planar_arm.hpp"
 #include "support/rigid_arm_plant.hpp"
@@ -244,7 +244,7 @@ TEST_F(Gen3Controller, LawProducingNaNIsCaughtByTheFiniteGuard) {
   EXPECT_FALSE(controller.setGains(broken, 0.1));
   GainSet wrong_size(6);
   EXPECT_FALSE(controller.setGains(wrong_size, 0.1));
-  EXPECT_THROW(CompliantController(arm.model, arm.options, broken), std::invalid_argument);
+  EXPECT_THROW(CompliantController(arm.model, arm.options, broken), compliant::InvalidArgument);
 }
 
 TEST_F(Gen3Controller, ContinuousJointErrorsTakeTheShortWay) {

@@ -2,8 +2,8 @@
 // pieces it is made of.
 #include <gtest/gtest.h>
 
-#include "control/compliant_controller.hpp"
-#include "control/sliding_window_integral.hpp"
+#include "compliant/control/compliant_controller.hpp"
+#include "compliant/control/sliding_window_integral.hpp"
 #include "support/planar_arm.hpp"
 
 namespace compliant {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "control/gain_schedule.hpp"
-#include "control/pose_error.hpp"
+#include "compliant/control/gain_schedule.hpp"
+#include "compliant/core/pose_error.hpp"
 
 namespace compliant {
 namespace {

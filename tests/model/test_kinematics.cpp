@@ -5,7 +5,7 @@
 #include <kdl/chainjnttojacsolver.hpp>
 #include <random>
 
-#include "model/kinematics.hpp"
+#include "compliant/model/kinematics.hpp"
 #include "support/planar_arm.hpp"
 
 namespace compliant {

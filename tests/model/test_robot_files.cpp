@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "model/kinematics.hpp"
+#include "compliant/model/kinematics.hpp"
 #include "support/planar_arm.hpp"
 
 namespace compliant {

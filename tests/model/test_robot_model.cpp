@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "model/robot_model.hpp"
+#include "compliant/model/robot_model.hpp"
 #include "support/planar_arm.hpp"
 
 namespace compliant {

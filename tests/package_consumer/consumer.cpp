@@ -1,5 +1,8 @@
-#include <control/compliant_controller.hpp>
-#include <control/config_loader.hpp>
+// The outside project of tests/package_consumer: loads a configuration from the installed package and runs
+// one cycle of the law (README: "From another CMake project").
+#include <compliant/control/compliant_controller.hpp>
+#include <compliant/core/version.hpp>
+#include <compliant/setup/controller_setup.hpp>
 #include <cstdio>
 
 int main(int argc, char** argv) {
@@ -10,6 +13,7 @@ int main(int argc, char** argv) {
   compliant::JointState state(static_cast<Eigen::Index>(arm.model.dof()));
   compliant::JointTarget target(state.q.size());
   const compliant::ControlOutput& out = controller.update(state, target, 0.001);
-  std::printf("consumer: %zu joints, status %s\n", arm.model.dof(), compliant::toString(out.status));
+  std::printf("consumer (compliant_control %s): %zu joints, status %s\n", compliant::kVersion, arm.model.dof(),
+              compliant::toString(out.status));
   return out.tau.allFinite() ? 0 : 1;
 }

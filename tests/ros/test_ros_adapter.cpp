@@ -12,10 +12,10 @@
 #include "compliant_control_ros/cartesian_source.hpp"
 #include "compliant_control_ros/conversions.hpp"
 #include "compliant_control_ros/snapshot.hpp"
-#include "control/config_loader.hpp"
-#include "model/kinematics.hpp"
-#include "runtime/control_loop.hpp"
-#include "runtime/mock_hardware.hpp"
+#include "compliant/setup/controller_setup.hpp"
+#include "compliant/model/kinematics.hpp"
+#include "compliant/runtime/control_loop.hpp"
+#include "compliant/runtime/mock_hardware.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace compliant::ros_bridge {

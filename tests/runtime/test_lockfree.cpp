@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <thread>
 
-#include "runtime/latest_value.hpp"
-#include "runtime/spsc_queue.hpp"
-#include "runtime/trajectory_pool.hpp"
+#include "compliant/runtime/latest_value.hpp"
+#include "compliant/runtime/spsc_queue.hpp"
+#include "compliant/runtime/trajectory_pool.hpp"
 
 namespace compliant {
 namespace {
@@ -140,7 +140,7 @@ TEST(SpscQueue, InPlacePushAndFront) {
   EXPECT_TRUE(q.empty());
 }
 
-TEST(SpscQueue, ZeroCapacityIsASetUpError) { EXPECT_THROW(SpscQueue<int>(0), std::invalid_argument); }
+TEST(SpscQueue, ZeroCapacityIsASetUpError) { EXPECT_THROW(SpscQueue<int>(0), compliant::InvalidArgument); }
 
 // Every element arrives exactly once and in order, with a drop count on the producer side.
 TEST(SpscQueue, ThreadedOrderAndDropCounting) {

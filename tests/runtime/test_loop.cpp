@@ -9,8 +9,8 @@
 #include <string>
 #include <thread>
 
-#include "frank_rig.hpp"
-#include "runtime/telemetry_logger.hpp"
+#include "support/frank_rig.hpp"
+#include "compliant/runtime/telemetry_logger.hpp"
 
 namespace compliant {
 namespace {
@@ -37,7 +37,7 @@ TEST(MockHardware, IntegratesDecoupledUnitInertiaJoints) {
   hw.failReads(true);
   EXPECT_FALSE(hw.read(s));
   a.inertia = Eigen::VectorXd::Zero(2);
-  EXPECT_THROW(MockHardware({a}), std::invalid_argument);
+  EXPECT_THROW(MockHardware({a}), compliant::InvalidArgument);
 }
 
 TEST(ControlLoop, RejectsArmsThatDoNotMatchTheHardware) {

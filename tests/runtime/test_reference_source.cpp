@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "frank_rig.hpp"
+#include "support/frank_rig.hpp"
 
 namespace compliant {
 namespace {

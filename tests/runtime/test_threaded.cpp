@@ -14,7 +14,7 @@
 #include <cmath>
 #include <thread>
 
-#include "frank_rig.hpp"
+#include "support/frank_rig.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace compliant {

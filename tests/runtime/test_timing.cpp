@@ -1,7 +1,7 @@
 // LatencyHistogram: percentiles, max, mean and overflow of known samples.
 #include <gtest/gtest.h>
 
-#include "runtime/timing_stats.hpp"
+#include "compliant/runtime/timing_stats.hpp"
 
 namespace compliant {
 namespace {
@@ -61,8 +61,8 @@ TEST(LatencyHistogram, EmptyAndClear) {
   h.clear();
   EXPECT_EQ(h.count(), 0u);
   EXPECT_EQ(h.max(), 0);
-  EXPECT_THROW(LatencyHistogram(0, 10), std::invalid_argument);
-  EXPECT_THROW(LatencyHistogram(1000, 0), std::invalid_argument);
+  EXPECT_THROW(LatencyHistogram(0, 10), compliant::InvalidArgument);
+  EXPECT_THROW(LatencyHistogram(1000, 0), compliant::InvalidArgument);
 }
 
 }  // namespace

@@ -7,10 +7,10 @@
 #include <fstream>
 #include <random>
 
-#include "model/kinematics.hpp"
-#include "model/robot_model.hpp"
-#include "sim/mujoco_plant.hpp"
-#include "sim/scenario.hpp"
+#include "compliant/model/kinematics.hpp"
+#include "compliant/model/robot_model.hpp"
+#include "compliant/sim/mujoco_plant.hpp"
+#include "compliant/sim/scenario.hpp"
 
 namespace compliant {
 namespace {

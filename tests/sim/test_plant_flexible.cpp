@@ -10,11 +10,11 @@
 
 #include <memory>
 
-#include "control/compliant_controller.hpp"
-#include "control/config_loader.hpp"
-#include "model/kinematics.hpp"
-#include "model/robot_model.hpp"
-#include "sim/mujoco_plant.hpp"
+#include "compliant/control/compliant_controller.hpp"
+#include "compliant/setup/controller_setup.hpp"
+#include "compliant/model/kinematics.hpp"
+#include "compliant/model/robot_model.hpp"
+#include "compliant/sim/mujoco_plant.hpp"
 
 namespace compliant {
 namespace {

@@ -13,8 +13,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "model/robot_model.hpp"
-#include "sim/mujoco_plant.hpp"
+#include "compliant/model/robot_model.hpp"
+#include "compliant/sim/mujoco_plant.hpp"
 
 namespace compliant {
 namespace {

@@ -8,7 +8,7 @@
 #include <memory>
 #include <set>
 
-#include "sim/renderer.hpp"
+#include "compliant/sim/renderer.hpp"
 
 namespace compliant {
 namespace {

@@ -3,7 +3,7 @@
 // `build/compliant_sim run scenarios/NAME.yaml --out DIR`.
 #include <gtest/gtest.h>
 
-#include "sim/scenario_runner.hpp"
+#include "compliant/sim/scenario_runner.hpp"
 
 namespace compliant {
 namespace {

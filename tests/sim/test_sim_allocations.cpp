@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario_runner.hpp"
+#include "compliant/sim/scenario_runner.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace compliant {

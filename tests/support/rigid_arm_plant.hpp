@@ -8,8 +8,8 @@
 
 #include <kdl/chaindynparam.hpp>
 
-#include "control/joint_state.hpp"
-#include "model/robot_model.hpp"
+#include "compliant/core/joint_state.hpp"
+#include "compliant/model/robot_model.hpp"
 
 namespace compliant::test {
 

@@ -2,10 +2,10 @@
 // null-space posture, bad targets, no allocation.
 #include <gtest/gtest.h>
 
-#include "control/pose_error.hpp"
+#include "compliant/core/pose_error.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/planar_arm.hpp"
-#include "trajectory/cartesian_frontend.hpp"
+#include "compliant/trajectory/cartesian_frontend.hpp"
 
 namespace compliant {
 namespace {
@@ -96,7 +96,7 @@ TEST_F(Gen3FrontEnd, RejectsBadTargetsAndKeepsTheOldOne) {
   EXPECT_TRUE(ik.target().isApprox(before));
   CartesianFrontEndOptions wrong;
   wrong.max_velocity = Eigen::VectorXd::Ones(3);
-  EXPECT_THROW(CartesianFrontEnd(model, wrong), std::invalid_argument);
+  EXPECT_THROW(CartesianFrontEnd(model, wrong), compliant::InvalidArgument);
 }
 
 TEST_F(Gen3FrontEnd, StepsWithoutAllocating) {

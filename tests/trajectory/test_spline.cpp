@@ -6,7 +6,7 @@
 #include <random>
 
 #include "follower_fixture.hpp"
-#include "trajectory/spline.hpp"
+#include "compliant/trajectory/spline.hpp"
 
 namespace compliant {
 namespace {

@@ -41,10 +41,10 @@
 #include "compliant_control_ros/loop_clock.hpp"
 #include "compliant_control_ros/reconfigure_server.hpp"
 #include "compliant_control_ros/snapshot.hpp"
-#include "control/config_loader.hpp"
-#include "model/kinematics.hpp"
-#include "runtime/arm_runtime.hpp"
-#include "trajectory/cartesian_frontend.hpp"
+#include "compliant/setup/controller_setup.hpp"
+#include "compliant/model/kinematics.hpp"
+#include "compliant/runtime/arm_runtime.hpp"
+#include "compliant/trajectory/cartesian_frontend.hpp"
 
 namespace compliant::ros_bridge {
 

@@ -17,7 +17,7 @@
 
 #include "compliant_control_ros/conversions.hpp"
 #include "compliant_control_ros/reconfigure_server.hpp"
-#include "control/gains.hpp"
+#include "compliant/control/gains.hpp"
 
 namespace compliant::ros_bridge {
 

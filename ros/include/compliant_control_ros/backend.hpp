@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/hardware_interface.hpp"
+#include "compliant/runtime/hardware_interface.hpp"
 
 namespace compliant::ros_bridge {
 

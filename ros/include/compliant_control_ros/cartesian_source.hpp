@@ -10,10 +10,10 @@
 
 #include <Eigen/Geometry>
 
-#include "control/joint_state.hpp"
-#include "runtime/arm_runtime.hpp"
-#include "runtime/latest_value.hpp"
-#include "trajectory/cartesian_frontend.hpp"
+#include "compliant/core/joint_state.hpp"
+#include "compliant/runtime/arm_runtime.hpp"
+#include "compliant/runtime/latest_value.hpp"
+#include "compliant/trajectory/cartesian_frontend.hpp"
 
 namespace compliant::ros_bridge {
 

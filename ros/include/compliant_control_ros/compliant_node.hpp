@@ -24,9 +24,9 @@
 #include "compliant_control_ros/backend.hpp"
 #include "compliant_control_ros/loop_clock.hpp"
 #include "compliant_control_ros/snapshot.hpp"
-#include "control/config_loader.hpp"
-#include "runtime/control_loop.hpp"
-#include "runtime/telemetry_logger.hpp"
+#include "compliant/setup/controller_setup.hpp"
+#include "compliant/runtime/control_loop.hpp"
+#include "compliant/runtime/telemetry_logger.hpp"
 
 namespace compliant::ros_bridge {
 

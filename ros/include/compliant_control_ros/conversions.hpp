@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "trajectory/joint_trajectory.hpp"
-#include "trajectory/trajectory_follower.hpp"
+#include "compliant/trajectory/joint_trajectory.hpp"
+#include "compliant/trajectory/trajectory_follower.hpp"
 
 namespace compliant::ros_bridge {
 

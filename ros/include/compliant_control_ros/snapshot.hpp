@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "control/gains.hpp"
-#include "runtime/arm_runtime.hpp"
-#include "runtime/control_loop.hpp"
-#include "runtime/spsc_queue.hpp"
+#include "compliant/control/gains.hpp"
+#include "compliant/runtime/arm_runtime.hpp"
+#include "compliant/runtime/control_loop.hpp"
+#include "compliant/runtime/spsc_queue.hpp"
 
 namespace compliant::ros_bridge {
 

@@ -1,0 +1,89 @@
+#include "compliant/control/controller_options.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "compliant/core/error.hpp"
+
+namespace compliant {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void requireSize(const Eigen::VectorXd& v, Eigen::Index n, const std::string& name) {
+  if (v.size() != n) {
+    throw InvalidArgument(name + ": expected " + std::to_string(n) + " entries (one per joint), got " +
+                                std::to_string(v.size()));
+  }
+}
+
+void requirePositive(const Eigen::VectorXd& v, const std::string& name, bool allow_zero = false) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!(allow_zero ? v[i] >= 0.0 : v[i] > 0.0)) {  // also rejects NaN
+      throw InvalidArgument(name + "[" + std::to_string(i) + "]: expected a " +
+                                  (allow_zero ? "non-negative" : "positive") + " value, got " +
+                                  std::to_string(v[i]));
+    }
+  }
+}
+
+void fillDefault(Eigen::VectorXd& v, Eigen::Index n, double value) {
+  if (v.size() == 0) v = Eigen::VectorXd::Constant(n, value);
+}
+
+}  // namespace
+
+ControllerOptions completeOptions(ControllerOptions o, const RobotModel& model) {
+  const auto n = static_cast<Eigen::Index>(model.dof());
+  requireSize(o.rotor_inertia, n, "rotor_inertia");
+  requirePositive(o.rotor_inertia, "rotor_inertia");
+  if (o.torque_limit.size() == 0) o.torque_limit = model.effortLimits();
+  requireSize(o.torque_limit, n, "torque_limit");
+  requirePositive(o.torque_limit, "torque_limit");
+  fillDefault(o.max_joint_damping_torque, n, kInf);
+  requireSize(o.max_joint_damping_torque, n, "max_joint_damping_torque");
+  requirePositive(o.max_joint_damping_torque, "max_joint_damping_torque");
+  fillDefault(o.fault_damping, n, 2.0);
+  requireSize(o.fault_damping, n, "fault_damping");
+  requirePositive(o.fault_damping, "fault_damping", true);
+  if (o.flexible_joint_offset || o.motor_angle_from_torque) {
+    requireSize(o.joint_stiffness, n, "joint_stiffness");
+    requirePositive(o.joint_stiffness, "joint_stiffness");
+  }
+  if (o.torque_sensor_sign != 1.0 && o.torque_sensor_sign != -1.0) {
+    throw InvalidArgument("torque_sensor_sign: expected +1 or -1, got " + std::to_string(o.torque_sensor_sign));
+  }
+  if (!(o.torque_rate_limit > 0.0)) throw InvalidArgument("torque_rate_limit: expected > 0");
+  if (!(o.nominal_period > 0.0 && std::isfinite(o.nominal_period))) {
+    throw InvalidArgument("nominal_period: expected a positive period in seconds");
+  }
+  if (!(o.max_period >= o.nominal_period)) throw InvalidArgument("max_period: expected >= nominal_period");
+  if (!(o.observer_window >= 0.0 && o.observer_window <= 60.0)) {
+    throw InvalidArgument("observer_window: expected 0..60 s");
+  }
+  if (!(o.observer_integral_clamp >= 0.0)) throw InvalidArgument("observer_integral_clamp: expected >= 0");
+  if (!(o.null_space_regularization > 0.0)) throw InvalidArgument("null_space_regularization: expected > 0");
+  if (!(o.ramp_time >= 0.0 && std::isfinite(o.ramp_time))) throw InvalidArgument("ramp_time: expected >= 0");
+  for (int i = 0; i < 6; ++i) {
+    if (!(o.max_task_damping_wrench[i] > 0.0)) throw InvalidArgument("max_task_damping_wrench: expected > 0");
+  }
+  return o;
+}
+
+bool validGains(const GainSet& g) {
+  return g.gravity_scale >= 0.0 && g.gravity_scale <= 1.0 && g.joint_stiffness.allFinite() && g.joint_damping.allFinite() && g.task_stiffness.allFinite() &&
+         g.task_damping.allFinite() && g.observer_gain.allFinite() && g.observer_proportional.allFinite() &&
+         g.observer_integral.allFinite();
+}
+
+const GainSet& checkedGains(const GainSet& g, const RobotModel& model) {
+  const auto n = static_cast<Eigen::Index>(model.dof());
+  if (g.dof() != n || !g.sameShape(g)) {
+    throw InvalidArgument("gains: expected " + std::to_string(n) + " entries per joint vector, got " +
+                                std::to_string(g.dof()));
+  }
+  if (!validGains(g)) throw InvalidArgument("gains: every gain must be finite, gravity_scale in [0, 1]");
+  return g;
+}
+
+}  // namespace compliant

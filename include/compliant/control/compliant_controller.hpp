@@ -1,0 +1,124 @@
+// CompliantController: the law of Mitchell et al. 2025 for one arm,
+//     τ = τ_q + τ_x + τ̂f + g                     (the paper's τ_m = τ_q + τ_x − τ̂f + g, sign of τ̂f flipped)
+//     τ_q = −K_q (q_fb − q* [− K_s⁻¹ g]) − D_q (q̇_fb − q̇*)
+//     τ_x = J(q_fb)ᵀ (−K_x e(FK(q_fb), FK(q*)) − D_x (J(q_fb) q̇_fb − J(q*) q̇*))
+// with q_fb the friction observer's nominal motor state (or the measured state), all n joints controlled,
+// the gains in force ramped towards any new target (GainSchedule), and every command passed through
+// saturation, a rate limit and a finite check.
+//
+// One cycle (update) in order:
+//   1. validate the inputs; on a fault output the safe command g(q) − D·q̇ and restart later
+//   2. integrate the nominal motor over the last period with the torque actually applied then
+//   3. friction compensation τ̂f from θn − θ
+//   4. advance the gain ramp; evaluate kinematics at q_fb and q*, gravity at q (or q*)
+//   5. τ_q, τ_x (optionally τ_q projected into the task null space), sum with τ̂f and g
+//   6. finite check → saturate → rate limit; remember the applied motor torque for step 2
+#pragma once
+
+#include "compliant/core/error.hpp"
+
+#include <cstdint>
+#include <memory>
+
+#include "compliant/control/controller_options.hpp"
+#include "compliant/control/friction_observer.hpp"
+#include "compliant/control/gain_schedule.hpp"
+#include "compliant/control/gains.hpp"
+#include "compliant/core/joint_state.hpp"
+#include "compliant/control/torque_limiter.hpp"
+#include "compliant/model/kinematics.hpp"
+#include "compliant/model/robot_model.hpp"
+
+namespace compliant {
+
+enum class ControlStatus : std::uint8_t {
+  kOk,
+  kRestarted,        // dt exceeded max_period: the observer restarted from the measured state (normal command)
+  kBadSize,          // a state or target vector does not have n entries (safe command)
+  kNonFiniteInput,   // NaN/Inf in the state or the target (safe command)
+  kBadPeriod,        // dt ≤ 0 or not finite (safe command)
+  kNonFiniteOutput,  // the law produced NaN/Inf (safe command)
+};
+const char* toString(ControlStatus status);
+inline bool isFault(ControlStatus s) { return s != ControlStatus::kOk && s != ControlStatus::kRestarted; }
+
+struct ControlOutput {
+  Eigen::VectorXd tau;           // the command to send (n) [N·m]; excludes g when the driver adds it
+  Eigen::VectorXd tau_joint;     // τ_q (n) [N·m]
+  Eigen::VectorXd tau_task;      // τ_x (n) [N·m]
+  Eigen::VectorXd tau_friction;  // τ̂f, the friction compensation added (n) [N·m]
+  Eigen::VectorXd gravity;       // g (n) [N·m], whoever adds it (the controller adds gravity_scale · g)
+  ControlStatus status = ControlStatus::kOk;
+  bool saturated = false;     // a joint hit its torque limit this cycle
+  bool rate_limited = false;  // a joint hit the torque-rate limit this cycle
+};
+
+class CompliantController {
+ public:
+  // ---- Non-real-time: construction and configuration ----
+  // Throws InvalidArgument naming the option or gain whose size or value is wrong.
+  // The model must outlive the controller.
+  CompliantController(const RobotModel& model, ControllerOptions options, const GainSet& initial_gains);
+
+  // The two ends of the blend: setBlend(0) asks for `joint_profile`, setBlend(1) for `task_profile`.
+  void setBlendProfiles(const GainSet& joint_profile, const GainSet& task_profile);
+
+  // ---- Real-time safe: no allocation, no lock, no exception ----
+  // Initialises the nominal state to the measured one, so a (re)start never makes a torque jump.
+  // update() calls it itself on its first cycle and after a fault.
+  void start(const JointState& state);
+  // Marks the controller stopped: the next start() (or update()) begins from gravity compensation, as
+  // after construction. Call it when the robot has been driven by something else in between.
+  void stop() { started_ = limiter_primed_ = false; }
+  const ControlOutput& update(const JointState& state, const JointTarget& target, double dt);
+
+  // Ramps the gains in force to `gains` over ramp_time [s] (negative: the configured default).
+  // Returns false and changes nothing if the shape is wrong or a value is not finite.
+  bool setGains(const GainSet& gains, double ramp_time = -1.0);
+  // Ramps to interpolate(joint_profile, task_profile, blend), blend clamped to [0, 1].
+  bool setBlend(double blend, double ramp_time = -1.0);
+
+  // ---- Inspection ----
+  const RobotModel& model() const { return *model_; }
+  const ControllerOptions& options() const { return options_; }
+  const GainSet& activeGains() const { return schedule_.active(); }
+  const GainSchedule& gainSchedule() const { return schedule_; }
+  const FrictionObserver& observer() const { return observer_; }
+  const ControlOutput& lastOutput() const { return out_; }
+  std::uint64_t faultCount() const { return fault_count_; }
+  bool started() const { return started_; }
+  // Kinematics evaluated at q_fb during the last cycle (tip pose and Jacobian when the task term ran).
+  const KinematicsData& feedbackKinematics() const { return kin_fb_; }
+
+ private:
+  bool inputsValid(const JointState& state, const JointTarget& target, double dt);
+  void computeGravity(const Eigen::VectorXd& q_g, const Eigen::VectorXd& q_fb, const Eigen::VectorXd& q_des,
+                      bool fb_evaluated, bool des_evaluated);
+  void motorAngle(const JointState& state, double dt);
+  void jointImpedance(const Eigen::VectorXd& q_fb, const Eigen::VectorXd& dq_fb, const JointTarget& target);
+  void taskImpedance(const Eigen::VectorXd& dq_fb, const JointTarget& target, bool desired_jacobian);
+  void projectIntoNullSpace();
+  void finish(double dt);
+  void safeCommand(const JointState& state, bool state_usable, double dt);
+
+  const RobotModel* model_;
+  ControllerOptions options_;
+  FrictionObserver observer_;
+  GainSchedule schedule_;
+  TorqueLimiter limiter_;
+  GainSet joint_profile_, task_profile_, blend_scratch_;
+  KinematicsData kin_fb_, kin_des_, kin_gravity_;
+  Eigen::VectorXd motor_torque_;  // u applied over the last period, without friction compensation (n)
+  Eigen::VectorXd tau_link_;      // link-side joint torque, sensor sign applied (n)
+  Eigen::VectorXd last_valid_q_;  // for the safe command when the state is unusable (n)
+  Eigen::VectorXd previous_tau_link_;     // τ_link of the last cycle, for the motor-velocity estimate (n)
+  Eigen::VectorXd motor_q_, motor_dq_;    // motor-side angle and velocity the observer sees (n)
+  Eigen::VectorXd link_fb_;               // link angle implied by q_fb, for the task term (n)
+  ControlOutput out_;
+  bool started_ = false;         // the observer holds a valid nominal state
+  bool limiter_primed_ = false;  // the rate limiter continues from the last command sent
+  bool integrate_next_ = false;
+  std::uint64_t fault_count_ = 0;
+};
+
+}  // namespace compliant

@@ -1,0 +1,68 @@
+// ControllerOptions: the structural settings of one arm's compliant law — what the robot is like and which
+// variant of the law runs. Gains live in GainSet (gains.hpp) and change at runtime; these do not.
+// Vectors are per joint (n) in the model's joint order; an empty vector means "use the default" given
+// below, filled in by completeOptions (CompliantController's constructor calls it).
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+
+#include "compliant/control/gains.hpp"
+#include "compliant/core/pose_error.hpp"
+#include "compliant/model/robot_model.hpp"
+
+namespace compliant {
+
+enum class GravitySource {
+  kController,  // the controller adds g to its command (e.g. a simulation, a bare torque interface)
+  kDriver,      // the robot's driver adds g itself (Kinova's driver in the paper's set-up); the observer
+                // still accounts for it as part of the motor torque
+  kNone,        // nobody compensates gravity (a plant with gravity switched off)
+};
+enum class GravityConfiguration { kMeasured, kDesired };  // g(q) (default) or g(q*) as the paper writes it
+enum class Feedback { kNominal, kMeasured };              // q_fb = θn (default, Kim et al.) or q
+
+struct ControllerOptions {
+  // The robot.
+  Eigen::VectorXd rotor_inertia;     // B, reflected to the link side (n) [kg·m²]; required
+  double torque_sensor_sign = 1.0;   // τ_link = sign · τ_J as read; −1 for Kinova's convention
+  Eigen::VectorXd torque_limit;      // |τ| bound (n) [N·m]; default: the URDF effort limits
+  double torque_rate_limit = std::numeric_limits<double>::infinity();  // |dτ/dt| [N·m/s]; inf = off
+
+  // The law.
+  GravitySource gravity_source = GravitySource::kController;
+  GravityConfiguration gravity_at = GravityConfiguration::kMeasured;
+  Feedback feedback = Feedback::kNominal;
+  bool observer_enabled = true;              // false: τ̂f = 0 and q_fb = q (the "observer off" ablation)
+  double observer_window = 1.0;              // T of ∫_{t−T}^{t} [s]
+  double observer_integral_clamp = 0.005;    // bound on the window integral [rad·s]
+  bool flexible_joint_offset = false;        // τ_q uses q* + K_s⁻¹·g (motor-side equilibrium)
+  // Flexible joints whose robot reports only the link angle: the observer and the feedback use the
+  // motor-side angle estimated through the joint spring, θ = q + K_s⁻¹·τ_link (θ̇ likewise), and the task
+  // term evaluates FK at the link angle this implies, θn − K_s⁻¹·τ_link.
+  bool motor_angle_from_torque = false;
+  Eigen::VectorXd joint_stiffness;           // K_s (n) [N·m/rad]; required by the two options above
+  OrientationError orientation_error = OrientationError::kRotationVector;
+  bool velocity_feedforward = true;          // false: q̇* = ẋ* = 0 in the damping terms (passive)
+  Eigen::VectorXd max_joint_damping_torque;  // |D_q (q̇_fb − q̇*)| bound (n) [N·m]; default: none
+  Vector6d max_task_damping_wrench = Vector6d::Constant(std::numeric_limits<double>::infinity());
+  bool null_space_projection = false;        // project τ_q into the task null space
+  double null_space_regularization = 0.05;   // λ of the damped pseudo-inverse (JJᵀ + λ²I)⁻¹
+
+  // Timing and faults.
+  double nominal_period = 0.001;  // expected dt [s]
+  double max_period = 0.05;       // a larger dt restarts the observer instead of integrating it [s]
+  Eigen::VectorXd fault_damping;  // D of the safe command g − D·q̇ (n) [N·m·s/rad]; default 2
+  double ramp_time = 0.5;         // default ramp for gain and blend changes [s]
+};
+
+// Fills the defaults for `model` (torque limits from the URDF, fault damping 2, no damping clamp) and checks
+// every field: sizes (one entry per joint), signs, periods. Throws InvalidArgument naming the field.
+ControllerOptions completeOptions(ControllerOptions options, const RobotModel& model);
+
+// Finite gains with gravity_scale in [0, 1] (the check setGains makes in the cycle; no allocation).
+bool validGains(const GainSet& gains);
+// validGains and one entry per joint of `model`; throws InvalidArgument otherwise. Returns `gains`.
+const GainSet& checkedGains(const GainSet& gains, const RobotModel& model);
+
+}  // namespace compliant

@@ -1,0 +1,231 @@
+// ArmRuntime: everything one arm needs inside the loop — its TrajectoryFollower, its CompliantController,
+// and the lock-free channels through which non-real-time threads command it:
+//
+//   channel          structure                              semantics
+//   trajectories     TrajectoryPool (buffers by index)      FIFO; the newest one in a cycle wins
+//   setpoints        LatestValue<SetpointCommand>           latest value
+//   gains            LatestValue<GainCommand>               latest value, ramped in by the controller
+//   blend            LatestValue<BlendCommand>              latest value, ramped in by the controller
+//   stop             atomic sequence number                 latest request
+//   reference source LatestValue<ReferenceSourceCommand>   latest value, adopted at the start of a cycle
+//   feedback (out)   LatestValue<ArmFeedback>               latest value, published every cycle
+//
+// Every command gets a sequence number from one per-arm counter at sending time; commands that reach the
+// loop in the same cycle are applied in that order, so "trajectory then setpoint" means the setpoint wins.
+// Each channel is single-producer: use one thread per channel (different channels may use different
+// threads; a cycle hook of the loop counts as a thread of its own). feedback() has a single consumer.
+//
+// Reference source (optional). Instead of the follower's sample, the arm's desired state can be computed in
+// the loop itself, every cycle, by a ReferenceSource: an in-loop policy, a teleoperation front-end, the
+// target generator of a simulated scenario. The per-cycle order becomes
+//     adopt a source change → commands → source.reference(t, measured) → controller.update
+// While a source drives the arm:
+//   * the follower is neither sampled nor checked (tolerances do not apply); an active goal is preempted
+//     when the source takes over;
+//   * gains and blend apply as usual;
+//   * trajectories and setpoints wait in their channels (a trajectory sent now runs after the hand-back;
+//     sendTrajectory fails once every buffer is waiting);
+//   * requestStop() ends the source's control: the arm hands back as below and the follower holds.
+// Hand-back (setReferenceSource(nullptr), or a stop): the desired state continues from the source's last
+// output without a step. If that output was moving (q̇* or q̈* ≠ 0), every joint stops to rest along
+// fitStopToRest (continuous in q*, q̇*, q̈*; one duration for all joints, from the follower's acceleration
+// limits), then the follower holds where the stop ended; if it was at rest, the follower holds its q* at
+// once. Trajectories and setpoints waiting in their channels apply from the cycle in which the follower
+// holds again.
+#pragma once
+
+#include "compliant/core/error.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "compliant/control/compliant_controller.hpp"
+#include "compliant/runtime/latest_value.hpp"
+#include "compliant/runtime/trajectory_pool.hpp"
+#include "compliant/trajectory/spline.hpp"
+#include "compliant/trajectory/trajectory_follower.hpp"
+
+namespace compliant {
+
+// Thrown on set-up errors of the runtime layer (mismatched arms, joints, sizes). Never thrown in the loop.
+class RuntimeError : public Error {
+ public:
+  using Error::Error;
+};
+
+struct SetpointCommand {
+  std::uint64_t seq = 0;
+  StreamSetpoint setpoint;
+};
+struct GainCommand {
+  std::uint64_t seq = 0;
+  GainSet gains;
+  double ramp_time = -1.0;  // [s]; < 0 = the controller's default
+};
+struct BlendCommand {
+  std::uint64_t seq = 0;
+  double blend = 0.0;       // 0 = joint profile, 1 = task profile
+  double ramp_time = -1.0;  // [s]; < 0 = the controller's default
+};
+
+// What the loop reports about one arm, published at the end of every cycle. Plain data.
+struct ArmFeedback {
+  std::uint64_t cycle = 0;  // loop cycle this describes
+  double t = 0.0;           // [s] loop time
+  FollowerMode mode = FollowerMode::kHold;  // the follower's; kStopping during a hand-back stop
+  GoalResult goal;
+  bool stream_stale = false;
+  ControlStatus control_status = ControlStatus::kOk;
+  std::uint64_t controller_faults = 0;
+  // Last command of each kind the loop applied, by sequence number (0 = none yet).
+  std::uint64_t trajectory_seq = 0, setpoint_seq = 0, gains_seq = 0, blend_seq = 0, stop_seq = 0;
+  CommandStatus last_motion_status = CommandStatus::kAccepted;  // of the last trajectory / setpoint
+  std::uint64_t trajectories_superseded = 0;  // taken but replaced in the same cycle by a newer one
+  std::uint64_t commands_rejected = 0;        // by the follower (motion) or the controller (gains, blend)
+  // Reference source: sequence number of the last source change the loop adopted (0 = none yet), whether
+  // a source is in use (false: the loop no longer calls it, its owner may destroy it), and whether the
+  // hand-back stop is running (trajectories and setpoints wait until it is over).
+  std::uint64_t reference_source_seq = 0;
+  bool reference_source_active = false;
+  bool handing_back = false;
+};
+
+// A desired-state generator that runs inside the loop (real-time safe: no allocation, lock, I/O or
+// exception in its functions). See "Reference source" above. Implementations own whatever they need
+// (models, workspaces) and size it before the loop starts.
+class ReferenceSource {
+ public:
+  virtual ~ReferenceSource() = default;
+  // Called once in the cycle in which the source takes over, before its first reference(): `current` is
+  // the arm's desired state until now (the follower's, the previous source's, or a hand-back stop), at
+  // loop time t [s], so a source can start from it without a step. `measured` is this cycle's state.
+  virtual void begin(double t, const JointState& measured, const DesiredJointState& current) {
+    (void)t;
+    (void)measured;
+    (void)current;
+  }
+  // Every cycle while attached: the desired q* [rad], q̇* [rad/s], q̈* [rad/s²] at loop time t [s], in the
+  // arm's joint order. `out` arrives sized (n) and holding the previous cycle's values; keep the sizes.
+  // Non-finite values make the controller fault (safe command), as any bad target does.
+  virtual void reference(double t, const JointState& measured, DesiredJointState& out) = 0;
+};
+
+struct ReferenceSourceCommand {
+  std::uint64_t seq = 0;
+  ReferenceSource* source = nullptr;  // nullptr: back to the follower
+};
+
+struct ArmRuntimeOptions {
+  std::size_t trajectory_buffers = 4;  // ≥ 2: one the loop holds for a cycle, others in flight
+};
+
+// A FollowerConfig from a model: its joint names, position limits, URDF velocity limits (a non-positive
+// one becomes `default_velocity`), continuous joints, and a uniform acceleration limit [rad/s²].
+FollowerConfig followerConfigFor(const RobotModel& model, std::size_t max_points = 100,
+                                 double max_acceleration = 10.0, double default_velocity = 1.0);
+
+class ArmRuntime {
+ public:
+  // ---- Non-real-time: set-up ----
+  // The controller must outlive the runtime; its model's joints must be the follower's joints (same
+  // names, same order). Throws RuntimeError otherwise, TrajectoryError for a bad FollowerConfig.
+  ArmRuntime(std::string name, CompliantController& controller, FollowerConfig follower_config,
+             ArmRuntimeOptions options = {});
+  ArmRuntime(const ArmRuntime&) = delete;
+  ArmRuntime& operator=(const ArmRuntime&) = delete;
+
+  const std::string& name() const { return name_; }
+  std::size_t dof() const { return follower_.numJoints(); }
+  const std::vector<std::string>& jointNames() const { return follower_.config().joint_names; }
+
+  // ---- Non-real-time: commands (wait-free; they never block the loop) ----
+  // Validates `trajectory` (follower.prepare) and queues it. Fails with a reason when it is invalid or
+  // when every trajectory buffer is in flight (the loop has not consumed the earlier ones yet).
+  // `seq_out` receives the command's sequence number on success; it is also the buffer's id, which the
+  // follower reports back as GoalResult::trajectory_id.
+  Validation sendTrajectory(const JointTrajectory& trajectory, std::uint64_t* seq_out = nullptr);
+  // Publishes a streamed setpoint (n positions, optional velocities) as the latest; returns its sequence
+  // number. Throws RuntimeError for a wrong size (validation of values happens in the loop).
+  std::uint64_t sendSetpoint(const StreamSetpoint& setpoint);
+  // Publishes a gain target, ramped in over ramp_time [s] (< 0: default). Throws RuntimeError when the
+  // shape differs from the controller's gains.
+  std::uint64_t sendGains(const GainSet& gains, double ramp_time = -1.0);
+  // Publishes a blend value in [0, 1] between the controller's blend profiles.
+  std::uint64_t sendBlend(double blend, double ramp_time = -1.0);
+  // Asks for a smooth stop where the arm is (an active goal becomes preempted; a reference source in use
+  // is detached and the arm hands back to the follower).
+  std::uint64_t requestStop();
+  // Attaches `source` (nullptr: detaches it) from the start of the loop's next cycle; returns the sequence
+  // number that ArmFeedback::reference_source_seq reports once the loop adopted it. The source must stay
+  // alive while the loop may call it: until feedback shows a later change adopted, or
+  // reference_source_active == false, or the loop is not running. Wait-free; may be called before the
+  // loop starts (the source then takes over in the first cycle, from the held measured position).
+  std::uint64_t setReferenceSource(ReferenceSource* source);
+  // The latest feedback the loop published; returns false if there was nothing new since the last call.
+  // Single consumer.
+  bool pollFeedback(ArmFeedback& out);
+
+  // ---- Real-time safe: called by the loop ----
+  // First cycle: hold the measured position from t, start the controller from the measured state.
+  void begin(const JointState& state, double t);
+  // One cycle: adopt a reference-source change, apply pending commands, sample the follower at t and check
+  // tolerances (or ask the reference source, or run the hand-back stop), update the controller.
+  const ControlOutput& step(const JointState& state, double t, double dt);
+  // Ends a cycle: publishes feedback. (The trajectory buffer applied in a cycle goes back to the pool at
+  // the start of the next step().)
+  void finishCycle(std::uint64_t cycle, double t);
+
+  // ---- Inspection (loop thread only, e.g. from a cycle hook) ----
+  const DesiredJointState& desired() const { return desired_; }
+  const TrajectoryFollower& follower() const { return follower_; }
+  const CompliantController& controller() const { return *controller_; }
+  // The buffer applied in the current cycle (nullptr if none); valid until the next step().
+  const TrajectoryBuffer* appliedTrajectory() const {
+    return held_ == TrajectoryPool::kNone ? nullptr : &pool_.ready(held_);
+  }
+  const GainCommand& receivedGains() const { return gains_.current(); }
+  const BlendCommand& receivedBlend() const { return blend_.current(); }
+  const SetpointCommand& receivedSetpoint() const { return setpoint_.current(); }
+  const ArmFeedback& status() const { return status_; }
+  // The source driving the arm (nullptr: the follower or the hand-back stop).
+  const ReferenceSource* referenceSource() const { return source_; }
+  bool handingBack() const { return handing_back_; }
+  // Wall time [s] the controller's update() took in the last step() (instrumentation; CLOCK_MONOTONIC).
+  double lastControllerSeconds() const { return controller_seconds_; }
+
+ private:
+  void applyCommands(const JointState& state, double t);
+  void noteMotion(CommandStatus s);
+  void adoptSource(const JointState& state, double t);
+  void handBack(const JointState& state, double t);
+  void holdWithFollower(const Eigen::VectorXd& q, double t);
+
+  std::string name_;
+  CompliantController* controller_;
+  TrajectoryFollower follower_;
+  TrajectoryPool pool_;
+  int spare_ = TrajectoryPool::kNone;  // producer-held buffer (acquired, not submitted: invalid input)
+  LatestValue<SetpointCommand> setpoint_;
+  LatestValue<GainCommand> gains_;
+  LatestValue<BlendCommand> blend_;
+  LatestValue<ArmFeedback> feedback_;
+  std::atomic<std::uint64_t> next_seq_{1};
+  std::atomic<std::uint64_t> stop_seq_{0};
+  LatestValue<ReferenceSourceCommand> source_cmd_;
+
+  // Loop side.
+  int held_ = TrajectoryPool::kNone;  // buffer applied this cycle, released in finishCycle()
+  DesiredJointState desired_;
+  ArmFeedback status_;
+  ReferenceSource* source_ = nullptr;  // in use
+  double source_t_ = 0.0;              // [s] loop time of the source's last output (desired_)
+  bool handing_back_ = false;
+  double hand_back_t0_ = 0.0;                // [s] the stop's polynomials start here
+  std::vector<Polynomial> hand_back_;        // (n) stop to rest of each joint
+  double controller_seconds_ = 0.0;
+};
+
+}  // namespace compliant

@@ -1,0 +1,176 @@
+// MujocoPlant: Frank in MuJoCo 2.2 (models/frank.xml) behind the runtime's HardwareInterface.
+//
+// Rigid joints (models/frank.xml): each arm joint is a motor rotor, a gearbox with friction on the motor
+// side, a joint torque sensor and the link, rigidly coupled:
+//     (M(q) + B)·q̈ + c(q, q̇) + g(q) = u − τ_f(q̇) + Jᵀ·f_ext
+//     τ_f  = s·(F_c·tanh(q̇ / v_s) + F_v·q̇)                 motor-side friction (computed here, per substep)
+//     τ_link = u − τ_f − B·q̈                                what the link-side sensor measures
+//     τ_J  = sign·τ_link + N(0, σ²)                          reported (Kinova: sign = −1)
+// B is the reflected rotor inertia (MuJoCo armature, 0.40 / 0.22 kg·m²), u the motor torque the controller
+// writes (MJCF motor actuators, gear 1), s the scenario's friction scale. q̈ is the acceleration the
+// integrator actually applied over the control period, (q̇(t+T) − q̇(t)) / T, so the sensor sees the
+// dynamics that happened, not a model of them.
+//
+// Flexible joints (models/frank_flexible.xml, PlantOptions::flexible_joints): each arm joint gets a rotor
+// hinge `<joint>_rotor`, co-axial with the link hinge and a child of the parent link, carrying B as its
+// armature (massless body: B acts on the rotor coordinate only, Spong's reduced model). A fixed tendon
+// `<joint>_spring` (length θ − q) with stiffness K_s and damping D_s couples rotor and link:
+//     B·θ̈ + K_s·(θ − q) + D_s·(θ̇ − q̇) = u − τ_f(θ̇)                      rotor
+//     M(q)·q̈ + c(q, q̇) + g(q) = K_s·(θ − q) + D_s·(θ̇ − q̇) + Jᵀ·f_ext        link
+//     τ_link = K_s·(θ − q) + D_s·(θ̇ − q̇)                                    the sensor: the spring's torque
+// The motor actuator and the friction act on the rotor; the controller still sees only the link's q, q̇ and
+// τ_J (= sign·τ_link + noise), sampled at the end of the period. reset() puts each rotor at its static
+// equilibrium θ = q + K_s⁻¹·g(q).
+//
+// Friction is integrated semi-implicitly: per substep the tanh is linearised at the current velocity v,
+// its slope c = ∂τ_f/∂v goes into MuJoCo's dof_damping (which the Euler integrator treats implicitly) and
+// the rest, τ_f(v) − c·v, is applied explicitly; the force applied over the step is τ_f(v) + c·(v⁺ − v).
+// So the steep tanh (v_s = 0.005 rad/s, slope 600 N·m·s/rad at rest) is stable at a 1 ms step, where the
+// explicit form would flip the sign of v every step near rest.
+//
+// The controller gets only q, q̇ and τ_J, once per control period; the physics runs `substeps` MuJoCo steps
+// per period with the friction recomputed each step. Mismatch knobs (plant only, never the controller):
+// friction scale, a payload on a named body, moved bodies (the hole block), rotor inertia, joint stiffness.
+#pragma once
+
+#include "compliant/core/error.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "compliant/runtime/hardware_interface.hpp"
+
+namespace compliant {
+
+class SimError : public Error {
+ public:
+  using Error::Error;
+};
+
+struct PayloadOptions {
+  std::string body;                                 // MJCF body that carries it; empty = none
+  double mass = 0.0;                                // [kg] added to the body
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();    // [m] payload COM in the body frame
+};
+
+struct PlantOptions {
+  std::string model_path;          // MJCF file
+  double control_period = 0.001;   // [s] one read/write cycle
+  int substeps = 0;                // physics steps per period; 0 = period / MJCF timestep
+  // Semi-implicit Euler by default: its implicit dof damping is all the friction needs (see the top of this
+  // file); MuJoCo's "implicit" integrator buys nothing more but costs twice the time per step in 2.2.
+  bool implicit_integrator = false;
+  // Motor-side friction per joint of an arm (7 values, J1..J7) [N·m], [N·m·s/rad]; scaled by friction_scale.
+  Eigen::VectorXd coulomb;         // default 3.0 (J1-4) / 1.25 (J5-7), gen3_parameters.md §3.3
+  Eigen::VectorXd viscous;         // default 2.416 / 1.1
+  double friction_scale = 1.0;
+  double stribeck_velocity = 0.005;  // v_s [rad/s] of the tanh (steep; stable at 1 ms, semi-implicit)
+  Eigen::VectorXd rotor_inertia;   // armature override (7) [kg·m²]; empty = the MJCF's 0.40 / 0.22
+  double torque_sign = -1.0;       // Kinova reports −τ_link
+  double torque_noise_std = 0.0;   // σ of the sensor noise [N·m]
+  std::uint32_t seed = 1;          // of the noise
+  std::vector<PayloadOptions> payloads;
+  // Flexible joints: load `flexible_model_path` (empty: model_path with ".xml" → "_flexible.xml") whose
+  // joints have rotor hinges and spring tendons (see the top of this file). The plant also treats any MJCF
+  // with `<joint>_rotor` hinges and `<joint>_spring` tendons as flexible, whatever this flag says.
+  bool flexible_joints = false;
+  std::string flexible_model_path;
+  Eigen::VectorXd joint_stiffness;        // K_s override (7) [N·m/rad]; empty = the MJCF's (4000 / 3500)
+  Eigen::VectorXd joint_spring_damping;   // D_s override (7) [N·m·s/rad]; empty = the MJCF's
+};
+
+// The MJCF a PlantOptions loads: model_path, or its flexible variant when flexible_joints is set.
+std::string plantModelPath(const PlantOptions& options);
+
+// One arm of the plant: its MuJoCo indices, in the joint order of its ArmDescription.
+// Link joint = the MJCF joint named in the description (what the controller sees). Motor dof = where u,
+// the friction and B act: the link dof itself (rigid) or the rotor hinge's dof (flexible).
+struct PlantArm {
+  ArmDescription description;
+  std::vector<int> joint_id, qpos_adr, dof_adr, actuator_id;  // link joints (n) each
+  Eigen::VectorXd coulomb, viscous, armature;                 // (n) effective values; armature = B [kg·m²]
+  Eigen::VectorXd u;          // motor torque written (n) [N·m]
+  Eigen::VectorXd tau_f;      // friction applied over the last substep (n) [N·m]
+  Eigen::VectorXd tau_link;   // link-side torque over the last period (rigid) / at its end (flexible) (n) [N·m]
+  Eigen::VectorXd dq_prev;    // scratch (n)
+  // Flexible joints only (empty when rigid):
+  std::vector<int> rotor_joint_id, rotor_qpos_adr, tendon_id;  // (n) each
+  Eigen::VectorXd stiffness, spring_damping;                   // K_s [N·m/rad], D_s [N·m·s/rad] (n)
+  // Both: the dof the motor drives (n): dof_adr (rigid) or the rotor's dof (flexible).
+  std::vector<int> motor_dof_adr;
+  Eigen::VectorXd f_lin, c_lin;  // scratch (n): friction at v and its slope, this substep
+};
+
+class MujocoPlant final : public HardwareInterface {
+ public:
+  // ---- Non-real-time ----
+  // Loads the MJCF, applies the options, maps each arm's joints (names must exist as MJCF hinge joints
+  // driven by exactly one actuator). Throws SimError naming what is missing.
+  MujocoPlant(const PlantOptions& options, std::vector<ArmDescription> arms);
+  ~MujocoPlant() override;
+  MujocoPlant(const MujocoPlant&) = delete;
+  MujocoPlant& operator=(const MujocoPlant&) = delete;
+
+  const std::vector<ArmDescription>& arms() const override { return descriptions_; }
+  ClockKind clockKind() const override { return ClockKind::kSimulated; }
+
+  // Resets time, velocities and forces; positions from keyframe `key` (empty or missing: qpos0), then
+  // arm i's joints to q[i] when given (size n or empty). Re-seeds the noise.
+  void reset(const std::string& key, const std::vector<Eigen::VectorXd>& q);
+  // Moves a static body (e.g. "hole_block") by `offset` [m] from its MJCF position. Takes effect at once.
+  void offsetBody(const std::string& body, const Eigen::Vector3d& offset);
+
+  int bodyId(const std::string& name) const;  // throws SimError
+  int siteId(const std::string& name) const;  // throws SimError
+
+  // ---- Real-time safe ----
+  bool read(std::vector<JointState>& states) override;
+  bool write(const std::vector<Eigen::VectorXd>& torques) override;
+  double time() const override { return data_->time; }
+  void advance(double dt) override;
+
+  // External force [N] on body `body` applied at `point_world` [m] (world frame); cleared by clearForces().
+  void applyForce(int body, const Eigen::Vector3d& force, const Eigen::Vector3d& point_world);
+  void clearForces();
+  // Sum of the contact forces that other geoms exert on the geoms of `body` (world frame) [N].
+  Eigen::Vector3d contactForceOn(int body) const;
+  Eigen::Vector3d sitePosition(int site) const;
+  Eigen::Vector3d bodyPosition(int body) const;
+  Eigen::Matrix3d siteRotation(int site) const;
+
+  // ---- Inspection ----
+  const mjModel* model() const { return model_; }
+  mjData* data() { return data_; }
+  const mjData* data() const { return data_; }
+  const PlantArm& arm(std::size_t i) const { return arms_[i]; }
+  int substeps() const { return substeps_; }
+  bool flexible() const { return flexible_; }
+  std::uint64_t warnings() const;  // MuJoCo warnings raised so far (instability, bad qacc, …)
+
+ private:
+  void substep();
+  void configure();  // the constructor's work after the MJCF is loaded
+
+  PlantOptions options_;
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  std::vector<ArmDescription> descriptions_;
+  std::vector<PlantArm> arms_;
+  std::vector<double> body_pos0_;  // MJCF body positions (3·nbody), for offsetBody
+  int substeps_ = 1;
+  bool flexible_ = false;
+  std::mt19937 rng_;
+  std::normal_distribution<double> noise_{0.0, 1.0};
+};
+
+// Default per-joint friction of a Gen3 arm (7 joints), gen3_parameters.md §3.3 ([MKT] code defaults).
+Eigen::VectorXd gen3DefaultCoulomb();
+Eigen::VectorXd gen3DefaultViscous();
+
+}  // namespace compliant

@@ -1,0 +1,154 @@
+// Scenario: what one simulated experiment is, as read from scenarios/NAME.yaml (non-real-time).
+// Every key is validated; an error names the file, the line and the key:
+//   "pin_insertion.yaml:12: plant.friction_scale: expected a number >= 0, got 'abc'".
+// Schema (all times in s, lengths in m unless the key says _mm, forces in N):
+//   name, description, duration (per run), repetitions (default 1), log_decimation (default 1)
+//   controller: {config: config/frank.yaml, profile: combined, observer: pid|pd|off,
+//                gains: {joint_stiffness, joint_damping, task_stiffness, task_damping}   (overrides),
+//                options: {torque_rate_limit, ...}}
+//   plant: {model, friction_scale, coulomb, viscous, stribeck_velocity, rotor_inertia, torque_noise_std, seed,
+//           substeps, payload: {body, mass, com}}
+//   initial: {keyframe: home, left: [7], right: [7]}
+//   arms: {<arm>: {target: hold | joint_waypoints | sine | cartesian_waypoints | mirror | pin_insertion, ...}}
+//   pin_insertion: {...}            (the routine's parameters, see PinInsertionSpec)
+//   disturbances: [{body, force: [3], offset: [3] (body frame), start, end}]
+//   schedule: [{t, arm: left|right|both, profile | blend, ramp, label}]
+//   variants: [{name, observer, friction_scale}]     (one run per variant, e.g. the friction ablation)
+//   metrics: [names]; metric_options: {return_delay, rmse_window_start, rmse_window_length, settle_time}
+#pragma once
+
+#include "compliant/setup/yaml_reader.hpp"
+
+#include <Eigen/Core>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "compliant/sim/mujoco_plant.hpp"
+
+namespace compliant {
+
+class ScenarioError : public ConfigError {
+ public:
+  using ConfigError::ConfigError;
+};
+
+enum class TargetKind { kHold, kJointWaypoints, kSine, kCartesianWaypoints, kMirror, kPinInsertion };
+enum class ObserverMode { kDefault, kOff, kPd, kPid };
+
+struct JointWaypoint {
+  double t = 0.0;
+  Eigen::VectorXd q;       // absolute (n) [rad]; or
+  bool relative = false;   // q is an offset from the initial configuration
+};
+
+struct CartesianWaypoint {
+  double t = 0.0;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // tool position offset from its initial one, world [m]
+};
+
+struct ArmTargetSpec {
+  TargetKind kind = TargetKind::kHold;
+  std::vector<JointWaypoint> joint_waypoints;
+  std::vector<CartesianWaypoint> cartesian_waypoints;
+  Eigen::VectorXd sine_amplitude;  // (n) [rad]
+  double sine_frequency = 0.5;     // [Hz]
+  double sine_fade_in = 1.0;       // [s]
+  double sine_start = 0.0;         // [s]
+  std::string mirror_of;           // arm whose measured tool this one mirrors through y = 0
+};
+
+struct PinInsertionSpec {
+  std::string arm = "right";
+  std::string tip_site = "right_pin_tip";
+  std::string tool_site = "right_tool";
+  std::string hole_site = "hole_top";
+  std::string hole_body = "hole_block";
+  std::string pin_body = "right_pin";
+  double approach_time = 2.0;          // [s] home → hover
+  double settle_time = 0.5;            // [s] at the hover point
+  double hover_mm = 5.0;               // above the estimated hole
+  double descend_speed_mm_s = 5.0;
+  double force_threshold_n = 4.0;      // |F̂z| that counts as contact
+  double force_filter_hz = 20.0;       // first-order low-pass of the force estimate
+  double press_mm = 3.0;               // z* below the contact height while searching
+  double entry_drop_mm = 2.0;          // a drop this far below contact height ends the search
+  double success_depth_mm = 5.0;       // success: tip this far below the contact height
+  double insert_depth_mm = 20.0;       // z* goes this far below the contact height
+  double hold_time = 1.0;              // [s] after reaching the insertion depth
+  double spiral_r0_mm = 5.0;           // r = r0·e^(growth·θ)
+  double spiral_growth = 0.02;         // [1/rad]
+  double spiral_step_deg = 4.0;
+  int spiral_steps = 120;
+  double spiral_step_time = 0.05;      // [s] per step
+  double hole_error_mm = 1.0;          // per-axis uniform error of the hole estimate, per repetition
+  std::uint32_t hole_seed = 7;
+};
+
+struct DisturbanceSpec {
+  std::string body;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // world [N]
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // application point in the body frame [m]
+  double start = 0.0, end = 0.0;                     // [s]
+};
+
+struct ScheduleEvent {
+  double t = 0.0;
+  std::string arm = "both";
+  std::string profile;  // set the gains to this profile; or
+  double blend = -1.0;  // ≥ 0: setBlend(blend)
+  double ramp = -1.0;   // [s]; < 0: the controller's default
+  std::string label;    // names the segment that starts here (per-mode metrics)
+};
+
+struct VariantSpec {
+  std::string name;
+  ObserverMode observer = ObserverMode::kDefault;
+  double friction_scale = -1.0;  // < 0: the plant's
+};
+
+struct GainOverrides {
+  std::map<std::string, std::vector<double>> values;  // joint_stiffness, joint_damping, task_stiffness, task_damping
+};
+
+struct Scenario {
+  std::string source;  // path of the YAML file
+  std::string name, description;
+  double duration = 5.0;
+  int repetitions = 1;
+  int log_decimation = 1;
+
+  std::string controller_config = "config/frank.yaml";
+  std::string profile = "combined";
+  ObserverMode observer = ObserverMode::kDefault;
+  GainOverrides gains;
+  double torque_rate_limit = -1.0;  // < 0: the config's
+  bool null_space_projection = false;
+  bool null_space_set = false;
+
+  PlantOptions plant;
+  std::string keyframe = "home";
+  std::map<std::string, Eigen::VectorXd> initial;  // per arm
+  std::map<std::string, ArmTargetSpec> targets;    // per arm; missing = hold
+  bool has_pin_insertion = false;
+  PinInsertionSpec pin;
+  std::vector<DisturbanceSpec> disturbances;
+  std::vector<ScheduleEvent> schedule;
+  std::vector<VariantSpec> variants;
+  std::vector<std::string> metrics;
+
+  double return_delay = 2.0;          // [s] after a disturbance ends, for return errors
+  double rmse_window_start = 0.0;     // [s] into each run
+  double rmse_window_length = 24.0;   // [s]
+  double settle_time = 0.0;           // [s] ignored at the start of each run for RMSE metrics
+};
+
+// Throws ScenarioError. Relative paths (controller.config, plant.model) are resolved against `root`
+// (the repository) when given, else against the scenario file's directory's parent.
+Scenario loadScenario(const std::string& path, const std::string& root = "");
+
+// Names of the metrics the runner knows (for validation and `list`).
+const std::vector<std::string>& knownMetrics();
+
+}  // namespace compliant

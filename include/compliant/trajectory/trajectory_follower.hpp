@@ -1,0 +1,209 @@
+// TrajectoryFollower: JointTrajectoryController semantics without ROS, for the n joints of one arm.
+//
+// It turns commands (whole trajectories, streamed setpoints, stop requests) into a desired joint state
+// q*, q̇*, q̈* at each loop time, and judges how well the arm follows (path / goal tolerances).
+//
+// Semantics (see docs in the implementation file for the maths):
+//  * Replacement. A trajectory takes effect at t_eff = max(now, start_time) (start_time 0 = now). Its
+//    points with absolute time start + time_from_start ≤ t_eff are dropped; if none is left it is
+//    rejected and the current motion carries on unchanged. Otherwise the follower runs a quintic join
+//    segment from the current desired state (q*, q̇*, q̈* at t_eff, so no step in any of them) to the
+//    first remaining point, then the given points with the spline their fields select. With a start in
+//    the future, the current plan (hold, trajectory or stream) continues until start_time, as the JTC's
+//    "splice at traj start". A newer command discards a queued (not yet started) trajectory.
+//  * After the last point: hold its position. If the last point carries a non-zero velocity or
+//    acceleration (cubic/quintic), the follower first stops smoothly from that state, then holds.
+//  * Partial trajectories: joints the trajectory does not name stop smoothly from their current desired
+//    state and hold (they do NOT keep following an earlier trajectory). Send every joint to keep them moving.
+//  * Empty trajectory or stop(): all joints stop smoothly from the current desired state (see
+//    fitStopToRest; duration from the velocity and the acceleration limit, synchronised across joints).
+//  * Continuous joints: points are interpolated as given, but the whole trajectory of such a joint is
+//    shifted by a multiple of 2π so that its first remaining point lies within π of the current desired
+//    position (the join takes the short way). Streamed setpoints are wrapped the same way. Hence q* of a
+//    continuous joint is continuous, not wrapped to (−π, π]; compare angles modulo 2π downstream.
+//  * Streaming: each setpoint replans a quintic from the current desired state to the setpoint (its
+//    velocity if given, else rest; acceleration 0) over the shortest horizon ≥ max(time_from_start,
+//    stream_min_horizon) whose quintic respects the velocity/acceleration limits. A
+//    watchdog stops the arm smoothly when no setpoint arrives for longer than stream_timeout while
+//    streaming; streamStale() says so, and the next setpoint resumes from the current desired state.
+//
+// Time: every real-time function takes t, seconds on the loop clock, non-decreasing from call to call.
+// Call reset(q) once before the loop; per cycle: [setTrajectory / setSetpoint], sample(t), check(q, q̇, t).
+#pragma once
+
+#include "compliant/core/error.hpp"
+
+#include "compliant/core/joint_state.hpp"
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "compliant/trajectory/joint_trajectory.hpp"
+#include "compliant/trajectory/spline.hpp"
+#include "compliant/trajectory/trajectory_buffer.hpp"
+
+namespace compliant {
+
+// Thrown on set-up errors (a FollowerConfig that does not make sense). Never thrown by the RT functions.
+class TrajectoryError : public Error {
+ public:
+  using Error::Error;
+};
+
+struct FollowerConfig {
+  std::vector<std::string> joint_names;  // (n) unique
+  Eigen::VectorXd lower_limits;          // (n) [rad or m]; ignored for continuous joints
+  Eigen::VectorXd upper_limits;          // (n) [rad or m]; ignored for continuous joints
+  Eigen::VectorXd max_velocity;          // (n) [rad/s or m/s] > 0: input check, streaming durations
+  Eigen::VectorXd max_acceleration;      // (n) [rad/s² or m/s²] > 0: stop and streaming durations
+  std::vector<bool> continuous;          // (n) or empty (= none continuous)
+  std::size_t max_points = 100;          // capacity of a trajectory, ≥ 1
+
+  double stop_min_duration = 0.05;  // [s] shortest smooth stop (bounds the jerk of a stop from rest)
+  double stream_min_horizon = 0.01; // [s] shortest replan horizon of a streamed setpoint
+  double stream_timeout = 0.1;      // [s] watchdog: no setpoint for longer than this → stop, stale flag
+
+  Tolerances default_tolerances;  // sizes (n) or empty (= 0, unchecked); goal_time [s] ≥ 0
+};
+
+// Desired joint state, follower joint order.
+using DesiredJointState = JointTarget;  // q*, q̇*, q̈* (n each), what the controller consumes
+
+// A streamed setpoint for all n joints, follower order. Make it with TrajectoryFollower::makeSetpoint().
+struct StreamSetpoint {
+  Eigen::VectorXd positions;   // (n) [rad or m]
+  Eigen::VectorXd velocities;  // (n) [rad/s or m/s], read only if has_velocities
+  bool has_velocities = false;
+  double time_from_start = 0.0;  // [s] ≥ 0: desired time to reach it (a lower bound on the horizon)
+};
+
+// Result of a non-real-time validation: ok, or the reason it was rejected.
+struct Validation {
+  bool ok = true;
+  std::string reason;
+  explicit operator bool() const { return ok; }
+};
+
+// What a real-time command did. Rejections leave the current motion untouched.
+enum class CommandStatus {
+  kAccepted,              // takes effect now
+  kQueued,                // start_time in the future: takes effect then
+  kStopping,              // empty trajectory: smooth stop
+  kRejectedNotValidated,  // buffer was not filled by prepare()
+  kRejectedShape,         // buffer / setpoint sizes differ from the follower's
+  kRejectedAllInPast,     // every point lies at or before the time it would take effect
+  kRejectedInvalid,       // setpoint: NaN/Inf, outside limits, negative time (see lastRejection())
+};
+const char* toString(CommandStatus s);
+
+enum class FollowerMode { kHold, kTrajectory, kStreaming, kStopping };
+const char* toString(FollowerMode m);
+
+enum class GoalState { kIdle, kActive, kSucceeded, kAborted, kPreempted };
+const char* toString(GoalState s);
+
+enum class GoalFault { kNone, kPathPosition, kPathVelocity, kGoalTolerance, kGoalTimeExceeded, kStopped };
+
+// State of the trajectory currently (or last) executed. Plain data, no allocation to read or copy.
+struct GoalResult {
+  GoalState state = GoalState::kIdle;
+  GoalFault fault = GoalFault::kNone;
+  std::uint64_t trajectory_id = 0;
+  int joint = -1;          // joint index of the fault, or −1
+  double error = 0.0;      // |error| that caused the fault [rad, m, rad/s or m/s]
+  double tolerance = 0.0;  // the bound it exceeded
+  char reason[192] = {0};  // human-readable, NUL-terminated
+};
+
+class TrajectoryFollower {
+ public:
+  // ---- Non-real-time ----
+  // Validates the configuration (throws TrajectoryError naming the bad field) and preallocates everything.
+  explicit TrajectoryFollower(FollowerConfig config);
+
+  // A buffer shaped for this follower (n joints × max_points), to be filled by prepare().
+  TrajectoryBuffer makeBuffer() const;
+  StreamSetpoint makeSetpoint() const;
+  DesiredJointState makeDesired() const;
+
+  // Validates `in` against the joint names, limits and capacity, and fills `out` (follower order,
+  // defaults for unspecified tolerances). On rejection returns the reason and clears `out`.
+  // Does not look at the follower's current motion; thread-safe w.r.t. the RT functions (reads config only).
+  Validation prepare(const JointTrajectory& in, TrajectoryBuffer& out) const;
+
+  // ---- Real-time safe (no allocation, no exceptions, no I/O) ----
+  // Holds q (n) from time t (e.g. the measured position at start-up). Clears everything else.
+  void reset(const Eigen::Ref<const Eigen::VectorXd>& q, double t = 0.0);
+
+  // Hands over a buffer filled by prepare(); copied (no allocation: same shape). See semantics above.
+  CommandStatus setTrajectory(const TrajectoryBuffer& trajectory, double t);
+  // Streams a setpoint (see semantics). Invalid setpoints are rejected; the reason is in lastRejection().
+  CommandStatus setSetpoint(const StreamSetpoint& setpoint, double t);
+  // Smooth stop from the current desired state at t; an active goal becomes kPreempted.
+  void stop(double t);
+
+  // Desired state at loop time t (non-decreasing). Also runs time-driven transitions: a queued
+  // trajectory starting, the stream watchdog.
+  void sample(double t, DesiredJointState& out);
+
+  // Compares the measured state q, dq (n each) with the desired at t and updates result(): path
+  // tolerance violation → smooth stop + kAborted; arrival within goal tolerances → kSucceeded; not
+  // arrived goal_time after the last point → kAborted. Returns the (possibly updated) goal state.
+  GoalState check(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
+                  double t);
+
+  // ---- Queries (real-time safe) ----
+  const GoalResult& result() const { return result_; }
+  FollowerMode mode() const;  // kStopping becomes kHold once the stop has come to rest
+  bool streamStale() const { return stale_; }
+  bool hasQueuedTrajectory() const { return has_pending_; }
+  const char* lastRejection() const { return rejection_; }
+  std::size_t numJoints() const { return n_; }
+  const FollowerConfig& config() const { return cfg_; }
+  // Loop time [s] at which the current trajectory's last point is reached (or the stop ends).
+  double endTime() const;
+
+ private:
+  KnotState knot(std::size_t j, std::size_t k) const;
+  KnotState firstTarget(std::size_t j) const;
+  void evaluate(double t, DesiredJointState& out) const;
+  void advance(double t);
+  void planStop(double t, const DesiredJointState& from);
+  void activate(const DesiredJointState& from, double t_eff, double start);
+  double streamHorizon(const StreamSetpoint& sp, const DesiredJointState& from) const;
+  void reject(const char* fmt, ...);
+
+  FollowerConfig cfg_;
+  std::size_t n_;
+  std::vector<char> continuous_;
+
+  // Plan being executed (all storage sized at construction).
+  FollowerMode mode_ = FollowerMode::kHold;
+  TrajectoryBuffer active_;       // points of the running trajectory / stream
+  TrajectoryBuffer pending_;      // queued trajectory with a future start
+  bool has_pending_ = false;
+  Eigen::VectorXd abs_time_;      // (capacity) [s] loop time of each point of active_
+  std::size_t first_ = 0;         // first point of active_ after t0_
+  double t0_ = 0.0;               // [s] time the plan took effect
+  double t_first_ = 0.0;          // [s] time of point first_ (end of the join segment)
+  double t_end_ = 0.0;            // [s] time of the last point
+  double stop_end_ = 0.0;         // [s] when the stop of stopped / uncommanded joints has come to rest
+  std::vector<char> follow_;      // (n) 1: joint follows active_'s points; 0: runs stop_
+  std::vector<Polynomial> join_;  // (n) current desired → first point, commanded joints, from t0_
+  std::vector<Polynomial> stop_;  // (n) stop to rest, uncommanded joints, from t0_
+  std::vector<Polynomial> tail_;  // (n) after the last point, commanded joints, from t_end_
+
+  // Streaming.
+  bool stale_ = false;
+  double last_setpoint_t_ = 0.0;
+
+  GoalResult result_;
+  char rejection_[192] = {0};
+  DesiredJointState scratch_;
+};
+
+}  // namespace compliant

@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include "compliant/control/compliant_controller.hpp"
+#include "compliant/setup/controller_setup.hpp"
+#include "support/planar_arm.hpp"
+
+namespace compliant {
+namespace {
+
+std::string configDir() { return test::repoPath("config"); }
+
+const char* kValid = R"(urdf: ../models/gen3_2f85.urdf
+arms:
+  arm: {base_link: base_link, tip_link: tool_frame}
+options:
+  rotor_inertia: 0.3
+  torque_sensor_sign: -1
+observer_gains: {L: 75, Lp: 20, Li: 0}
+profiles:
+  soft:
+    joint_stiffness: [1, 2, 3, 4, 5, 6, 7]
+    joint_damping: 1
+    task_stiffness: [100, 100, 100, 10, 10, 10]
+    task_damping: 2
+initial_profile: soft
+)";
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    loadControllerSetupFromString(yaml, configDir(), "test.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(ConfigLoader, ShippedConfigurationsLoadAndBuildControllers) {
+  for (const char* file : {"gen3.yaml", "frank.yaml"}) {
+    const ControllerSetup setup = loadControllerSetup(configDir() + "/" + file);
+    for (const ArmSetup& arm : setup.arms) {
+      EXPECT_EQ(arm.model.dof(), 7u) << file << " " << arm.name;
+      EXPECT_EQ(arm.profiles.size(), 3u);
+      for (const char* profile : {"combined", "joint", "task"}) {
+        EXPECT_NO_THROW(CompliantController(arm.model, arm.options, arm.profile(profile))) << profile;
+      }
+      EXPECT_DOUBLE_EQ(arm.profile("combined").task_stiffness(0, 0), 1000.0);
+      EXPECT_DOUBLE_EQ(arm.profile("combined").task_stiffness(3, 3), 22.5);  // the paper's 45 on ½θ
+      EXPECT_DOUBLE_EQ(arm.profile("joint").joint_stiffness[0], 120.0);
+      EXPECT_DOUBLE_EQ(arm.options.torque_sensor_sign, -1.0);
+    }
+  }
+  const ControllerSetup frank = loadControllerSetup(configDir() + "/frank.yaml");
+  EXPECT_EQ(frank.arm("left").model.jointNames()[0], "left_joint_1");
+  EXPECT_THROW(frank.arm("middle"), ConfigError);
+}
+
+TEST(ConfigLoader, ScalarsBroadcastAndDiagonalsExpand) {
+  const ControllerSetup setup = loadControllerSetupFromString(kValid, configDir(), "test.yaml");
+  const ArmSetup& arm = setup.arm("arm");
+  EXPECT_EQ(arm.options.rotor_inertia.size(), 7);
+  EXPECT_DOUBLE_EQ(arm.profile("soft").task_damping(4, 4), 2.0);
+  EXPECT_DOUBLE_EQ(arm.profile("soft").task_damping(0, 1), 0.0);
+  EXPECT_DOUBLE_EQ(arm.profile("soft").observer_gain[6], 75.0);
+  EXPECT_THROW(arm.profile("hard"), ConfigError);
+}
+
+TEST(ConfigLoader, ErrorsNameTheKeyAndTheLine) {
+  struct Case {
+    std::string yaml, expected;
+  };
+  const std::vector<Case> cases = {
+      {replaced(kValid, "[1, 2, 3, 4, 5, 6, 7]", "[1, 2, 3]"),
+       "test.yaml:10: profiles.soft.joint_stiffness: expected 7 values, got 3"},
+      {replaced(kValid, "rotor_inertia: 0.3", "rotor_inertia: -1"), "options.rotor_inertia"},
+      {replaced(kValid, "rotor_inertia: 0.3", "rotor_inertia: fast"), "expected a number, got 'fast'"},
+      {replaced(kValid, "torque_sensor_sign: -1", "torque_sensor_sign: 0.5"), "options.torque_sensor_sign"},
+      {replaced(kValid, "torque_sensor_sign: -1", "torque_sensign: -1"), "options.torque_sensign: unknown option"},
+      {replaced(kValid, "Li: 0", "Li: 250"), "observer_gains.Li[0]: must be below Lp²/2"},
+      {replaced(kValid, "initial_profile: soft", "initial_profile: hard"), "no profile named 'hard'"},
+      {replaced(kValid, "tip_link: tool_frame", "tip_link: hand"), "no link 'hand'"},
+      {replaced(kValid, "../models/gen3_2f85.urdf", "../models/missing.urdf"), "cannot open"},
+      {replaced(kValid, "task_damping: 2", "task_damping: [1, 2]"), "expected 6 values (the diagonal) or 36"},
+      {replaced(kValid, "    joint_damping: 1\n", ""), "profiles.soft.joint_damping: required key is missing"},
+      {"urdf: [unclosed", "malformed YAML"},
+      {"- just\n- a list\n", "expected a mapping at the top level"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = errorOf(c.yaml);
+    EXPECT_NE(error.find(c.expected), std::string::npos) << "expected '" << c.expected << "' in '" << error << "'";
+  }
+}
+
+}  // namespace
+}  // namespace compliant
