@@ -8,12 +8,12 @@
 #include "support/allocation_counter.hpp"
 #include "support/planar_arm.hpp"
 #include "support/rigid_arm_plant.hpp"
+#include "support/gen3.hpp"
 
 namespace compliant {
 namespace {
 
-const Eigen::VectorXd kHome = (Eigen::VectorXd(7) << 0, 0.26179939, 3.14159265, -2.26892803, 0, 0.95993109,
-                               1.57079633).finished();
+using test::kGen3Home;
 
 class Gen3Controller : public ::testing::Test {
  public:
@@ -38,7 +38,7 @@ class Gen3Controller : public ::testing::Test {
   static void sweep(double t, JointTarget& target) {
     for (Eigen::Index i = 0; i < 7; ++i) {
       const double w = 2 * M_PI * 0.5, a = 0.15;
-      target.q[i] = kHome[i] + a * std::sin(w * t + i);
+      target.q[i] = kGen3Home[i] + a * std::sin(w * t + i);
       target.dq[i] = a * w * std::cos(w * t + i);
       target.ddq[i] = -a * w * w * std::sin(w * t + i);
     }
@@ -77,7 +77,7 @@ TEST_F(Gen3Controller, NoHeapAllocationOver10000UpdatesInEveryMode) {
     ControllerOptions options = arm.options;
     v.tweak(options);
     CompliantController controller = make(v.profile, options);
-    test::RigidArmPlant p = plant(kHome);
+    test::RigidArmPlant p = plant(kGen3Home);
     JointState state(7);
     JointTarget target(7);
     std::size_t allocations = 0;
@@ -109,7 +109,7 @@ TEST_F(Gen3Controller, NoHeapAllocationOver10000UpdatesInEveryMode) {
 // Largest |Δτ| per cycle while tracking a sweep under load and switching joint → task → combined.
 double largestTorqueStep(const Gen3Controller& f, CompliantController& controller, const ArmSetup& arm,
                          double ramp_time) {
-  test::RigidArmPlant p = f.plant(kHome);
+  test::RigidArmPlant p = f.plant(kGen3Home);
   p.setExternalTorque((Eigen::VectorXd(7) << 0, 4.0, 0, -3.0, 0, 1.0, 0).finished());  // a steady push
   JointState state(7);
   JointTarget target(7);
@@ -145,17 +145,17 @@ TEST_F(Gen3Controller, SwitchingModesWhileMovingMakesNoTorqueStep) {
 
 TEST_F(Gen3Controller, RestartAfterMovingTheArmStartsFromGravityCompensation) {
   CompliantController controller = make("combined");
-  test::RigidArmPlant p = plant(kHome);
+  test::RigidArmPlant p = plant(kGen3Home);
   JointState state(7);
   JointTarget target(7);
-  target.q = kHome;
+  target.q = kGen3Home;
   for (int k = 0; k < 1000; ++k) {
     p.read(state);
     p.step(controller.update(state, target, dt).tau, dt);
   }
   controller.stop();
   // Something else moves the arm; then the controller starts again, holding where the arm is.
-  Eigen::VectorXd moved = kHome;
+  Eigen::VectorXd moved = kGen3Home;
   moved[1] += 0.4;
   moved[3] -= 0.3;
   p.setState(moved, Eigen::VectorXd::Zero(7));
@@ -199,7 +199,7 @@ TEST_F(Gen3Controller, BadInputGivesASafeFiniteCommandAndNoSpike) {
   };
   for (const Case& c : cases) {
     CompliantController controller = make("combined");
-    test::RigidArmPlant p = plant(kHome);
+    test::RigidArmPlant p = plant(kGen3Home);
     JointState state(7);
     JointTarget target(7);
     for (int k = 0; k < 300; ++k) {
@@ -252,9 +252,9 @@ TEST_F(Gen3Controller, ContinuousJointErrorsTakeTheShortWay) {
   options.observer_enabled = false;  // look at the joint term alone
   CompliantController controller = make("joint", options);
   JointState state(7);
-  state.q = kHome;
+  state.q = kGen3Home;
   JointTarget target(7);
-  target.q = kHome;
+  target.q = kGen3Home;
   const double k1 = arm.profile("joint").joint_stiffness[0];
   for (const double turns : {0.0, 1.0, -2.0, 5.0}) {
     state.q[0] = -M_PI - 0.01;                     // measured just below −π
@@ -268,13 +268,13 @@ TEST_F(Gen3Controller, ContinuousJointErrorsTakeTheShortWay) {
 
 TEST_F(Gen3Controller, ManyTurnsOfAContinuousJointStayBounded) {
   CompliantController controller = make("combined");
-  test::RigidArmPlant p = plant(kHome);
+  test::RigidArmPlant p = plant(kGen3Home);
   JointState state(7);
   JointTarget target(7);
   double worst = 0.0;
   for (int k = 0; k < 40000; ++k) {  // 40 s at 1 rad/s on joint 1 and joint 7: more than six turns
     const double t = k * dt;
-    target.q = kHome;
+    target.q = kGen3Home;
     target.dq.setZero();
     target.q[0] += 1.0 * t;
     target.dq[0] = 1.0;
@@ -300,9 +300,9 @@ TEST_F(Gen3Controller, NullSpaceProjectionKeepsTheJointTermOffTheTip) {
   options.observer_enabled = false;
   CompliantController controller = make("combined", options);
   JointState state(7);
-  state.q = kHome;
+  state.q = kGen3Home;
   JointTarget target(7);
-  target.q = kHome;
+  target.q = kGen3Home;
   target.q[2] += 0.3;  // a joint-space error the task term does not see... mostly
   const ControlOutput& out = controller.update(state, target, dt);
   const Jacobian& J = controller.feedbackKinematics().jacobian();
@@ -314,17 +314,17 @@ TEST_F(Gen3Controller, WhenTheDriverAddsGravityTheObserverStillSeesIt) {
   ControllerOptions options = arm.options;
   options.gravity_source = GravitySource::kDriver;
   CompliantController controller = make("combined", options);
-  test::RigidArmPlant p = plant(kHome);
+  test::RigidArmPlant p = plant(kGen3Home);
   JointState state(7);
   JointTarget target(7);
-  target.q = kHome;
+  target.q = kGen3Home;
   for (int k = 0; k < 2000; ++k) {
     p.read(state);
     const ControlOutput& out = controller.update(state, target, dt);
     p.step(out.tau + out.gravity, dt);  // the driver adds g
   }
   EXPECT_LT((controller.observer().nominalPosition() - state.q).cwiseAbs().maxCoeff(), 0.01);
-  EXPECT_LT((state.q - kHome).cwiseAbs().maxCoeff(), 0.01);
+  EXPECT_LT((state.q - kGen3Home).cwiseAbs().maxCoeff(), 0.01);
   EXPECT_GT(controller.lastOutput().gravity.norm(), 1.0);
   EXPECT_LT((controller.lastOutput().tau).norm(), 0.5 * controller.lastOutput().gravity.norm());
 }
@@ -335,11 +335,11 @@ TEST_F(Gen3Controller, GravityCompensationSwitchesOffAndOnWithoutAStep) {
   options.torque_rate_limit = std::numeric_limits<double>::infinity();  // the ramp alone must do it
   CompliantController controller = make("combined", options);
   JointState state(7);
-  state.q = kHome;
+  state.q = kGen3Home;
   JointTarget target(7);
-  target.q = kHome;
+  target.q = kGen3Home;
   KinematicsData kin(arm.model);
-  kin.compute(kHome);
+  kin.compute(kGen3Home);
   const Eigen::VectorXd g = kin.gravityTorque();
   EXPECT_LT((controller.update(state, target, dt).tau - g).norm(), 1e-9);
   GainSet off = arm.profile("combined");
@@ -366,9 +366,9 @@ TEST_F(Gen3Controller, TorqueIsSaturatedAndRateLimited) {
   options.torque_rate_limit = 200.0;
   CompliantController controller = make("joint", options);
   JointState state(7);
-  state.q = kHome;
+  state.q = kGen3Home;
   JointTarget target(7);
-  target.q = kHome;
+  target.q = kGen3Home;
   target.q[1] += 1.0;  // far away: 80 N·m asked of joint 2
   Eigen::VectorXd previous = controller.update(state, target, dt).tau;
   for (int k = 0; k < 200; ++k) {
@@ -386,9 +386,9 @@ TEST_F(Gen3Controller, TaskTermPullsTheTipTowardsTheTargetPose) {
   options.observer_enabled = false;
   CompliantController controller = make("task", options);
   JointState state(7);
-  state.q = kHome;
+  state.q = kGen3Home;
   JointTarget target(7);
-  target.q = kHome;
+  target.q = kGen3Home;
   target.q[0] += 0.05;
   const ControlOutput& out = controller.update(state, target, dt);
   // The virtual work of τ_x along the joint-space direction towards the target is positive.

@@ -8,6 +8,7 @@
 
 #include "compliant/model/kinematics.hpp"
 #include "support/planar_arm.hpp"
+#include "support/gen3.hpp"
 
 namespace compliant {
 namespace {
@@ -19,8 +20,7 @@ std::string readFile(const std::string& path) {
   return s.str();
 }
 
-const Eigen::VectorXd kHome = (Eigen::VectorXd(7) << 0, 0.26179939, 3.14159265, -2.26892803, 0, 0.95993109,
-                               1.57079633).finished();
+using test::kGen3Home;
 
 TEST(Gen3Urdf, EndEffectorAtZeroAndHomeMatchesTheFactSheet) {
   const RobotModel m = RobotModel::fromUrdfFile(test::repoPath("models/gen3.urdf"), "base_link", "end_effector_link");
@@ -30,7 +30,7 @@ TEST(Gen3Urdf, EndEffectorAtZeroAndHomeMatchesTheFactSheet) {
   EXPECT_NEAR(data.tipPose().translation().x(), 0.0, 1e-5);
   EXPECT_NEAR(data.tipPose().translation().y(), -0.02486, 1e-5);
   EXPECT_NEAR(data.tipPose().translation().z(), 1.18738, 1e-5);
-  data.compute(kHome);
+  data.compute(kGen3Home);
   EXPECT_NEAR(data.tipPose().translation().x(), 0.4567, 1e-4);
   EXPECT_NEAR(data.tipPose().translation().y(), 0.0014, 1e-4);
   EXPECT_NEAR(data.tipPose().translation().z(), 0.4337, 1e-4);
@@ -60,14 +60,14 @@ TEST(Gen3Urdf, GripperVariantMovesTheToolAndCarriesTheGripperMass) {
   const RobotModel grip = RobotModel::fromUrdfFile(test::repoPath("models/gen3_2f85.urdf"), "base_link", "tool_frame");
   EXPECT_NEAR(grip.movingMass() - bare.movingMass(), 0.9, 1e-6);
   KinematicsData a(bare), b(grip);
-  a.compute(kHome);
-  b.compute(kHome);
+  a.compute(kGen3Home);
+  b.compute(kGen3Home);
   const Eigen::Vector3d offset = a.tipPose().linear().transpose() * (b.tipPose().translation() - a.tipPose().translation());
   EXPECT_NEAR(offset.z(), 0.120, 1e-9);
   EXPECT_NEAR(offset.head<2>().norm(), 0.0, 1e-9);
   // The gripper hangs off the chain as a side branch: it must load the wrist joints.
-  b.compute(kHome);
-  a.compute(kHome);
+  b.compute(kGen3Home);
+  a.compute(kGen3Home);
   EXPECT_GT((b.gravityTorque() - a.gravityTorque()).norm(), 0.5);
 }
 

@@ -6,12 +6,12 @@
 #include "support/allocation_counter.hpp"
 #include "support/planar_arm.hpp"
 #include "compliant/trajectory/cartesian_frontend.hpp"
+#include "support/gen3.hpp"
 
 namespace compliant {
 namespace {
 
-const Eigen::VectorXd kHome = (Eigen::VectorXd(7) << 0, 0.26179939, 3.14159265, -2.26892803, 0, 0.95993109,
-                               1.57079633).finished();
+using test::kGen3Home;
 
 class Gen3FrontEnd : public ::testing::Test {
  protected:
@@ -21,7 +21,7 @@ class Gen3FrontEnd : public ::testing::Test {
 
 TEST_F(Gen3FrontEnd, ConvergesToAReachablePose) {
   CartesianFrontEnd ik(model, {});
-  ik.reset(kHome);
+  ik.reset(kGen3Home);
   Eigen::Isometry3d goal = ik.target();
   goal.translation() += Eigen::Vector3d(0.05, -0.08, 0.06);
   goal.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix() * goal.linear();
@@ -55,7 +55,7 @@ TEST_F(Gen3FrontEnd, StaysBoundedAtASingularConfiguration) {
 
 TEST_F(Gen3FrontEnd, RespectsJointLimits) {
   CartesianFrontEnd ik(model, {});
-  ik.reset(kHome);
+  ik.reset(kGen3Home);
   Eigen::Isometry3d goal = ik.target();
   goal.translation() = Eigen::Vector3d(0.05, 0.0, 0.15);  // close to the base: folds joint 4 towards its limit
   ik.setTarget(goal);
@@ -70,22 +70,22 @@ TEST_F(Gen3FrontEnd, RespectsJointLimits) {
 
 TEST_F(Gen3FrontEnd, PostureMovesTheElbowWithoutMovingTheTip) {
   CartesianFrontEndOptions options;
-  options.posture = kHome;
+  options.posture = kGen3Home;
   options.posture[2] += 0.4;  // a different elbow angle, reachable through self-motion
   options.posture_gain = 2.0;
   CartesianFrontEnd ik(model, options);
-  ik.reset(kHome);
+  ik.reset(kGen3Home);
   const Eigen::Isometry3d start = ik.target();
   for (int k = 0; k < 3000; ++k) ik.step(0.001, out);
   KinematicsData kin(model);
   kin.compute(out.q);
   EXPECT_LT((kin.tipPose().translation() - start.translation()).norm(), 1e-3);
-  EXPECT_GT(std::abs(out.q[2] - kHome[2]), 0.05) << "the null-space motion should move joint 3";
+  EXPECT_GT(std::abs(out.q[2] - kGen3Home[2]), 0.05) << "the null-space motion should move joint 3";
 }
 
 TEST_F(Gen3FrontEnd, RejectsBadTargetsAndKeepsTheOldOne) {
   CartesianFrontEnd ik(model, {});
-  ik.reset(kHome);
+  ik.reset(kGen3Home);
   const Eigen::Isometry3d before = ik.target();
   Eigen::Isometry3d nan_pose = before;
   nan_pose.translation().x() = std::numeric_limits<double>::quiet_NaN();
@@ -101,7 +101,7 @@ TEST_F(Gen3FrontEnd, RejectsBadTargetsAndKeepsTheOldOne) {
 
 TEST_F(Gen3FrontEnd, StepsWithoutAllocating) {
   CartesianFrontEnd ik(model, {});
-  ik.reset(kHome);
+  ik.reset(kGen3Home);
   Eigen::Isometry3d goal = ik.target();
   std::size_t allocations = 0;
   for (int k = 0; k < 10000; ++k) {
