@@ -3,6 +3,8 @@ compliant_add_library(trajectory
     spline.cpp
     trajectory_buffer.cpp
     trajectory_follower.cpp
+    trajectory_validation.cpp
+    tolerances.cpp
     cartesian_frontend.cpp
   DEPS
     compliant::core compliant::model)

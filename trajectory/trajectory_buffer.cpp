@@ -4,12 +4,6 @@
 
 namespace compliant {
 
-Tolerances::Tolerances(std::size_t n)
-    : path_position(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))),
-      path_velocity(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))),
-      goal_position(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))),
-      goal_velocity(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))) {}
-
 TrajectoryBuffer::TrajectoryBuffer(std::size_t n_joints, std::size_t cap)
     : time_from_start(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(cap))),
       positions(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_joints), static_cast<Eigen::Index>(cap))),

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
-#include <sstream>
+#include <iterator>
 #include <utility>
 
 namespace compliant {
@@ -17,116 +17,30 @@ constexpr double kTimeEpsilon = 1e-9;
 
 bool finite(double x) { return std::isfinite(x); }
 
-std::string fieldsOf(const JointTrajectoryPoint& p) {
-  std::string s = "positions";
-  if (!p.velocities.empty()) s += "+velocities";
-  if (!p.accelerations.empty()) s += "+accelerations";
-  return s;
-}
-
 }  // namespace
 
+// Tables in enum order (the static_asserts catch a new enumerator without a name).
 const char* toString(CommandStatus s) {
-  switch (s) {
-    case CommandStatus::kAccepted: return "accepted";
-    case CommandStatus::kQueued: return "queued";
-    case CommandStatus::kStopping: return "stopping";
-    case CommandStatus::kRejectedNotValidated: return "rejected: buffer not validated by prepare()";
-    case CommandStatus::kRejectedShape: return "rejected: shape mismatch";
-    case CommandStatus::kRejectedAllInPast: return "rejected: all points in the past";
-    case CommandStatus::kRejectedInvalid: return "rejected: invalid values";
-  }
-  return "unknown";
+  static constexpr const char* kNames[] = {
+      "accepted", "queued", "stopping", "rejected: buffer not validated by prepare()", "rejected: shape mismatch",
+      "rejected: all points in the past", "rejected: invalid values"};
+  static_assert(std::size(kNames) == static_cast<std::size_t>(CommandStatus::kRejectedInvalid) + 1);
+  const auto i = static_cast<std::size_t>(s);
+  return i < std::size(kNames) ? kNames[i] : "unknown";
 }
 
 const char* toString(FollowerMode m) {
-  switch (m) {
-    case FollowerMode::kHold: return "hold";
-    case FollowerMode::kTrajectory: return "trajectory";
-    case FollowerMode::kStreaming: return "streaming";
-    case FollowerMode::kStopping: return "stopping";
-  }
-  return "unknown";
+  static constexpr const char* kNames[] = {"hold", "trajectory", "streaming", "stopping"};
+  static_assert(std::size(kNames) == static_cast<std::size_t>(FollowerMode::kStopping) + 1);
+  const auto i = static_cast<std::size_t>(m);
+  return i < std::size(kNames) ? kNames[i] : "unknown";
 }
-
-const char* toString(GoalState s) {
-  switch (s) {
-    case GoalState::kIdle: return "idle";
-    case GoalState::kActive: return "active";
-    case GoalState::kSucceeded: return "succeeded";
-    case GoalState::kAborted: return "aborted";
-    case GoalState::kPreempted: return "preempted";
-  }
-  return "unknown";
-}
-
 
 // ---------------------------------------------------------------------------------------------------
-// Set-up
-
-namespace {
-
-FollowerConfig checked(FollowerConfig c) {
-  const std::size_t n = c.joint_names.size();
-  if (n == 0) throw TrajectoryError("FollowerConfig.joint_names: expected at least one joint, got none");
-  for (std::size_t i = 0; i < n; ++i) {
-    if (c.joint_names[i].empty()) throw TrajectoryError("FollowerConfig.joint_names: empty name");
-    for (std::size_t k = 0; k < i; ++k)
-      if (c.joint_names[i] == c.joint_names[k])
-        throw TrajectoryError("FollowerConfig.joint_names: duplicate name '" + c.joint_names[i] + "'");
-  }
-  auto need = [n](const Eigen::VectorXd& v, const char* field) {
-    if (static_cast<std::size_t>(v.size()) != n)
-      throw TrajectoryError(std::string("FollowerConfig.") + field + ": expected size " + std::to_string(n) +
-                            ", got " + std::to_string(v.size()));
-  };
-  need(c.lower_limits, "lower_limits");
-  need(c.upper_limits, "upper_limits");
-  need(c.max_velocity, "max_velocity");
-  need(c.max_acceleration, "max_acceleration");
-  if (c.continuous.empty()) c.continuous.assign(n, false);
-  if (c.continuous.size() != n)
-    throw TrajectoryError("FollowerConfig.continuous: expected size " + std::to_string(n) + " or 0, got " +
-                          std::to_string(c.continuous.size()));
-  for (std::size_t j = 0; j < n; ++j) {
-    const auto i = static_cast<Eigen::Index>(j);
-    const std::string who = " of joint '" + c.joint_names[j] + "'";
-    if (!c.continuous[j] && !(c.lower_limits[i] <= c.upper_limits[i]))
-      throw TrajectoryError("FollowerConfig.lower_limits/upper_limits" + who + ": expected lower ≤ upper");
-    if (!(c.max_velocity[i] > 0.0) || !finite(c.max_velocity[i]))
-      throw TrajectoryError("FollowerConfig.max_velocity" + who + ": expected finite > 0");
-    if (!(c.max_acceleration[i] > 0.0) || !finite(c.max_acceleration[i]))
-      throw TrajectoryError("FollowerConfig.max_acceleration" + who + ": expected finite > 0");
-  }
-  if (c.max_points < 1) throw TrajectoryError("FollowerConfig.max_points: expected ≥ 1, got 0");
-  if (!(c.stop_min_duration > 0.0) || !finite(c.stop_min_duration))
-    throw TrajectoryError("FollowerConfig.stop_min_duration: expected finite > 0");
-  if (!(c.stream_min_horizon > 0.0) || !finite(c.stream_min_horizon))
-    throw TrajectoryError("FollowerConfig.stream_min_horizon: expected finite > 0");
-  if (!(c.stream_timeout > 0.0)) throw TrajectoryError("FollowerConfig.stream_timeout: expected > 0");
-
-  Tolerances& t = c.default_tolerances;
-  auto tol = [n](Eigen::VectorXd& v, const char* field) {
-    if (v.size() == 0) v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
-    if (static_cast<std::size_t>(v.size()) != n)
-      throw TrajectoryError(std::string("FollowerConfig.default_tolerances.") + field + ": expected size " +
-                            std::to_string(n) + " or 0, got " + std::to_string(v.size()));
-    if (!((v.array() >= 0.0).all()) || !v.allFinite())
-      throw TrajectoryError(std::string("FollowerConfig.default_tolerances.") + field +
-                            ": expected finite values ≥ 0");
-  };
-  tol(t.path_position, "path_position");
-  tol(t.path_velocity, "path_velocity");
-  tol(t.goal_position, "goal_position");
-  tol(t.goal_velocity, "goal_velocity");
-  if (!(t.goal_time >= 0.0)) throw TrajectoryError("FollowerConfig.default_tolerances.goal_time: expected ≥ 0");
-  return c;
-}
-
-}  // namespace
+// Set-up (non-real-time)
 
 TrajectoryFollower::TrajectoryFollower(FollowerConfig config)
-    : cfg_(checked(std::move(config))),
+    : cfg_(checkedConfig(std::move(config))),
       n_(cfg_.joint_names.size()),
       continuous_(cfg_.continuous.begin(), cfg_.continuous.end()),
       active_(n_, cfg_.max_points),
@@ -152,139 +66,11 @@ StreamSetpoint TrajectoryFollower::makeSetpoint() const {
 DesiredJointState TrajectoryFollower::makeDesired() const { return DesiredJointState(static_cast<Eigen::Index>(n_)); }
 
 Validation TrajectoryFollower::prepare(const JointTrajectory& in, TrajectoryBuffer& out) const {
-  out.clear();
-  auto fail = [&out](const std::string& why) {
-    out.clear();
-    return Validation{false, why};
-  };
-  if (out.numJoints() != n_ || out.capacity() != cfg_.max_points) {
-    std::ostringstream s;
-    s << "buffer shape: expected " << n_ << " joints × " << cfg_.max_points << " points, got "
-      << out.numJoints() << " × " << out.capacity() << " (use makeBuffer())";
-    return fail(s.str());
-  }
-  const std::size_t m = in.joint_names.size();
-  const std::size_t np = in.points.size();
-  if (!finite(in.start_time) || in.start_time < 0.0)
-    return fail("start_time: expected finite ≥ 0 (0 = now), got " + std::to_string(in.start_time));
-
-  // Joint names → follower index.
-  std::vector<std::size_t> index(m);
-  if (m == 0 && np > 0) return fail("joint_names: empty, but the trajectory has points");
-  for (std::size_t i = 0; i < m; ++i) {
-    const auto it = std::find(cfg_.joint_names.begin(), cfg_.joint_names.end(), in.joint_names[i]);
-    if (it == cfg_.joint_names.end()) return fail("joint_names[" + std::to_string(i) + "]: unknown joint '" +
-                                                  in.joint_names[i] + "'");
-    for (std::size_t k = 0; k < i; ++k)
-      if (in.joint_names[k] == in.joint_names[i])
-        return fail("joint_names: duplicate joint '" + in.joint_names[i] + "'");
-    index[i] = static_cast<std::size_t>(it - cfg_.joint_names.begin());
-  }
-  if (np > cfg_.max_points)
-    return fail("points: " + std::to_string(np) + " exceed the capacity of " + std::to_string(cfg_.max_points));
-
-  // Points: sizes, fields, times, values, limits.
-  const bool has_v = np > 0 && !in.points[0].velocities.empty();
-  const bool has_a = np > 0 && !in.points[0].accelerations.empty();
-  if (has_a && !has_v) return fail("points[0]: accelerations given without velocities");
-  double prev_t = -1.0;
-  for (std::size_t k = 0; k < np; ++k) {
-    const JointTrajectoryPoint& p = in.points[k];
-    const std::string at = "points[" + std::to_string(k) + "]";
-    if (p.positions.size() != m)
-      return fail(at + ".positions: expected " + std::to_string(m) + " values, got " +
-                  std::to_string(p.positions.size()));
-    if (p.velocities.empty() == has_v || p.accelerations.empty() == has_a)
-      return fail(at + ": carries " + fieldsOf(p) + " but points[0] carries " + fieldsOf(in.points[0]) +
-                  " (all points must carry the same fields)");
-    if (has_v && p.velocities.size() != m)
-      return fail(at + ".velocities: expected " + std::to_string(m) + " values, got " +
-                  std::to_string(p.velocities.size()));
-    if (has_a && p.accelerations.size() != m)
-      return fail(at + ".accelerations: expected " + std::to_string(m) + " values, got " +
-                  std::to_string(p.accelerations.size()));
-    if (!finite(p.time_from_start) || p.time_from_start < 0.0)
-      return fail(at + ".time_from_start: expected finite ≥ 0, got " + std::to_string(p.time_from_start));
-    if (!(p.time_from_start > prev_t))
-      return fail(at + ".time_from_start: " + std::to_string(p.time_from_start) +
-                  " s does not increase (previous point at " + std::to_string(prev_t) + " s)");
-    prev_t = p.time_from_start;
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t j = index[i];
-      const auto ji = static_cast<Eigen::Index>(j);
-      const std::string who = " of joint '" + in.joint_names[i] + "'";
-      if (!finite(p.positions[i])) return fail(at + ".positions" + who + ": not finite");
-      if (has_v && !finite(p.velocities[i])) return fail(at + ".velocities" + who + ": not finite");
-      if (has_a && !finite(p.accelerations[i])) return fail(at + ".accelerations" + who + ": not finite");
-      if (!continuous_[j] && (p.positions[i] < cfg_.lower_limits[ji] || p.positions[i] > cfg_.upper_limits[ji])) {
-        std::ostringstream s;
-        s << at << ".positions" << who << ": " << p.positions[i] << " outside the limits ["
-          << cfg_.lower_limits[ji] << ", " << cfg_.upper_limits[ji] << "]";
-        return fail(s.str());
-      }
-      if (has_v && std::abs(p.velocities[i]) > cfg_.max_velocity[ji]) {
-        std::ostringstream s;
-        s << at << ".velocities" << who << ": |" << p.velocities[i] << "| exceeds the limit "
-          << cfg_.max_velocity[ji];
-        return fail(s.str());
-      }
-    }
-  }
-
-  // Tolerances: defaults, then per-joint overrides.
-  out.tolerances.path_position = cfg_.default_tolerances.path_position;
-  out.tolerances.path_velocity = cfg_.default_tolerances.path_velocity;
-  out.tolerances.goal_position = cfg_.default_tolerances.goal_position;
-  out.tolerances.goal_velocity = cfg_.default_tolerances.goal_velocity;
-  out.tolerances.goal_time = cfg_.default_tolerances.goal_time;
-  auto overrides = [&](const std::vector<JointTolerance>& list, Eigen::VectorXd& pos, Eigen::VectorXd& vel,
-                       const char* field) -> std::string {
-    for (const JointTolerance& t : list) {
-      const auto it = std::find(cfg_.joint_names.begin(), cfg_.joint_names.end(), t.name);
-      if (it == cfg_.joint_names.end()) return std::string(field) + ": unknown joint '" + t.name + "'";
-      if (!finite(t.position) || !finite(t.velocity) || t.position < 0.0 || t.velocity < 0.0)
-        return std::string(field) + " of joint '" + t.name + "': expected finite values ≥ 0";
-      const auto j = it - cfg_.joint_names.begin();
-      pos[j] = t.position;
-      vel[j] = t.velocity;
-    }
-    return {};
-  };
-  std::string why = overrides(in.path_tolerance, out.tolerances.path_position, out.tolerances.path_velocity,
-                              "path_tolerance");
-  if (!why.empty()) return fail(why);
-  why = overrides(in.goal_tolerance, out.tolerances.goal_position, out.tolerances.goal_velocity,
-                  "goal_tolerance");
-  if (!why.empty()) return fail(why);
-  if (std::isnan(in.goal_time_tolerance)) return fail("goal_time_tolerance: NaN");
-  if (in.goal_time_tolerance >= 0.0) out.tolerances.goal_time = in.goal_time_tolerance;
-
-  // Fill, follower order.
-  out.kind = has_a ? SplineKind::kQuintic : has_v ? SplineKind::kCubic : SplineKind::kLinear;
-  out.start_time = in.start_time;
-  out.num_points = np;
-  std::fill(out.commanded.begin(), out.commanded.end(), 0);
-  for (std::size_t i = 0; i < m; ++i) out.commanded[index[i]] = 1;
-  for (std::size_t k = 0; k < np; ++k) {
-    const auto kk = static_cast<Eigen::Index>(k);
-    const JointTrajectoryPoint& p = in.points[k];
-    out.time_from_start[kk] = p.time_from_start;
-    out.positions.col(kk).setZero();
-    out.velocities.col(kk).setZero();
-    out.accelerations.col(kk).setZero();
-    for (std::size_t i = 0; i < m; ++i) {
-      const auto j = static_cast<Eigen::Index>(index[i]);
-      out.positions(j, kk) = p.positions[i];
-      if (has_v) out.velocities(j, kk) = p.velocities[i];
-      if (has_a) out.accelerations(j, kk) = p.accelerations[i];
-    }
-  }
-  out.validated = true;
-  return {};
+  return prepareTrajectory(cfg_, in, out);
 }
 
 // ---------------------------------------------------------------------------------------------------
-// Real-time
+// Real-time safe (no allocation, no exceptions, no I/O)
 
 void TrajectoryFollower::reject(const char* fmt, ...) {
   va_list args;
@@ -465,21 +251,12 @@ double TrajectoryFollower::endTime() const {
   return stop_end_;
 }
 
-namespace {
-void preempt(GoalResult& r, GoalFault fault, const char* why) {
-  if (r.state != GoalState::kActive) return;
-  r.state = GoalState::kPreempted;
-  r.fault = fault;
-  std::snprintf(r.reason, sizeof(r.reason), "%s", why);
-}
-}  // namespace
-
 void TrajectoryFollower::stop(double t) {
   advance(t);
   evaluate(t, scratch_);
   planStop(t, scratch_);
   stale_ = false;
-  preempt(result_, GoalFault::kStopped, "preempted: stop requested");
+  preemptGoal(result_, GoalFault::kStopped, "preempted: stop requested");
 }
 
 CommandStatus TrajectoryFollower::setTrajectory(const TrajectoryBuffer& traj, double t) {
@@ -498,7 +275,7 @@ CommandStatus TrajectoryFollower::setTrajectory(const TrajectoryBuffer& traj, do
     evaluate(t, scratch_);
     planStop(t, scratch_);
     stale_ = false;
-    preempt(result_, GoalFault::kStopped, "preempted: empty trajectory (stop)");
+    preemptGoal(result_, GoalFault::kStopped, "preempted: empty trajectory (stop)");
     return CommandStatus::kStopping;
   }
   const double start = traj.start_time > 0.0 ? traj.start_time : t;
@@ -619,7 +396,7 @@ CommandStatus TrajectoryFollower::setSetpoint(const StreamSetpoint& sp, double t
   mode_ = FollowerMode::kStreaming;
   last_setpoint_t_ = t;
   stale_ = false;
-  preempt(result_, GoalFault::kStopped, "preempted: streaming started");
+  preemptGoal(result_, GoalFault::kStopped, "preempted: streaming started");
   return CommandStatus::kAccepted;
 }
 
@@ -631,66 +408,23 @@ GoalState TrajectoryFollower::check(const Eigen::Ref<const Eigen::VectorXd>& q,
   if (result_.state != GoalState::kActive) return result_.state;
   evaluate(t, scratch_);
   const Tolerances& tol = active_.tolerances;
-  auto posError = [this](std::size_t j, double a, double b) {
-    const double e = a - b;
-    return std::abs(continuous_[j] ? std::remainder(e, kTwoPi) : e);
-  };
-  auto abort = [this](GoalFault fault, std::size_t j, double err, double bound, const char* what,
-                      const char* unit) {
-    result_.state = GoalState::kAborted;
-    result_.fault = fault;
-    result_.joint = static_cast<int>(j);
-    result_.error = err;
-    result_.tolerance = bound;
-    std::snprintf(result_.reason, sizeof(result_.reason), "%s: joint %zu '%s' error %.6g %s exceeds %.6g %s",
-                  what, j, cfg_.joint_names[j].c_str(), err, unit, bound, unit);
-  };
-
+  ToleranceViolation v;
   if (t <= t_end_) {  // path tolerances
-    for (std::size_t j = 0; j < n_; ++j) {
-      if (!follow_[j]) continue;
-      const auto jj = static_cast<Eigen::Index>(j);
-      const double ep = posError(j, q[jj], scratch_.q[jj]);
-      const double ev = std::abs(dq[jj] - scratch_.dq[jj]);
-      if (tol.path_position[jj] > 0.0 && ep > tol.path_position[jj]) {
-        abort(GoalFault::kPathPosition, j, ep, tol.path_position[jj], "path tolerance (position) violated",
-              "rad");
-      } else if (tol.path_velocity[jj] > 0.0 && ev > tol.path_velocity[jj]) {
-        abort(GoalFault::kPathVelocity, j, ev, tol.path_velocity[jj], "path tolerance (velocity) violated",
-              "rad/s");
-      } else {
-        continue;
-      }
+    if (findPathViolation(tol, q, dq, scratch_.q, scratch_.dq, follow_, continuous_, v)) {
+      abortGoal(result_, v.velocity ? GoalFault::kPathVelocity : GoalFault::kPathPosition, v,
+                cfg_.joint_names[v.joint].c_str());
       planStop(t, scratch_);  // decelerate from the current desired state
-      return result_.state;
     }
     return result_.state;
   }
-
-  // Goal: within tolerance of the last point, at rest.
+  // Goal: within tolerance of the last point, at rest; a joint not there yet aborts after goal_time.
   const auto last = static_cast<Eigen::Index>(active_.num_points - 1);
-  for (std::size_t j = 0; j < n_; ++j) {
-    if (!follow_[j]) continue;
-    const auto jj = static_cast<Eigen::Index>(j);
-    const double ep = posError(j, q[jj], active_.positions(jj, last));
-    const double ev = std::abs(dq[jj]);
-    const bool bad_p = tol.goal_position[jj] > 0.0 && ep > tol.goal_position[jj];
-    const bool bad_v = tol.goal_velocity[jj] > 0.0 && ev > tol.goal_velocity[jj];
-    if (!bad_p && !bad_v) continue;
-    if (t > t_end_ + tol.goal_time) {
-      if (bad_p) {
-        abort(GoalFault::kGoalTimeExceeded, j, ep, tol.goal_position[jj],
-              "goal time tolerance exceeded, goal position tolerance", "rad");
-      } else {
-        abort(GoalFault::kGoalTimeExceeded, j, ev, tol.goal_velocity[jj],
-              "goal time tolerance exceeded, goal velocity tolerance", "rad/s");
-      }
-    }
+  if (findGoalMiss(tol, q, dq, active_.positions.col(last), follow_, continuous_, v)) {
+    if (t > t_end_ + tol.goal_time)
+      abortGoal(result_, GoalFault::kGoalTimeExceeded, v, cfg_.joint_names[v.joint].c_str());
     return result_.state;  // still active (within the goal time) or aborted
   }
-  result_.state = GoalState::kSucceeded;
-  std::snprintf(result_.reason, sizeof(result_.reason), "succeeded: within goal tolerances %.6g s after the last point",
-                t - t_end_);
+  succeedGoal(result_, t - t_end_);
   return result_.state;
 }
 

@@ -56,6 +56,12 @@ class FollowerTest : public ::testing::Test {
   JointTrajectory trajectoryA() const {
     return makeTrajectory(cfg, {1.0, 2.0}, {{1.0, -1.0, 0.5}, {0.0, 0.0, 0.0}}, true, true);
   }
+  // Starts `ref` (a follower of cfg) on A at t = 0: the reference f is compared with.
+  void followA(TrajectoryFollower& ref) const {
+    TrajectoryBuffer ref_buf = ref.makeBuffer();
+    ASSERT_TRUE(ref.prepare(trajectoryA(), ref_buf).ok);
+    ref.setTrajectory(ref_buf, 0.0);
+  }
 };
 
 // ---- Replacement ---------------------------------------------------------------------------------
@@ -98,9 +104,7 @@ TEST_F(FollowerTest, ReplacementStartInThePastDropsPastPoints) {
 
 TEST_F(FollowerTest, ReplacementStartInTheFutureKeepsCurrentPlanUntilStart) {
   TrajectoryFollower ref(cfg);  // follows A only
-  TrajectoryBuffer ref_buf = ref.makeBuffer();
-  ASSERT_TRUE(ref.prepare(trajectoryA(), ref_buf).ok);
-  ref.setTrajectory(ref_buf, 0.0);
+  ASSERT_NO_FATAL_FAILURE(followA(ref));
   send(trajectoryA(), 0.0);
   send(makeTrajectory(cfg, {0.5}, {{-1, -1, -1}}, true, true, 1.2), 0.5, CommandStatus::kQueued);
   EXPECT_TRUE(f.hasQueuedTrajectory());
@@ -121,9 +125,7 @@ TEST_F(FollowerTest, ReplacementStartInTheFutureKeepsCurrentPlanUntilStart) {
 
 TEST_F(FollowerTest, AllPointsInThePastIsRejectedAndMotionCarriesOn) {
   TrajectoryFollower ref(cfg);
-  TrajectoryBuffer ref_buf = ref.makeBuffer();
-  ASSERT_TRUE(ref.prepare(trajectoryA(), ref_buf).ok);
-  ref.setTrajectory(ref_buf, 0.0);
+  ASSERT_NO_FATAL_FAILURE(followA(ref));
   send(trajectoryA(), 0.0);
   send(makeTrajectory(cfg, {0.1, 0.2}, {{2, 2, 2}, {1, 1, 1}}, true, true, 0.2), 0.5,
        CommandStatus::kRejectedAllInPast);
@@ -354,9 +356,7 @@ TEST_F(FollowerTest, WatchdogFlagsStaleStreamDeceleratesAndResumes) {
 TEST_F(FollowerTest, BadTrajectoriesAreRejectedWithAReasonWhileMotionCarriesOn) {
   send(trajectoryA(), 0.0);
   TrajectoryFollower ref(cfg);
-  TrajectoryBuffer ref_buf = ref.makeBuffer();
-  ASSERT_TRUE(ref.prepare(trajectoryA(), ref_buf).ok);
-  ref.setTrajectory(ref_buf, 0.0);
+  ASSERT_NO_FATAL_FAILURE(followA(ref));
 
   const JointTrajectory good = makeTrajectory(cfg, {0.5, 1.0}, {{0, 0, 0}, {1, 1, 1}}, true);
   struct Case {
@@ -411,9 +411,7 @@ TEST_F(FollowerTest, BadTrajectoriesAreRejectedWithAReasonWhileMotionCarriesOn) 
 TEST_F(FollowerTest, BadSetpointsAreRejectedWhileMotionCarriesOn) {
   send(trajectoryA(), 0.0);
   TrajectoryFollower ref(cfg);
-  TrajectoryBuffer ref_buf = ref.makeBuffer();
-  ASSERT_TRUE(ref.prepare(trajectoryA(), ref_buf).ok);
-  ref.setTrajectory(ref_buf, 0.0);
+  ASSERT_NO_FATAL_FAILURE(followA(ref));
   StreamSetpoint sp = f.makeSetpoint();
   DesiredJointState r = ref.makeDesired();
   sp.positions << 0.0, std::nan(""), 0.0;

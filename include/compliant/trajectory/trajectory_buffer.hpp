@@ -13,21 +13,9 @@
 #include <vector>
 
 #include "compliant/trajectory/spline.hpp"
+#include "compliant/trajectory/tolerances.hpp"
 
 namespace compliant {
-
-// Path and goal tolerances for one trajectory, per joint in follower order. A value of 0 means "not
-// checked" for that joint and quantity.
-struct Tolerances {
-  Eigen::VectorXd path_position;  // (n) [rad or m]   |q − q*| allowed while the trajectory runs
-  Eigen::VectorXd path_velocity;  // (n) [rad/s or m/s] |q̇ − q̇*| allowed while the trajectory runs
-  Eigen::VectorXd goal_position;  // (n) [rad or m]   |q − q_last| to count as arrived
-  Eigen::VectorXd goal_velocity;  // (n) [rad/s or m/s] |q̇| to count as arrived
-  double goal_time = 0.0;         // [s] after the last point's time to arrive; +inf = wait forever
-
-  Tolerances() = default;
-  explicit Tolerances(std::size_t n);
-};
 
 class TrajectoryBuffer {
  public:

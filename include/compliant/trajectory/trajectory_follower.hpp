@@ -27,48 +27,28 @@
 //    watchdog stops the arm smoothly when no setpoint arrives for longer than stream_timeout while
 //    streaming; streamStale() says so, and the next setpoint resumes from the current desired state.
 //
+// Split as the JTC's: validation of its input in trajectory_validation.hpp (non-real-time), tolerance
+// checks and result reasons in tolerances.hpp; this class swaps trajectories in, samples them, applies
+// the replacement rules above and runs the stream watchdog.
+//
 // Time: every real-time function takes t, seconds on the loop clock, non-decreasing from call to call.
 // Call reset(q) once before the loop; per cycle: [setTrajectory / setSetpoint], sample(t), check(q, q̇, t).
 #pragma once
 
-#include "compliant/core/error.hpp"
-
-#include "compliant/core/joint_state.hpp"
-
 #include <Eigen/Core>
 #include <cstddef>
-#include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "compliant/core/joint_state.hpp"
+#include "compliant/trajectory/follower_config.hpp"
 #include "compliant/trajectory/joint_trajectory.hpp"
 #include "compliant/trajectory/spline.hpp"
+#include "compliant/trajectory/tolerances.hpp"
 #include "compliant/trajectory/trajectory_buffer.hpp"
+#include "compliant/trajectory/trajectory_validation.hpp"
 
 namespace compliant {
-
-// Thrown on set-up errors (a FollowerConfig that does not make sense). Never thrown by the RT functions.
-class TrajectoryError : public Error {
- public:
-  using Error::Error;
-};
-
-struct FollowerConfig {
-  std::vector<std::string> joint_names;  // (n) unique
-  Eigen::VectorXd lower_limits;          // (n) [rad or m]; ignored for continuous joints
-  Eigen::VectorXd upper_limits;          // (n) [rad or m]; ignored for continuous joints
-  Eigen::VectorXd max_velocity;          // (n) [rad/s or m/s] > 0: input check, streaming durations
-  Eigen::VectorXd max_acceleration;      // (n) [rad/s² or m/s²] > 0: stop and streaming durations
-  std::vector<bool> continuous;          // (n) or empty (= none continuous)
-  std::size_t max_points = 100;          // capacity of a trajectory, ≥ 1
-
-  double stop_min_duration = 0.05;  // [s] shortest smooth stop (bounds the jerk of a stop from rest)
-  double stream_min_horizon = 0.01; // [s] shortest replan horizon of a streamed setpoint
-  double stream_timeout = 0.1;      // [s] watchdog: no setpoint for longer than this → stop, stale flag
-
-  Tolerances default_tolerances;  // sizes (n) or empty (= 0, unchecked); goal_time [s] ≥ 0
-};
 
 // Desired joint state, follower joint order.
 using DesiredJointState = JointTarget;  // q*, q̇*, q̈* (n each), what the controller consumes
@@ -79,13 +59,6 @@ struct StreamSetpoint {
   Eigen::VectorXd velocities;  // (n) [rad/s or m/s], read only if has_velocities
   bool has_velocities = false;
   double time_from_start = 0.0;  // [s] ≥ 0: desired time to reach it (a lower bound on the horizon)
-};
-
-// Result of a non-real-time validation: ok, or the reason it was rejected.
-struct Validation {
-  bool ok = true;
-  std::string reason;
-  explicit operator bool() const { return ok; }
 };
 
 // What a real-time command did. Rejections leave the current motion untouched.
@@ -103,22 +76,6 @@ const char* toString(CommandStatus s);
 enum class FollowerMode { kHold, kTrajectory, kStreaming, kStopping };
 const char* toString(FollowerMode m);
 
-enum class GoalState { kIdle, kActive, kSucceeded, kAborted, kPreempted };
-const char* toString(GoalState s);
-
-enum class GoalFault { kNone, kPathPosition, kPathVelocity, kGoalTolerance, kGoalTimeExceeded, kStopped };
-
-// State of the trajectory currently (or last) executed. Plain data, no allocation to read or copy.
-struct GoalResult {
-  GoalState state = GoalState::kIdle;
-  GoalFault fault = GoalFault::kNone;
-  std::uint64_t trajectory_id = 0;
-  int joint = -1;          // joint index of the fault, or −1
-  double error = 0.0;      // |error| that caused the fault [rad, m, rad/s or m/s]
-  double tolerance = 0.0;  // the bound it exceeded
-  char reason[192] = {0};  // human-readable, NUL-terminated
-};
-
 class TrajectoryFollower {
  public:
   // ---- Non-real-time ----
@@ -130,9 +87,8 @@ class TrajectoryFollower {
   StreamSetpoint makeSetpoint() const;
   DesiredJointState makeDesired() const;
 
-  // Validates `in` against the joint names, limits and capacity, and fills `out` (follower order,
-  // defaults for unspecified tolerances). On rejection returns the reason and clears `out`.
-  // Does not look at the follower's current motion; thread-safe w.r.t. the RT functions (reads config only).
+  // prepareTrajectory(config(), in, out): validates `in` and fills `out`, or returns the reason and
+  // clears `out`. Does not look at the current motion; may run beside the RT functions (reads config only).
   Validation prepare(const JointTrajectory& in, TrajectoryBuffer& out) const;
 
   // ---- Real-time safe (no allocation, no exceptions, no I/O) ----
@@ -152,7 +108,8 @@ class TrajectoryFollower {
 
   // Compares the measured state q, dq (n each) with the desired at t and updates result(): path
   // tolerance violation → smooth stop + kAborted; arrival within goal tolerances → kSucceeded; not
-  // arrived goal_time after the last point → kAborted. Returns the (possibly updated) goal state.
+  // arrived goal_time after the last point → kAborted (checks in tolerances.hpp). Returns the
+  // (possibly updated) goal state.
   GoalState check(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
                   double t);
 
