@@ -1,11 +1,8 @@
 #include "compliant/control/compliant_controller.hpp"
 
-#include "compliant/core/error.hpp"
-
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "compliant/core/angles.hpp"
 
@@ -36,6 +33,7 @@ CompliantController::CompliantController(const RobotModel& model, ControllerOpti
                                          const GainSet& initial_gains)
     : model_(&model),
       options_(completeOptions(std::move(options), model)),
+      plan_(makePlan(options_)),
       observer_(options_.rotor_inertia, continuousMask(model), options_.observer_window,
                 options_.observer_integral_clamp, options_.nominal_period),
       schedule_(checkedGains(initial_gains, model)),
@@ -68,6 +66,23 @@ bool CompliantController::setBlend(double blend, double ramp_time) {
   return setGains(blend_scratch_, ramp_time);
 }
 
+CompliantController::CyclePlan CompliantController::makePlan(const ControllerOptions& o) {
+  CyclePlan plan{};
+  plan.nominal_feedback = o.observer_enabled && o.feedback == Feedback::kNominal;
+  plan.task_at_link_angle = o.motor_angle_from_torque;
+  // g at the measured q can ride on the feedback pass only when q_fb is q itself.
+  const bool feedback_is_measured = !plan.nominal_feedback && !o.motor_angle_from_torque;
+  using Gravity = CyclePlan::Gravity;
+  if (o.gravity_source == GravitySource::kNone) {
+    plan.gravity = Gravity::kNone;
+  } else if (o.gravity_at == GravityConfiguration::kDesired) {
+    plan.gravity = Gravity::kDesiredPass;
+  } else {
+    plan.gravity = feedback_is_measured ? Gravity::kFeedbackPass : Gravity::kOwnPass;
+  }
+  return plan;
+}
+
 void CompliantController::start(const JointState& state) {
   last_valid_q_ = state.q;
   tau_link_ = options_.torque_sensor_sign * state.tau_J;
@@ -78,7 +93,7 @@ void CompliantController::start(const JointState& state) {
   out_.tau_friction.setZero();
   // The rate limiter continues from the command in force: gravity compensation, which a robot holds
   // while no controller runs (or the last command, after a fault).
-  if (!limiter_primed_) {
+  if (phase_ == Phase::kStopped) {
     kin_gravity_.compute(state.q, KinematicsData::kGravity);
     out_.tau.setZero();
     if (options_.gravity_source == GravitySource::kController) {
@@ -86,8 +101,7 @@ void CompliantController::start(const JointState& state) {
     }
     limiter_.reset(out_.tau);
   }
-  started_ = limiter_primed_ = true;
-  integrate_next_ = false;
+  phase_ = Phase::kStarting;
 }
 
 bool CompliantController::inputsValid(const JointState& state, const JointTarget& target, double dt) {
@@ -107,13 +121,14 @@ bool CompliantController::inputsValid(const JointState& state, const JointTarget
 }
 
 const ControlOutput& CompliantController::update(const JointState& state, const JointTarget& target, double dt) {
+  // 1. Inputs.
   out_.status = ControlStatus::kOk;
   if (!inputsValid(state, target, dt)) {
     const bool q_usable = state.q.size() == last_valid_q_.size() && state.q.allFinite();
     safeCommand(state, q_usable, std::isfinite(dt) && dt > 0.0 ? dt : options_.nominal_period);
     return out_;
   }
-  if (!started_) start(state);
+  if (!started()) start(state);
   if (dt > options_.max_period) {
     start(state);
     out_.status = ControlStatus::kRestarted;
@@ -123,50 +138,30 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
   motorAngle(state, dt);
   previous_tau_link_ = tau_link_;
 
-  // 2–3. Friction observer.
-  const GainSet& gains = schedule_.active();
-  const bool observe = options_.observer_enabled;
-  if (observe) {
-    if (integrate_next_) observer_.integrate(motor_torque_, tau_link_, dt);
-    observer_.update(motor_q_, motor_dq_, gains, dt);
-    out_.tau_friction = observer_.compensation();
-  } else {
-    out_.tau_friction.setZero();
-  }
-  integrate_next_ = true;
+  // 2. Friction observer, with the gains in force over the period that just ended.
+  frictionCompensation(dt);
 
-  // 4. Gains and kinematics.
+  // 3. The gains of this command.
   schedule_.advance(dt);
-  const bool nominal = observe && options_.feedback == Feedback::kNominal;
-  const Eigen::VectorXd& q_fb = nominal ? observer_.nominalPosition() : motor_q_;
-  const Eigen::VectorXd& dq_fb = nominal ? observer_.nominalVelocity() : motor_dq_;
-  const bool task_active = (gains.task_stiffness.array() != 0.0).any() || (gains.task_damping.array() != 0.0).any();
-  const bool fb_needed = task_active || options_.null_space_projection;
-  const Eigen::VectorXd& q_g = options_.gravity_at == GravityConfiguration::kMeasured ? state.q : target.q;
-  // The task term looks at the link: with a motor-angle estimate, the link angle it implies.
-  const Eigen::VectorXd* q_task = &q_fb;
-  if (options_.motor_angle_from_torque) {
-    link_fb_ = q_fb - tau_link_.cwiseQuotient(options_.joint_stiffness);
-    q_task = &link_fb_;
-  }
-  if (fb_needed) kin_fb_.compute(*q_task, KinematicsData::kPose | KinematicsData::kJacobian |
-                                              (&q_g == q_task ? KinematicsData::kGravity : 0u));
-  const bool desired_jacobian = task_active && options_.velocity_feedforward;
-  if (task_active) kin_des_.compute(target.q, (desired_jacobian ? KinematicsData::kJacobian : 0u) |
-                                                  (&q_g == &target.q ? KinematicsData::kGravity : 0u));
-  computeGravity(q_g, *q_task, target.q, fb_needed, task_active);
+  const GainSet& gains = schedule_.active();
 
-  // 5. The law.
-  jointImpedance(q_fb, dq_fb, target);
+  // 4. Kinematics.
+  const Eigen::VectorXd& q_fb = plan_.nominal_feedback ? observer_.nominalPosition() : motor_q_;
+  const Eigen::VectorXd& dq_fb = plan_.nominal_feedback ? observer_.nominalVelocity() : motor_dq_;
+  const bool task_active = (gains.task_stiffness.array() != 0.0).any() || (gains.task_damping.array() != 0.0).any();
+  const bool desired_jacobian = task_active && options_.velocity_feedforward;
+  evaluateKinematics(state, target, q_fb, task_active, desired_jacobian);
+
+  // 5. The law: τ = τ_q + τ_x + τ̂f + g.
+  jointImpedance(gains, q_fb, dq_fb, target, out_.gravity);
   if (options_.null_space_projection) projectIntoNullSpace();
   if (task_active) {
-    taskImpedance(dq_fb, target, desired_jacobian);
+    taskImpedance(gains, dq_fb, target, desired_jacobian);
   } else {
     out_.tau_task.setZero();
   }
-  const bool add_gravity = options_.gravity_source == GravitySource::kController;
   out_.tau = out_.tau_joint + out_.tau_task + out_.tau_friction;
-  if (add_gravity) out_.tau += gains.gravity_scale * out_.gravity;
+  if (options_.gravity_source == GravitySource::kController) out_.tau += gains.gravity_scale * out_.gravity;
 
   // 6. Safety pipeline.
   if (!out_.tau.allFinite()) {
@@ -188,27 +183,52 @@ void CompliantController::motorAngle(const JointState& state, double dt) {
   motor_dq_ = state.dq + (tau_link_ - previous_tau_link_).cwiseQuotient(options_.joint_stiffness) / dt;
 }
 
-void CompliantController::computeGravity(const Eigen::VectorXd& q_g, const Eigen::VectorXd& q_fb,
-                                         const Eigen::VectorXd& q_des, bool fb_evaluated, bool des_evaluated) {
-  if (options_.gravity_source == GravitySource::kNone) {
+void CompliantController::frictionCompensation(double dt) {
+  if (!options_.observer_enabled) {
+    out_.tau_friction.setZero();
+  } else {
+    if (phase_ == Phase::kRunning) observer_.integrate(motor_torque_, tau_link_, dt);
+    out_.tau_friction = observer_.update(motor_q_, motor_dq_, schedule_.active(), dt);
+  }
+  phase_ = Phase::kRunning;
+}
+
+void CompliantController::evaluateKinematics(const JointState& state, const JointTarget& target,
+                                             const Eigen::VectorXd& q_fb, bool task_active, bool desired_jacobian) {
+  using Gravity = CyclePlan::Gravity;
+  const bool feedback_pass = task_active || options_.null_space_projection;
+  const bool gravity_on_feedback = feedback_pass && plan_.gravity == Gravity::kFeedbackPass;
+  const bool gravity_on_desired = task_active && plan_.gravity == Gravity::kDesiredPass;
+  if (feedback_pass) {
+    // The task term looks at the link: with a motor-angle estimate, the link angle it implies.
+    if (plan_.task_at_link_angle) link_fb_ = q_fb - tau_link_.cwiseQuotient(options_.joint_stiffness);
+    kin_fb_.compute(plan_.task_at_link_angle ? link_fb_ : q_fb,
+                    KinematicsData::kPose | KinematicsData::kJacobian |
+                        (gravity_on_feedback ? KinematicsData::kGravity : 0u));
+  }
+  if (task_active) {
+    kin_des_.compute(target.q, (desired_jacobian ? KinematicsData::kJacobian : 0u) |
+                                   (gravity_on_desired ? KinematicsData::kGravity : 0u));
+  }
+  if (plan_.gravity == Gravity::kNone) {
     out_.gravity.setZero();
-  } else if (fb_evaluated && &q_g == &q_fb) {
+  } else if (gravity_on_feedback) {
     out_.gravity = kin_fb_.gravityTorque();
-  } else if (des_evaluated && &q_g == &q_des) {
+  } else if (gravity_on_desired) {
     out_.gravity = kin_des_.gravityTorque();
   } else {
-    kin_gravity_.compute(q_g, KinematicsData::kGravity);
+    kin_gravity_.compute(plan_.gravity == Gravity::kDesiredPass ? target.q : state.q, KinematicsData::kGravity);
     out_.gravity = kin_gravity_.gravityTorque();
   }
 }
 
-void CompliantController::jointImpedance(const Eigen::VectorXd& q_fb, const Eigen::VectorXd& dq_fb,
-                                         const JointTarget& target) {
-  const GainSet& gains = schedule_.active();
+void CompliantController::jointImpedance(const GainSet& gains, const Eigen::VectorXd& q_fb,
+                                         const Eigen::VectorXd& dq_fb, const JointTarget& target,
+                                         const Eigen::VectorXd& gravity) {
   for (Eigen::Index i = 0; i < q_fb.size(); ++i) {
     double e = q_fb[i] - target.q[i];
     if (model_->isContinuous(static_cast<std::size_t>(i))) e = wrapToPi(e);
-    if (options_.flexible_joint_offset) e -= out_.gravity[i] / options_.joint_stiffness[i];
+    if (options_.flexible_joint_offset) e -= gravity[i] / options_.joint_stiffness[i];
     const double dq_des = options_.velocity_feedforward ? target.dq[i] : 0.0;
     const double bound = options_.max_joint_damping_torque[i];
     const double damping = std::clamp(gains.joint_damping[i] * (dq_fb[i] - dq_des), -bound, bound);
@@ -216,9 +236,8 @@ void CompliantController::jointImpedance(const Eigen::VectorXd& q_fb, const Eige
   }
 }
 
-void CompliantController::taskImpedance(const Eigen::VectorXd& dq_fb, const JointTarget& target,
-                                        bool desired_jacobian) {
-  const GainSet& gains = schedule_.active();
+void CompliantController::taskImpedance(const GainSet& gains, const Eigen::VectorXd& dq_fb,
+                                        const JointTarget& target, bool desired_jacobian) {
   const Jacobian& J = kin_fb_.jacobian();
   const Vector6d e = poseError(kin_fb_.tipPose(), kin_des_.tipPose(), options_.orientation_error);
   Vector6d velocity_error = J.lazyProduct(dq_fb);
@@ -270,15 +289,12 @@ void CompliantController::safeCommand(const JointState& state, bool state_usable
   }
   if (options_.gravity_source == GravitySource::kController) out_.tau += out_.gravity;
   if (!out_.tau.allFinite()) out_.tau.setZero();
-  if (!limiter_primed_) {
-    limiter_.reset(out_.tau);
-    limiter_primed_ = true;
-  }
+  if (phase_ == Phase::kStopped) limiter_.reset(out_.tau);
   finish(dt);
   out_.status = status;
   // The nominal state is stale after a fault: the next good cycle starts afresh from the measurement,
   // while the rate limiter carries on from this command.
-  started_ = false;
+  phase_ = Phase::kFaulted;
 }
 
 }  // namespace compliant

@@ -8,24 +8,23 @@
 //
 // One cycle (update) in order:
 //   1. validate the inputs; on a fault output the safe command g(q) − D·q̇ and restart later
-//   2. integrate the nominal motor over the last period with the torque actually applied then
-//   3. friction compensation τ̂f from θn − θ
-//   4. advance the gain ramp; evaluate kinematics at q_fb and q*, gravity at q (or q*)
+//   2. integrate the nominal motor over the last period with the torque actually applied then, and
+//      compute τ̂f from θn − θ with the gains that were in force over that period
+//   3. advance the gain ramp: the gains of this cycle's command
+//   4. evaluate the kinematics the plan (fixed at construction) asks for: q_fb, q*, gravity
 //   5. τ_q, τ_x (optionally τ_q projected into the task null space), sum with τ̂f and g
 //   6. finite check → saturate → rate limit; remember the applied motor torque for step 2
 #pragma once
 
-#include "compliant/core/error.hpp"
-
 #include <cstdint>
-#include <memory>
 
 #include "compliant/control/controller_options.hpp"
 #include "compliant/control/friction_observer.hpp"
 #include "compliant/control/gain_schedule.hpp"
 #include "compliant/control/gains.hpp"
-#include "compliant/core/joint_state.hpp"
 #include "compliant/control/torque_limiter.hpp"
+#include "compliant/core/error.hpp"
+#include "compliant/core/joint_state.hpp"
 #include "compliant/model/kinematics.hpp"
 #include "compliant/model/robot_model.hpp"
 
@@ -69,7 +68,7 @@ class CompliantController {
   void start(const JointState& state);
   // Marks the controller stopped: the next start() (or update()) begins from gravity compensation, as
   // after construction. Call it when the robot has been driven by something else in between.
-  void stop() { started_ = limiter_primed_ = false; }
+  void stop() { phase_ = Phase::kStopped; }
   const ControlOutput& update(const JointState& state, const JointTarget& target, double dt);
 
   // Ramps the gains in force to `gains` over ramp_time [s] (negative: the configured default).
@@ -86,23 +85,44 @@ class CompliantController {
   const FrictionObserver& observer() const { return observer_; }
   const ControlOutput& lastOutput() const { return out_; }
   std::uint64_t faultCount() const { return fault_count_; }
-  bool started() const { return started_; }
+  bool started() const { return phase_ == Phase::kStarting || phase_ == Phase::kRunning; }
   // Kinematics evaluated at q_fb during the last cycle (tip pose and Jacobian when the task term ran).
   const KinematicsData& feedbackKinematics() const { return kin_fb_; }
 
  private:
+  // Where a cycle's configurations come from and which kinematics pass yields g. Decided once from the
+  // options, so that a cycle evaluates each configuration at most once.
+  struct CyclePlan {
+    bool nominal_feedback;      // q_fb = θn (observer on, Feedback::kNominal), else the measured motor angle
+    bool task_at_link_angle;    // the task term looks at θn − K_s⁻¹τ (motor_angle_from_torque)
+    enum class Gravity { kNone, kFeedbackPass, kDesiredPass, kOwnPass } gravity;  // when that pass runs
+  };
+  static CyclePlan makePlan(const ControllerOptions& options);
+
+  // started/stop/fault transitions; what start() and the observer do depends on it.
+  enum class Phase {
+    kStopped,   // constructed or stop(): the next start primes the rate limiter from gravity compensation
+    kFaulted,   // after a safe command: restart from the measurement, the limiter continues from that command
+    kStarting,  // the nominal state was just reset: nothing to integrate over the last period yet
+    kRunning,   // the nominal motor is integrated every cycle
+  };
+
   bool inputsValid(const JointState& state, const JointTarget& target, double dt);
-  void computeGravity(const Eigen::VectorXd& q_g, const Eigen::VectorXd& q_fb, const Eigen::VectorXd& q_des,
-                      bool fb_evaluated, bool des_evaluated);
   void motorAngle(const JointState& state, double dt);
-  void jointImpedance(const Eigen::VectorXd& q_fb, const Eigen::VectorXd& dq_fb, const JointTarget& target);
-  void taskImpedance(const Eigen::VectorXd& dq_fb, const JointTarget& target, bool desired_jacobian);
+  void frictionCompensation(double dt);
+  void evaluateKinematics(const JointState& state, const JointTarget& target, const Eigen::VectorXd& q_fb,
+                          bool task_active, bool desired_jacobian);
+  void jointImpedance(const GainSet& gains, const Eigen::VectorXd& q_fb, const Eigen::VectorXd& dq_fb,
+                      const JointTarget& target, const Eigen::VectorXd& gravity);
+  void taskImpedance(const GainSet& gains, const Eigen::VectorXd& dq_fb, const JointTarget& target,
+                     bool desired_jacobian);
   void projectIntoNullSpace();
   void finish(double dt);
   void safeCommand(const JointState& state, bool state_usable, double dt);
 
   const RobotModel* model_;
   ControllerOptions options_;
+  CyclePlan plan_;
   FrictionObserver observer_;
   GainSchedule schedule_;
   TorqueLimiter limiter_;
@@ -115,9 +135,7 @@ class CompliantController {
   Eigen::VectorXd motor_q_, motor_dq_;    // motor-side angle and velocity the observer sees (n)
   Eigen::VectorXd link_fb_;               // link angle implied by q_fb, for the task term (n)
   ControlOutput out_;
-  bool started_ = false;         // the observer holds a valid nominal state
-  bool limiter_primed_ = false;  // the rate limiter continues from the last command sent
-  bool integrate_next_ = false;
+  Phase phase_ = Phase::kStopped;
   std::uint64_t fault_count_ = 0;
 };
 
