@@ -1,0 +1,199 @@
+"""MJCF emission (MuJoCo 2.2): the plant, frank.xml (rigid joints) and frank_flexible.xml.
+
+The body tree is frank.urdf's: body names = link names, joint names = joint names, body pos/quat = the
+URDF origin (quat from rpy), inertials = the URDF tensors as fullinertia, so FK and gravity of the two
+files agree (check.py verifies it). Lights, textures and the visual settings are display-only literals.
+"""
+import math
+
+import numpy as np
+
+from . import flexible, headers, meshes, scene
+from .spatial import is_identity_quat, quat_rpy, rot_rpy
+from .text import fmt, fmtv
+
+IND = "  "
+
+
+def _header(d, name, is_flexible):
+    dt = d["plant"]["timestep"]["flexible" if is_flexible else "rigid"]
+    pin, hole = d["scene"]["pin"], d["scene"]["hole"]
+    if is_flexible:
+        ac = d["gen3"]["actuator_classes"]
+        joints = headers.MJCF_FLEXIBLE_JOINTS % dict(
+            k_large=fmt(ac["large"]["joint_stiffness"]), k_small=fmt(ac["small"]["joint_stiffness"]),
+            d_large=fmt(flexible.spring_damping(d, "large")), d_small=fmt(flexible.spring_damping(d, "small")))
+        key_note = headers.MJCF_FLEXIBLE_KEY_NOTE
+    else:
+        joints, key_note = headers.MJCF_RIGID_JOINTS, ""
+    polygon = math.cos(math.pi / hole["ring_boxes"])
+    return headers.MJCF_HEADER % dict(
+        file=name, sources="\n  ".join(headers.SOURCE_NOTE.split("\n")), joints=joints,
+        dt_ms=dt * 1000, substeps="1 substep" if dt == 0.001 else "%d substeps" % round(0.001 / dt),
+        shaft_mm=pin["shaft_length"] * 1000, sides=pin["chamfer_sides"], clear_mm=pin["capsule_clear"] * 1000,
+        tip=scene.pin_tip_in_tool(d), ring=hole["ring_boxes"], circ=hole["radius"] * 1000 / polygon,
+        travel=(hole["radius"] - pin["radius"]) * 1000 / polygon,
+        solref=fmtv(d["scene"]["contact"]["pinhole"]["solref"]), solimp=fmtv(d["scene"]["contact"]["pinhole"]["solimp"]),
+        hover=d["scene"]["hover"]["value"], key_note=key_note, ground=scene.ground_z(d))
+
+
+def _assets(d):
+    out = [IND + "<asset>",
+           IND * 2 + '<texture name="sky" type="skybox" builtin="gradient" rgb1="0.6 0.7 0.8" rgb2="0.1 0.1 0.15" width="256" height="256"/>',
+           IND * 2 + '<texture name="grid" type="2d" builtin="checker" rgb1="0.32 0.33 0.35" rgb2="0.26 0.27 0.29" width="512" height="512"/>',
+           IND * 2 + '<material name="floor" texture="grid" texrepeat="8 8" reflectance="0.05"/>']
+    out += [IND * 2 + '<material name="%s" rgba="%s"/>' % (n, fmtv(c)) for n, c in d["materials"].items() if n != "source"]
+    out += [IND * 2 + '<material name="pin" rgba="0.85 0.65 0.2 1" specular="0.8"/>',
+            IND * 2 + '<material name="block" rgba="0.2 0.45 0.8 1"/>',
+            IND * 2 + '<material name="table" rgba="0.55 0.42 0.3 1"/>',
+            IND * 2 + meshes.chamfer_mesh_xml(d["scene"]["pin"]),
+            IND + "</asset>"]
+    return out
+
+
+def _defaults(d, is_flexible):
+    c = d["scene"]["contact"]
+    env, ph = c["env"], c["pinhole"]
+    out = [IND + "<default>",
+           IND * 2 + '<geom contype="0" conaffinity="0" condim="3"/>',
+           IND * 2 + '<default class="visual"><geom contype="0" conaffinity="0"/></default>',
+           IND * 2 + '<default class="env"><geom contype="1" conaffinity="1" friction="%s"/>' % fmtv(env["friction"]),
+           IND * 3 + '<pair condim="3" friction="%s" solref="%s" solimp="%s"/>'
+           % (fmtv(scene.pair_friction(env["friction"])), fmtv(env["solref"]), fmtv(env["solimp"])),
+           IND * 2 + '</default>',
+           # Collision bits (contype/conaffinity): 1 = table, floor, grippers; 2 = the block's outer boxes (top face,
+           # sides); 4 = the bore's wall boxes. The pin's shaft and tip collide with all three, its head and the
+           # grippers only with 1 and 2, so the bore's boxes are never tested against anything but the shaft and tip.
+           IND * 2 + '<default class="gripper"><geom contype="3" conaffinity="1" friction="%s"/></default>' % fmtv(env["friction"]),
+           IND * 2 + '<default class="pinhole"><geom condim="3" friction="%s" solref="%s" solimp="%s"/>'
+           % (fmtv(ph["friction"]), fmtv(ph["solref"]), fmtv(ph["solimp"])),
+           IND * 3 + '<pair condim="3" friction="%s" solref="%s" solimp="%s"/>'
+           % (fmtv(scene.pair_friction(ph["friction"])), fmtv(ph["solref"]), fmtv(ph["solimp"])),
+           IND * 3 + '<default class="pin"><geom contype="7" conaffinity="0"/></default>',
+           IND * 3 + '<default class="pin_head"><geom contype="3" conaffinity="0"/></default>',
+           IND * 3 + '<default class="block_face"><geom contype="0" conaffinity="2"/></default>',
+           IND * 3 + '<default class="bore"><geom contype="0" conaffinity="4"/></default>',
+           IND * 2 + '</default>']
+    for cls in ("large", "small"):
+        arm = d["gen3"]["actuator_classes"][cls]["armature"]
+        out.append(IND * 2 + '<default class="%s"><joint type="hinge" axis="0 0 1" armature="%s" damping="0" frictionloss="0"/></default>'
+                   % (cls, fmt(0.0 if is_flexible else arm)))
+        if is_flexible:
+            out.append(flexible.rotor_defaults(d, cls, IND * 2))
+    out.append(IND + "</default>")
+    return out
+
+
+def _geom(shape, cls, name, ind):
+    attrs = ['name="%s"' % name] if name else []
+    attrs.append('class="%s"' % cls)
+    if shape["type"] == "box":
+        attrs.append('type="box" size="%s"' % fmtv([v / 2 for v in shape["size"]]))
+    else:
+        attrs.append('type="cylinder" size="%s %s"' % (fmt(shape["size"][0]), fmt(shape["size"][1] / 2)))
+    attrs.append('pos="%s"' % fmtv(shape["xyz"]))
+    if any(abs(v) > 0 for v in shape["rpy"]):
+        attrs.append('quat="%s"' % fmtv(quat_rpy(shape["rpy"])))
+    attrs.append('material="%s"' % shape["color"])
+    return ind + "<geom %s/>" % " ".join(attrs)
+
+
+def _inertial(inertial, ind):
+    """fullinertia = the URDF tensor, rotated into the body frame if the URDF inertial frame is rotated."""
+    ixx, ixy, ixz, iyy, iyz, izz = inertial.inertia
+    tensor = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]], dtype=float)
+    if any(inertial.rpy):
+        r = rot_rpy(inertial.rpy)
+        tensor = r @ tensor @ r.T
+    full = (tensor[0, 0], tensor[1, 1], tensor[2, 2], tensor[0, 1], tensor[0, 2], tensor[1, 2])
+    return ind + '<inertial pos="%s" mass="%s" fullinertia="%s"/>' % (fmtv(inertial.com), fmt(inertial.mass),
+                                                                      fmtv(float(v) for v in full))
+
+
+class _BodyWriter:
+    """Writes the body tree depth first and records the qpos order (a rotor before its link joint)."""
+
+    def __init__(self, d, robot, is_flexible):
+        self.d, self.robot, self.flexible = d, robot, is_flexible
+        self.out, self.qpos_order = [], []
+
+    def body(self, link, joint, depth):
+        b = IND * depth
+        attrs = 'name="%s"' % link
+        if joint is not None:
+            attrs += ' pos="%s"' % fmtv(joint.xyz)
+            q = quat_rpy(joint.rpy)
+            if not is_identity_quat(q):
+                attrs += ' quat="%s"' % fmtv(q)
+        self.out.append(b + "<body %s>" % attrs)
+        if joint is not None and joint.comment:
+            self.out.append(b + IND + "<!-- %s: %s -->" % (joint.name, joint.comment))
+        if joint is not None and joint.type != "fixed":
+            if joint.type == "revolute":
+                self.out.append(b + IND + '<joint name="%s" class="%s" limited="true" range="%s %s"/>'
+                                % (joint.name, joint.cls, fmt(-joint.limit), fmt(joint.limit)))
+            else:
+                self.out.append(b + IND + '<joint name="%s" class="%s" limited="false"/>' % (joint.name, joint.cls))
+            self.qpos_order.append(joint.name)
+        L = self.robot.links[link]
+        if L.inertial:
+            self.out.append(_inertial(L.inertial, b + IND))
+        for s in L.shapes:
+            self.out.append(_geom(s, "gripper" if L.collide else "visual", (link + "_" + s["name"]) if "name" in s else None, b + IND))
+        if link.endswith("tool_frame"):
+            self.out.append(b + IND + '<site name="%s" size="0.005" rgba="0 0.6 1 0.8"/>' % link.replace("tool_frame", "tool"))
+        if link == "right_robotiq_2f85":
+            self.out += scene.pin_xml(self.d, b + IND)
+        for child in self.robot.children(link):
+            if self.flexible and child.type != "fixed":
+                self.out += flexible.rotor_body(self.d, child, b + IND)
+                self.qpos_order.append(child.name + "_rotor")
+            self.body(child.child, child, depth + 1)
+        self.out.append(b + "</body>")
+
+
+def mjcf_text(d, robot, name, q_home, rotors=None):
+    """The MJCF file `name` as text. q_home: the keyframe's link angles; rotors: the flexible plant's rotor
+    angles (None for the rigid plant)."""
+    is_flexible = rotors is not None
+    dt = d["plant"]["timestep"]["flexible" if is_flexible else "rigid"]
+    ground = scene.ground_z(d)
+    out = ['<mujoco model="%s">' % ("frank_flexible" if is_flexible else "frank"), _header(d, name, is_flexible),
+           IND + '<compiler angle="radian" inertiafromgeom="false"/>',
+           IND + '<option timestep="%s" integrator="implicit" gravity="0 0 %s" cone="elliptic" collision="predefined"/>'
+           % (fmt(dt), fmt(-d["plant"]["gravity"]["value"])),
+           IND + '<size njmax="4000" nconmax="1000"/>',
+           IND + "<visual>",
+           IND * 2 + '<global offwidth="1280" offheight="960"/>',
+           IND * 2 + '<headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>',
+           IND * 2 + '<map znear="0.01"/>',
+           IND + "</visual>"]
+    out += _assets(d)
+    out += _defaults(d, is_flexible)
+    w = IND * 2
+    # no light casts shadows: MuJoCo's shadow maps give shadow acne on the millimetre-sized pin/hole geometry
+    out += ["", IND + "<worldbody>",
+            w + '<light name="sun" directional="true" pos="0 0 4" dir="-0.3 0.25 -1" diffuse="0.45 0.45 0.45" specular="0.2 0.2 0.2" castshadow="false"/>',
+            w + '<light name="key" pos="0.9 -0.5 2.6" dir="-0.3 0.05 -1" cutoff="50" exponent="2" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1" castshadow="false"/>',
+            w + '<light name="fill" pos="1.8 -1.6 2.2" dir="-0.6 0.5 -0.6" diffuse="0.2 0.2 0.2" specular="0 0 0" castshadow="false"/>',
+            w + '<geom name="floor" class="env" type="plane" size="4 4 0.05" pos="0 0 %s" material="floor"/>' % fmt(ground),
+            scene.camera_xml("overview", d["scene"]["cameras"]["overview"], w)]
+    bodies = _BodyWriter(d, robot, is_flexible)
+    bodies.body(robot.root(), None, 2)
+    out += bodies.out
+    out += scene.table_xml(d, w) + scene.hole_block_xml(d, w)
+    out += [IND + "</worldbody>", ""] + scene.contact_xml(d, IND) + [""]
+    links = [j for j in bodies.qpos_order if not j.endswith("_rotor")]
+    if is_flexible:
+        out += flexible.tendons(d, robot, links, IND) + [""]
+    out.append(IND + "<actuator>")
+    out += [IND * 2 + '<motor name="%s_motor" joint="%s" gear="1" ctrllimited="false"/>'
+            % (jn, jn + "_rotor" if is_flexible else jn) for jn in links]
+    out += [IND + "</actuator>", ""]
+    key = dict(q_home, **(rotors or {}))
+    out += [IND + "<keyframe>",
+            IND * 2 + "<!-- qpos order: %s -->" % " ".join(bodies.qpos_order),
+            IND * 2 + '<key name="home" qpos="%s"/>' % " ".join(repr(key[j]) for j in bodies.qpos_order),
+            IND + "</keyframe>",
+            "</mujoco>"]
+    return "\n".join(out) + "\n"
