@@ -2,8 +2,8 @@
 // cycles. Replace the fake "robot" lines with your driver's read/write.
 #include <cstdio>
 
-#include "compliant/control/compliant_controller.hpp"
-#include "compliant/setup/controller_setup.hpp"
+#include <compliant/control/compliant_controller.hpp>
+#include <compliant/setup/controller_setup.hpp>
 
 int main(int argc, char** argv) {
   const std::string config = argc > 1 ? argv[1] : COMPLIANT_SOURCE_DIR "/config/gen3.yaml";
