@@ -42,6 +42,10 @@ fi
 if grep -rl -e "$source_dir" "$work/home/compliant/bin" "$work/home/compliant/lib" 2>/dev/null | grep -q .; then
   echo "installed binaries embed the source path"; exit 1
 fi
+# The exported link interface names no ROS library (kdl_parser is linked as one library, not its catkin set).
+if grep -E -l "roscpp|rosconsole|log4cxx" "$work/home/compliant/lib"*/cmake/compliant_control/compliant_controlTargets*.cmake; then
+  echo "the exported CMake package names ROS libraries"; exit 1
+fi
 # pkg-config sees the same package.
 PKG_CONFIG_PATH=$(dirname "$(find "$work/home/compliant" -name compliant_control.pc)") \
   pkg-config --cflags --libs compliant_control > /dev/null
