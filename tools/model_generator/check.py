@@ -27,7 +27,6 @@ def _rel(tree, base, link, q=None):
 
 
 def check_urdfs(d, folder, r):
-    g = d["plant"]["gravity"]["value"]
     tool = d["gripper"]["tool_offset"]["value"]
     home = dict(zip(ARM_JOINTS, d["gen3"]["kinova_home"]["q"]))
     print("gen3.urdf")
@@ -52,7 +51,6 @@ def check_urdfs(d, folder, r):
                  _rel(frank, side + "base_link", side + "end_effector_link")[:3, 3], (0.0, -0.02486, 1.18738), 1e-5)
     r.expect("right_end_effector_link in base_link at q = 0", _rel(frank, "base_link", "right_end_effector_link")[:3, 3],
              (0.0, -0.0264 - 1.18738, 0.9914 - 0.02486), 1e-5)
-    return g
 
 
 def check_mjcf(d, folder, name, q_home, r):
