@@ -21,6 +21,8 @@ set(_compliant_ros_sources
   src/reconfigure_server.cpp
   src/arm_tuning.cpp
   src/cartesian_source.cpp
+  src/state_publisher.cpp
+  src/follow_trajectory_action.cpp
   src/arm_interface.cpp
   src/compliant_node.cpp)
 set(_compliant_ros_msg_deps std_msgs trajectory_msgs geometry_msgs sensor_msgs actionlib_msgs)

@@ -135,20 +135,16 @@ function(compliant_ros_messages pkg)
     list(APPEND outputs ${inc_dir}/${name}.h ${inc_dir}/${name}Request.h ${inc_dir}/${name}Response.h)
     list(APPEND py_srv_outputs ${py_dir}/srv/_${name}.py)
   endforeach()
-  if(py_msg_outputs)
-    add_custom_command(OUTPUT ${py_dir}/msg/__init__.py
-      COMMAND ${py} ${_compliant_genpy_msg_bin} -o ${py_dir}/msg --initpy
-      DEPENDS ${py_msg_outputs}
-      COMMENT "Generating Python module ${pkg}.msg" VERBATIM)
-    list(APPEND outputs ${py_msg_outputs} ${py_dir}/msg/__init__.py)
-  endif()
-  if(py_srv_outputs)
-    add_custom_command(OUTPUT ${py_dir}/srv/__init__.py
-      COMMAND ${py} ${_compliant_genpy_msg_bin} -o ${py_dir}/srv --initpy
-      DEPENDS ${py_srv_outputs}
-      COMMENT "Generating Python module ${pkg}.srv" VERBATIM)
-    list(APPEND outputs ${py_srv_outputs} ${py_dir}/srv/__init__.py)
-  endif()
+  # The Python packages' __init__.py (genmsg_py's --initpy only lists the modules, so it serves srv/ too).
+  foreach(kind msg srv)
+    if(py_${kind}_outputs)
+      add_custom_command(OUTPUT ${py_dir}/${kind}/__init__.py
+        COMMAND ${py} ${_compliant_genpy_msg_bin} -o ${py_dir}/${kind} --initpy
+        DEPENDS ${py_${kind}_outputs}
+        COMMENT "Generating Python module ${pkg}.${kind}" VERBATIM)
+      list(APPEND outputs ${py_${kind}_outputs} ${py_dir}/${kind}/__init__.py)
+    endif()
+  endforeach()
 
   add_custom_target(${pkg}_generate_messages ALL DEPENDS ${outputs})
   add_library(${pkg}_generated_cpp INTERFACE)

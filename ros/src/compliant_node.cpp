@@ -149,6 +149,7 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
 
   // 3. Per arm: model from robot_description, controller from the configuration, runtime.
   std::vector<ArmDescription> descriptions;
+  std::vector<double> torque_sign;  // per arm: link-side torque = sign · tau_J
   std::vector<ArmContext> contexts;
   for (const ArmParams& p : arm_params) {
     const ArmSetup& s = setup_.arm(p.config_arm);
@@ -179,7 +180,7 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
     ro.trajectory_buffers = static_cast<std::size_t>(buffers);
     runtimes_.push_back(std::make_unique<ArmRuntime>(p.name, *controllers_.back(), fc, ro));
     descriptions.push_back({p.name, model.jointNames()});
-    torque_sign_.push_back(o.torque_sensor_sign);
+    torque_sign.push_back(o.torque_sensor_sign);
 
     ArmContext ctx;
     ctx.name = p.name;
@@ -220,13 +221,7 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   recorder_->attach(*loop_);
 
   // 5. ROS interfaces.
-  joint_states_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
-  for (const auto& d : descriptions) {
-    joint_states_.name.insert(joint_states_.name.end(), d.joint_names.begin(), d.joint_names.end());
-  }
-  joint_states_.position.resize(joint_states_.name.size());
-  joint_states_.velocity.resize(joint_states_.name.size());
-  joint_states_.effort.resize(joint_states_.name.size());
+  joint_states_ = std::make_unique<JointStatesPublisher>(nh_, descriptions, std::move(torque_sign));
   for (auto& ctx : contexts) arms_.push_back(std::make_unique<ArmInterface>(nh_, ctx, clock_, iface));
 
   std::ostringstream s;
@@ -269,20 +264,6 @@ void CompliantNode::stop() {
       st.realtime.notice.empty() ? "" : "; real-time: ", st.realtime.notice.c_str());
 }
 
-void CompliantNode::publishJointStates(const LoopSnapshot& s, const ros::Time& stamp) {
-  joint_states_.header.stamp = stamp;
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < s.arms.size(); ++i) {
-    const ArmSnapshot& a = s.arms[i];
-    for (Eigen::Index j = 0; j < a.q.size(); ++j, ++k) {
-      joint_states_.position[k] = a.q[j];
-      joint_states_.velocity[k] = a.dq[j];
-      joint_states_.effort[k] = torque_sign_[i] * a.tau_J[j];  // link-side torque [N·m]
-    }
-  }
-  joint_states_pub_.publish(joint_states_);
-}
-
 void CompliantNode::publisherThread() {
   auto& queue = recorder_->queue();
   bool seen_running = false, warned_stop = false;
@@ -293,7 +274,7 @@ void CompliantNode::publisherThread() {
       const ros::Time now = ros::Time::now();
       clock_.observe(s->t, now);
       const ros::Time stamp = clock_.toRos(s->t);
-      if (s->for_joint_states) publishJointStates(*s, stamp);
+      if (s->for_joint_states) joint_states_->publish(*s, stamp);
       for (std::size_t i = 0; i < arms_.size(); ++i) arms_[i]->onSnapshot(s->arms[i], stamp, s->for_state);
       queue.pop();
     }

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <stdexcept>
+
+#include "compliant/core/error.hpp"
 
 namespace compliant::ros_bridge {
 
@@ -32,11 +33,10 @@ ReconfigureServer::ReconfigureServer(const ros::NodeHandle& nh, std::vector<std:
       apply_(std::move(apply)) {
   std::set<std::string> names;
   for (const auto& p : params_) {
-    if (!names.insert(p.name).second)
-      throw std::invalid_argument("ReconfigureServer: duplicate parameter '" + p.name + "'");
+    if (!names.insert(p.name).second) throw InvalidArgument("ReconfigureServer: duplicate parameter '" + p.name + "'");
     if (!p.group.empty() && std::find(groups_.begin(), groups_.end(), p.group) == groups_.end())
-      throw std::invalid_argument("ReconfigureServer: parameter '" + p.name + "': unknown group '" + p.group + "'");
-    if (!(p.min <= p.max)) throw std::invalid_argument("ReconfigureServer: parameter '" + p.name + "': min > max");
+      throw InvalidArgument("ReconfigureServer: parameter '" + p.name + "': unknown group '" + p.group + "'");
+    if (!(p.min <= p.max)) throw InvalidArgument("ReconfigureServer: parameter '" + p.name + "': min > max");
     values_[p.name] = clampTo(p, p.value);
   }
 }

@@ -1,10 +1,11 @@
-// ArmInterface: the ROS face of one arm, under <node namespace>/<arm namespace>/compliant_controller/:
+// ArmInterface: the ROS face of one arm, under <node namespace>/<arm namespace>/compliant_controller/. It
+// wires the arm's inputs to its ArmRuntime and owns the units that serve the rest:
 //
 //   command                  trajectory_msgs/JointTrajectory        → ArmRuntime::sendTrajectory
 //   setpoint                 trajectory_msgs/JointTrajectoryPoint   → ArmRuntime::sendSetpoint (stream)
 //   target_pose              geometry_msgs/PoseStamped              → CartesianPoseSource, in the loop
-//   follow_joint_trajectory  control_msgs/FollowJointTrajectory action (feedback, tolerances, result codes)
-//   state                    compliant_control_ros/ControllerState
+//   follow_joint_trajectory  control_msgs/FollowJointTrajectory action (FollowTrajectoryAction)
+//   state                    compliant_control_ros/ControllerState  (ArmStatePublisher)
 //   switch_profile           compliant_control_ros/SwitchProfile service → sendGains(profile, ramp)
 //   set_parameters, parameter_descriptions, parameter_updates     dynamic_reconfigure (ReconfigureServer)
 //
@@ -19,36 +20,31 @@
 // stops is caught by the follower's watchdog (smooth stop, then hold) and reported as a warning.
 #pragma once
 
-#include <actionlib/server/action_server.h>
-#include <control_msgs/FollowJointTrajectoryAction.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <trajectory_msgs/JointTrajectory.h>
 #include <trajectory_msgs/JointTrajectoryPoint.h>
 
-#include <limits>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
-#include "compliant_control_ros/ControllerState.h"
+#include "compliant/runtime/arm_runtime.hpp"
+#include "compliant/setup/controller_setup.hpp"
+#include "compliant/trajectory/cartesian_frontend.hpp"
 #include "compliant_control_ros/SwitchProfile.h"
 #include "compliant_control_ros/arm_tuning.hpp"
 #include "compliant_control_ros/cartesian_source.hpp"
 #include "compliant_control_ros/conversions.hpp"
+#include "compliant_control_ros/follow_trajectory_action.hpp"
 #include "compliant_control_ros/loop_clock.hpp"
 #include "compliant_control_ros/reconfigure_server.hpp"
 #include "compliant_control_ros/snapshot.hpp"
-#include "compliant/setup/controller_setup.hpp"
-#include "compliant/model/kinematics.hpp"
-#include "compliant/runtime/arm_runtime.hpp"
-#include "compliant/trajectory/cartesian_frontend.hpp"
+#include "compliant_control_ros/state_publisher.hpp"
 
 namespace compliant::ros_bridge {
 
-using compliant_control_ros::ControllerState;
 using compliant_control_ros::SwitchProfile;
 
 // What the node built for one arm; all of it outlives the ArmInterface.
@@ -93,16 +89,10 @@ class ArmInterface {
   const std::vector<std::string>& jointNames() const { return joints_; }
 
  private:
-  using ActionServer = actionlib::ActionServer<control_msgs::FollowJointTrajectoryAction>;
-  using GoalHandle = ActionServer::GoalHandle;
-  using Result = control_msgs::FollowJointTrajectoryResult;
-
   // ---- Arm thread ----
   void onCommand(const trajectory_msgs::JointTrajectory::ConstPtr& msg);
   void onSetpoint(const trajectory_msgs::JointTrajectoryPoint::ConstPtr& msg);
   void onTargetPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
-  void onGoal(GoalHandle gh);
-  void onCancel(GoalHandle gh);
   bool onSwitchProfile(SwitchProfile::Request& req, SwitchProfile::Response& res);
   bool applyTuning(const std::vector<std::string>& changed, ParamValues& values, std::string& why);
   void onMonitor(const ros::WallTimerEvent&);
@@ -110,8 +100,6 @@ class ArmInterface {
   // Converts and checks a trajectory (joint names, stamp, limits); `kind` says which error code applies.
   Check prepareTrajectory(const trajectory_msgs::JointTrajectory& msg, JointTrajectory& out) const;
   double loopStartTime(const ros::Time& stamp) const;
-  void endGoal(int error_code, const std::string& text, bool succeeded);
-  void cancelGoal(const std::string& text);
   void stopCartesian(bool timed_out, const char* why);
   // ROS_ERROR for a refused input; a stream of the same refusal is logged once a second.
   void reportRefused(const char* input, const std::string& reason);
@@ -125,9 +113,9 @@ class ArmInterface {
   std::unique_ptr<ros::AsyncSpinner> spinner_;
 
   ros::Subscriber command_sub_, setpoint_sub_, pose_sub_;
-  ros::Publisher state_pub_;
   ros::ServiceServer profile_srv_;
-  std::unique_ptr<ActionServer> action_server_;
+  std::unique_ptr<ArmStatePublisher> state_;  // shared with the publisher thread (its own lock)
+  std::unique_ptr<FollowTrajectoryAction> action_;
   std::unique_ptr<ReconfigureServer> reconfigure_;
   ros::WallTimer monitor_timer_;
 
@@ -135,9 +123,6 @@ class ArmInterface {
   InputLimits limits_;
   StreamSetpoint setpoint_;
   GainSet commanded_gains_;  // what was last sent (profile, blend or tuned)
-  bool has_goal_ = false;
-  GoalHandle goal_;
-  std::uint64_t goal_seq_ = 0;
   ArmFeedback feedback_;
   bool have_feedback_ = false;
   std::uint64_t reported_rejections_ = 0, reported_faults_ = 0;
@@ -147,16 +132,6 @@ class ArmInterface {
   ros::WallTime cartesian_last_msg_;
   std::string last_refusal_;
   ros::WallTime last_refusal_time_;
-
-  // Shared with the publisher thread.
-  mutable std::mutex shared_mutex_;
-  bool have_snapshot_ = false;
-  ArmSnapshot latest_;
-  ros::Time latest_stamp_;
-  std::string profile_name_;
-  double blend_value_ = std::numeric_limits<double>::quiet_NaN();
-  ControllerState state_msg_;                   // publisher thread only
-  std::unique_ptr<KinematicsData> kinematics_;  // publisher thread only (tool poses)
 };
 
 }  // namespace compliant::ros_bridge

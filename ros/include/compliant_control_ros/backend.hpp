@@ -20,14 +20,15 @@
 #include <string>
 #include <vector>
 
+#include "compliant/core/error.hpp"
 #include "compliant/runtime/hardware_interface.hpp"
 
 namespace compliant::ros_bridge {
 
 // Thrown for set-up problems of a backend (unknown name, missing file, joints the hardware does not have).
-class BackendError : public std::runtime_error {
+class BackendError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 // `params` is the backend's own parameter namespace (~<backend name>/, e.g. ~sim/); `arms` the arms the

@@ -12,7 +12,6 @@
 #pragma once
 
 #include <ros/ros.h>
-#include <sensor_msgs/JointState.h>
 
 #include <atomic>
 #include <memory>
@@ -20,20 +19,22 @@
 #include <thread>
 #include <vector>
 
+#include "compliant/core/error.hpp"
+#include "compliant/runtime/control_loop.hpp"
+#include "compliant/runtime/telemetry_logger.hpp"
+#include "compliant/setup/controller_setup.hpp"
 #include "compliant_control_ros/arm_interface.hpp"
 #include "compliant_control_ros/backend.hpp"
 #include "compliant_control_ros/loop_clock.hpp"
 #include "compliant_control_ros/snapshot.hpp"
-#include "compliant/setup/controller_setup.hpp"
-#include "compliant/runtime/control_loop.hpp"
-#include "compliant/runtime/telemetry_logger.hpp"
+#include "compliant_control_ros/state_publisher.hpp"
 
 namespace compliant::ros_bridge {
 
 // Thrown for any set-up problem (a parameter missing or wrong), with the parameter's name.
-class NodeSetupError : public std::runtime_error {
+class NodeSetupError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 class CompliantNode {
@@ -53,7 +54,6 @@ class CompliantNode {
 
  private:
   void publisherThread();
-  void publishJointStates(const LoopSnapshot& s, const ros::Time& stamp);
 
   ros::NodeHandle nh_, pnh_;
   ControllerSetup setup_;
@@ -65,11 +65,9 @@ class CompliantNode {
   std::unique_ptr<SnapshotRecorder> recorder_;
   std::unique_ptr<TelemetryLogger> telemetry_;
   std::vector<std::unique_ptr<ArmInterface>> arms_;
-  std::vector<double> torque_sign_;  // per arm: link-side torque = sign · tau_J
+  std::unique_ptr<JointStatesPublisher> joint_states_;
   LoopClock clock_;
 
-  ros::Publisher joint_states_pub_;
-  sensor_msgs::JointState joint_states_;
   std::thread publisher_;
   std::atomic<bool> stop_publisher_{false}, stopping_{false};
   bool started_ = false, stopped_ = false;

@@ -41,7 +41,7 @@ class ReconfigureServer {
   // request and restores the previous values.
   using Apply = std::function<bool(const std::vector<std::string>& changed, ParamValues& values, std::string& why)>;
 
-  // `groups`: names of the groups below the root, in display order. Throws std::invalid_argument for a
+  // `groups`: names of the groups below the root, in display order. Throws compliant::InvalidArgument for a
   // duplicate parameter, an unknown group or a range with min > max.
   ReconfigureServer(const ros::NodeHandle& nh, std::vector<std::string> groups, std::vector<ReconfigureParam> params,
                     Apply apply);
