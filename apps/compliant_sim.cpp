@@ -1,6 +1,14 @@
 // compliant_sim: runs the simulated Frank scenarios.
-//   compliant_sim list [--dir scenarios]
-//   compliant_sim run scenarios/NAME.yaml --out DIR [--render] [--no-plots] [--quiet]
+//   compliant_sim list [--dir DIR] [--data-dir DIR]
+//   compliant_sim run SCENARIO.yaml --out DIR [--render] [--no-plots] [--quiet] [--data-dir DIR]
+//
+// Data (models/, config/, scenarios/, tools/plot_run.py): --data-dir, else $COMPLIANT_DATA_DIR, else
+// <dir of this executable>/../share/compliant_control (installed), else <dir of this executable>/share/
+// compliant_control (the build tree, where CMake links those folders to the sources). A scenario's
+// config/ and models/ paths are relative to it; SCENARIO may also be a name in its scenarios/.
+//
+// The library prints nothing: the app draws the runner's progress on stderr (on a terminal), prints the
+// notes and metrics, and calls tools/plot_run.py with /usr/bin/python3 (never the first python3 on PATH).
 //
 // --render: PNG snapshots DIR/snapshot_{start,middle,end}_{CAMERA}.png of the first run, from every camera of
 // the MJCF ("overview", "insertion"), headless (EGL, sim/renderer.hpp). The runner keeps its plant to itself,
@@ -8,16 +16,21 @@
 // angles logged in DIR/log.csv at those moments and, for pin insertion, the hole block moved as the run's note
 // says. The pin is rigid in the gripper and the block static, so positions are all a picture needs. Without
 // EGL the app says so and carries on: the run's results are written either way.
-#include <dirent.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
-#include <cstring>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -150,28 +163,92 @@ int renderSnapshots(const compliant::Scenario& s, const compliant::RunReport& re
 #endif
 }
 
+namespace fs = std::filesystem;
+
+constexpr const char* kPython = "/usr/bin/python3";  // Debian's, with python3-matplotlib
+
+// The data directory (see the top of this file); throws std::runtime_error when none is found.
+fs::path findDataDir(const std::string& option) {
+  auto holdsData = [](const fs::path& p) { return fs::is_directory(p / "config") && fs::is_directory(p / "models"); };
+  auto given = [&](const fs::path& p, const std::string& how) {
+    if (!holdsData(p)) throw std::runtime_error(how + " " + p.string() + ": expected config/ and models/ in it");
+    return p;
+  };
+  if (!option.empty()) return given(option, "--data-dir");
+  if (const char* env = std::getenv("COMPLIANT_DATA_DIR"); env && *env) return given(env, "COMPLIANT_DATA_DIR");
+  std::error_code ec;
+  const fs::path exe_dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
+  for (const fs::path& p : {exe_dir / ".." / "share" / "compliant_control", exe_dir / "share" / "compliant_control"})
+    if (!ec && holdsData(p)) return fs::weakly_canonical(p);
+  throw std::runtime_error("no data directory next to " + exe_dir.string() +
+                           " (share/compliant_control); give --data-dir DIR or COMPLIANT_DATA_DIR");
+}
+
+// SCENARIO as given, else DATA/scenarios/SCENARIO[.yaml].
+std::string findScenario(const std::string& given, const fs::path& data) {
+  if (fs::exists(given)) return given;
+  for (const std::string& name : {given, given + ".yaml"})
+    if (fs::exists(data / "scenarios" / name)) return (data / "scenarios" / name).string();
+  return given;  // loadScenario names it in its error
+}
+
+// The runner's progress as a bar on stderr, redrawn at most every 0.1 s; only on a terminal.
+class ProgressBar {
+ public:
+  void operator()(const compliant::RunProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_).count() <= 0.1) return;
+    last_ = now;
+    const int width = 40, fill = static_cast<int>(p.fraction * width);
+    std::fprintf(stderr, "\r%s [%s%s] %3d%%  run %zu/%zu", p.scenario->name.c_str(), std::string(fill, '#').c_str(),
+                 std::string(width - fill, '.').c_str(), static_cast<int>(p.fraction * 100), p.run + 1, p.runs);
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  void clear() const {
+    if (drawn_) std::fprintf(stderr, "\r%-80s\r", "");
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  bool drawn_ = false;
+};
+
+// tools/plot_run.py DIR --title TITLE. Returns a note when it could not plot, else "".
+std::string plot(const fs::path& data, const std::string& dir, const std::string& title) {
+  const std::string script = (data / "tools" / "plot_run.py").string();
+  if (!fs::exists(script)) return "plots: " + script + " not found; skipped";
+  std::vector<std::string> args = {kPython, script, dir, "--title", title};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  int status = 0;
+  if (posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ) != 0 || waitpid(pid, &status, 0) != pid ||
+      !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return "plots: tools/plot_run.py failed (see above)";
+  return "";
+}
+
 int usage() {
-  std::cerr << "usage: compliant_sim list [--dir DIR]\n"
-               "       compliant_sim run SCENARIO.yaml --out DIR [--render] [--no-plots] [--quiet]\n";
+  std::cerr << "usage: compliant_sim list [--dir DIR] [--data-dir DIR]\n"
+               "       compliant_sim run SCENARIO.yaml --out DIR [--render] [--no-plots] [--quiet] [--data-dir DIR]\n";
   return 2;
 }
 
-int list(const std::string& dir) {
-  DIR* d = opendir(dir.c_str());
-  if (!d) {
-    std::cerr << "compliant_sim: cannot open " << dir << "\n";
+int list(const fs::path& dir, const fs::path& data) {
+  std::error_code ec;
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().filename().string());
+  if (ec) {
+    std::cerr << "compliant_sim: cannot open " << dir.string() << "\n";
     return 1;
   }
-  std::vector<std::string> files;
-  while (dirent* e = readdir(d)) {
-    const std::string n = e->d_name;
-    if (n.size() > 5 && n.compare(n.size() - 5, 5, ".yaml") == 0) files.push_back(n);
-  }
-  closedir(d);
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     try {
-      const compliant::Scenario s = compliant::loadScenario(dir + "/" + f);
+      const compliant::Scenario s = compliant::loadScenario((dir / f).string(), data.string());
       std::printf("%-22s %6.1f s x %-3zu  %s\n", s.name.c_str(), s.duration,
                   static_cast<std::size_t>(s.repetitions) * std::max<std::size_t>(1, s.variants.size()),
                   s.description.c_str());
@@ -187,41 +264,46 @@ int list(const std::string& dir) {
 int main(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string cmd = argv[1];
-  if (cmd == "list") {
-    std::string dir = std::string(COMPLIANT_SOURCE_DIR) + "/scenarios";
-    for (int i = 2; i + 1 < argc; ++i)
-      if (std::strcmp(argv[i], "--dir") == 0) dir = argv[i + 1];
-    return list(dir);
-  }
-  if (cmd != "run" || argc < 3) return usage();
+  if (cmd != "list" && (cmd != "run" || argc < 3)) return usage();
   compliant::RunnerOptions opt;
-  opt.progress = true;
-  bool quiet = false, render = false;
-  const std::string path = argv[2];
-  for (int i = 3; i < argc; ++i) {
+  std::string data_option, list_dir, path;
+  bool quiet = false, render = false, plots = true;
+  for (int i = cmd == "run" ? 3 : 2; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) {
+    const bool has_value = i + 1 < argc;
+    if (a == "--data-dir" && has_value) {
+      data_option = argv[++i];
+    } else if (cmd == "list" && a == "--dir" && has_value) {
+      list_dir = argv[++i];
+    } else if (cmd == "run" && a == "--out" && has_value) {
       opt.out_dir = argv[++i];
-    } else if (a == "--render") {
+    } else if (cmd == "run" && a == "--render") {
       render = true;  // done here, after the run (see the top of this file), not by the runner
-    } else if (a == "--no-plots") {
-      opt.plots = false;
-    } else if (a == "--quiet") {
+    } else if (cmd == "run" && a == "--no-plots") {
+      plots = false;
+    } else if (cmd == "run" && a == "--quiet") {
       quiet = true;
-      opt.progress = false;
     } else {
       std::cerr << "compliant_sim: unknown argument '" << a << "'\n";
       return usage();
     }
   }
-  if (opt.out_dir.empty()) {
-    std::cerr << "compliant_sim: run needs --out DIR\n";
-    return usage();
-  }
   try {
-    // Paths inside the scenario (config/, models/) are relative to the repository.
-    const compliant::Scenario s = compliant::loadScenario(path, COMPLIANT_SOURCE_DIR);
-    const compliant::RunReport rep = compliant::runScenario(s, opt);
+    const fs::path data = findDataDir(data_option);
+    if (cmd == "list") return list(list_dir.empty() ? data / "scenarios" : fs::path(list_dir), data);
+    if (opt.out_dir.empty()) {
+      std::cerr << "compliant_sim: run needs --out DIR\n";
+      return usage();
+    }
+    const compliant::Scenario s = compliant::loadScenario(findScenario(argv[2], data), data.string());
+    ProgressBar bar;
+    if (!quiet && isatty(STDERR_FILENO)) opt.progress = [&bar](const compliant::RunProgress& p) { bar(p); };
+    compliant::RunReport rep = compliant::runScenario(s, opt);
+    bar.clear();
+    if (plots) {
+      const std::string note = plot(data, opt.out_dir, s.name);
+      if (!note.empty()) rep.notes.push_back(note);
+    }
     if (!quiet) {
       for (const auto& n : rep.notes) std::cout << "  " << n << "\n";
       std::cout << s.name << ":\n";

@@ -8,7 +8,6 @@ if(TARGET compliant_sim)
   find_package(PNG QUIET)
   if(OpenGL_EGL_FOUND AND TARGET OpenGL::EGL AND TARGET OpenGL::OpenGL AND PNG_FOUND)
     add_library(compliant_sim_render STATIC ${PROJECT_SOURCE_DIR}/sim/renderer.cpp)
-    target_include_directories(compliant_sim_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
     target_compile_features(compliant_sim_render PUBLIC cxx_std_17)
     target_compile_options(compliant_sim_render PRIVATE ${COMPLIANT_WARNINGS})
     # compliant::sim for MuJoCo (its imported target lives in sim/'s scope); the renderer uses only MuJoCo.
@@ -22,9 +21,18 @@ if(TARGET compliant_sim)
   set_target_properties(compliant_sim_app PROPERTIES OUTPUT_NAME compliant_sim
                         RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   target_compile_options(compliant_sim_app PRIVATE ${COMPLIANT_WARNINGS})
-  target_compile_definitions(compliant_sim_app PRIVATE COMPLIANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(compliant_sim_app PRIVATE compliant::sim)
   if(TARGET compliant_sim_render)
     target_link_libraries(compliant_sim_app PRIVATE compliant_sim_render)
   endif()
+
+  # The app finds its data at <exe dir>/../share/compliant_control once installed, and at
+  # <exe dir>/share/compliant_control in the build tree: links to the source folders, so edits need no copy.
+  set(data_dir ${PROJECT_BINARY_DIR}/share/compliant_control)
+  file(MAKE_DIRECTORY ${data_dir})
+  foreach(folder models config scenarios tools)
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${data_dir}/${folder} SYMBOLIC)
+  endforeach()
+  install(TARGETS compliant_sim_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/compliant_control/tools)
 endif()

@@ -71,6 +71,29 @@ void parsePlant(const Ctx& c, const YAML::Node& p, PlantOptions& o) {
   }
 }
 
+// KEY.waypoints: a non-empty list of maps with increasing times t [s] and only the keys `allowed`;
+// `parseRest(node, key, waypoint)` reads what follows t.
+template <class Waypoint, class ParseRest>
+std::vector<Waypoint> parseWaypoints(const Ctx& c, const YAML::Node& a, const std::string& key,
+                                     std::initializer_list<const char*> allowed, ParseRest parseRest) {
+  const YAML::Node w = a["waypoints"];
+  if (!w || !w.IsSequence() || w.size() == 0) c.fail(a, key + ".waypoints", "expected a non-empty list");
+  std::vector<Waypoint> out;
+  double last = -1.0;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const std::string k = key + ".waypoints[" + std::to_string(i) + "]";
+    c.allowKeys(w[i], k, allowed);
+    Waypoint p;
+    if (!w[i]["t"]) c.fail(w[i], k + ".t", "required");
+    p.t = c.number(w[i]["t"], k + ".t", 0.0);
+    if (p.t <= last) c.fail(w[i]["t"], k + ".t", "waypoint times must increase");
+    last = p.t;
+    parseRest(w[i], k, p);
+    out.push_back(p);
+  }
+  return out;
+}
+
 void parseTarget(const Ctx& c, const YAML::Node& a, const std::string& key, ArmTargetSpec& t) {
   c.allowKeys(a, key, {"target", "waypoints", "amplitude", "frequency", "fade_in", "start", "of"});
   if (!a["target"]) c.fail(a, key + ".target", "required");
@@ -79,44 +102,24 @@ void parseTarget(const Ctx& c, const YAML::Node& a, const std::string& key, ArmT
     t.kind = TargetKind::kHold;
   } else if (kind == "joint_waypoints") {
     t.kind = TargetKind::kJointWaypoints;
-    const YAML::Node w = a["waypoints"];
-    if (!w || !w.IsSequence() || w.size() == 0) c.fail(a, key + ".waypoints", "expected a non-empty list");
-    double last = -1.0;
-    for (std::size_t i = 0; i < w.size(); ++i) {
-      const std::string k = key + ".waypoints[" + std::to_string(i) + "]";
-      c.allowKeys(w[i], k, {"t", "q", "offset"});
-      JointWaypoint p;
-      if (!w[i]["t"]) c.fail(w[i], k + ".t", "required");
-      p.t = c.number(w[i]["t"], k + ".t", 0.0);
-      if (p.t <= last) c.fail(w[i]["t"], k + ".t", "waypoint times must increase");
-      last = p.t;
-      if (w[i]["q"]) {
-        p.q = c.vector(w[i]["q"], k + ".q", 7);
-      } else if (w[i]["offset"]) {
-        p.q = c.vector(w[i]["offset"], k + ".offset", 7);
-        p.relative = true;
-      } else {
-        c.fail(w[i], k, "needs q or offset");
-      }
-      t.joint_waypoints.push_back(p);
-    }
+    t.joint_waypoints = parseWaypoints<JointWaypoint>(
+        c, a, key, {"t", "q", "offset"}, [&](const YAML::Node& w, const std::string& k, JointWaypoint& p) {
+          if (w["q"]) {
+            p.q = c.vector(w["q"], k + ".q", 7);
+          } else if (w["offset"]) {
+            p.q = c.vector(w["offset"], k + ".offset", 7);
+            p.relative = true;
+          } else {
+            c.fail(w, k, "needs q or offset");
+          }
+        });
   } else if (kind == "cartesian_waypoints") {
     t.kind = TargetKind::kCartesianWaypoints;
-    const YAML::Node w = a["waypoints"];
-    if (!w || !w.IsSequence() || w.size() == 0) c.fail(a, key + ".waypoints", "expected a non-empty list");
-    double last = -1.0;
-    for (std::size_t i = 0; i < w.size(); ++i) {
-      const std::string k = key + ".waypoints[" + std::to_string(i) + "]";
-      c.allowKeys(w[i], k, {"t", "offset"});
-      CartesianWaypoint p;
-      if (!w[i]["t"]) c.fail(w[i], k + ".t", "required");
-      p.t = c.number(w[i]["t"], k + ".t", 0.0);
-      if (p.t <= last) c.fail(w[i]["t"], k + ".t", "waypoint times must increase");
-      last = p.t;
-      if (!w[i]["offset"]) c.fail(w[i], k + ".offset", "required");
-      p.offset = c.vec3(w[i]["offset"], k + ".offset");
-      t.cartesian_waypoints.push_back(p);
-    }
+    t.cartesian_waypoints = parseWaypoints<CartesianWaypoint>(
+        c, a, key, {"t", "offset"}, [&](const YAML::Node& w, const std::string& k, CartesianWaypoint& p) {
+          if (!w["offset"]) c.fail(w, k + ".offset", "required");
+          p.offset = c.vec3(w["offset"], k + ".offset");
+        });
   } else if (kind == "sine") {
     t.kind = TargetKind::kSine;
     if (!a["amplitude"]) c.fail(a, key + ".amplitude", "required");

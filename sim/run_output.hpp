@@ -1,0 +1,28 @@
+// The files of a scenario's runs in one directory (non-real-time, between runs; private to sim/):
+//   metrics.json  writeMetricsJson (sim/scenario_runner.hpp)
+//   log.csv       every log_decimation-th cycle of every run: joints, torques, tool positions, forces
+//   notes.txt     the report's notes, one a line
+#pragma once
+
+#include <fstream>
+#include <string>
+
+#include "compliant/sim/scenario_runner.hpp"
+#include "scenario_run_state.hpp"
+
+namespace compliant {
+
+class RunOutput {
+ public:
+  // Creates `dir` (and its parents) and opens DIR/log.csv. Throws ScenarioError.
+  explicit RunOutput(const std::string& dir);
+  void appendLog(const ScenarioRun::Impl& run);  // the header before the first run's rows
+  void writeReport(const RunReport& report) const;  // metrics.json, notes.txt
+
+ private:
+  std::string dir_;
+  std::ofstream csv_;
+  bool header_written_ = false;
+};
+
+}  // namespace compliant

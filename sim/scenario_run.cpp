@@ -1,0 +1,320 @@
+// Run assembly: the plant, one controller and ArmRuntime per arm, the loop, the reference sources and the
+// schedule of one run, and the cycle hook that drives the schedule and disturbances and records the cycle.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "scenario_run_state.hpp"
+
+namespace compliant {
+
+std::string armOfBody(const std::string& body) {
+  for (const char* arm : {"left", "right"})
+    if (body.rfind(arm, 0) == 0) return arm;
+  return "";
+}
+
+int ScenarioRun::Impl::armIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < arms.size(); ++i)
+    if (arms[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+ScenarioRun::Impl::Impl(const Scenario& scenario, int run, const VariantSpec* v)
+    : s(scenario), index(run), variant(v), setup(loadControllerSetup(scenario.controller_config)) {
+  for (const auto& a : setup.arms) {
+    if (a.model.dof() != kSimArmJoints) throw ScenarioError("arm '" + a.name + "': the simulator expects 7 joints");
+    setup.arm(a.name).profile(s.profile);  // validates the profile name
+  }
+  for (const auto& t : s.targets) setup.arm(t.first);
+  for (const auto& e : s.schedule)
+    if (!e.profile.empty()) setup.arms.front().profile(e.profile);
+
+  PlantOptions po = s.plant;
+  if (variant && variant->friction_scale >= 0.0) po.friction_scale = variant->friction_scale;
+  po.seed = s.plant.seed + static_cast<std::uint32_t>(run);
+  std::vector<ArmDescription> descs;
+  for (const auto& a : setup.arms) descs.push_back({a.name, a.model.jointNames()});
+  plant = std::make_unique<MujocoPlant>(po, descs);
+  std::vector<Eigen::VectorXd> q0(setup.arms.size());
+  for (std::size_t i = 0; i < setup.arms.size(); ++i) {
+    auto it = s.initial.find(setup.arms[i].name);
+    if (it != s.initial.end()) q0[i] = it->second;
+  }
+  plant->reset(s.keyframe, q0);
+
+  mode = (variant && variant->observer != ObserverMode::kDefault) ? variant->observer : s.observer;
+  buildArms();
+
+  // The loop, on the plant's simulated clock. No telemetry ring (the hook records every cycle).
+  LoopOptions lo;
+  lo.period = s.plant.control_period;
+  lo.telemetry_decimation = 0;
+  lo.telemetry_capacity = 1;
+  lo.print_realtime_notice = false;
+  std::vector<ArmRuntime*> runtimes;
+  for (Arm& a : arms) runtimes.push_back(a.runtime.get());
+  loop = std::make_unique<ControlLoop>(*plant, runtimes, lo);
+  loop->setCycleHook(&Impl::hook, this);
+
+  buildSources();  // after the loop: a mirror reads the leader's measured state from it
+  buildSchedule();
+  for (const auto& d : s.disturbances) dist_body.push_back(plant->bodyId(d.body));
+  if (!s.disturbances.empty()) predictStaticResponse();
+
+  total = static_cast<std::size_t>(std::llround(s.duration / s.plant.control_period));
+  samples.reserve(total + 2);
+  controller_us.reserve(total + 2);
+  cycle_us.reserve(total + 2);
+  for (auto& p : prev_tau) p.setZero();
+}
+
+GainSet ScenarioRun::Impl::forObserverMode(GainSet g) const {
+  if (mode == ObserverMode::kPd) g.observer_integral.setZero();
+  return g;
+}
+
+// One controller and one ArmRuntime per arm, with the scenario's option and gain overrides.
+void ScenarioRun::Impl::buildArms() {
+  arms.resize(setup.arms.size());
+  for (std::size_t i = 0; i < setup.arms.size(); ++i) {
+    Arm& a = arms[i];
+    a.setup = &setup.arms[i];
+    a.name = a.setup->name;
+    ControllerOptions opt = a.setup->options;
+    if (mode == ObserverMode::kOff) opt.observer_enabled = false;
+    if (mode == ObserverMode::kPd || mode == ObserverMode::kPid) opt.observer_enabled = true;
+    if (s.torque_rate_limit > 0.0) opt.torque_rate_limit = s.torque_rate_limit;
+    if (s.null_space_set) opt.null_space_projection = s.null_space_projection;
+    GainSet g = forObserverMode(a.setup->profile(s.profile));
+    for (const auto& kv : s.gains.values) {
+      const Eigen::Map<const Eigen::VectorXd> val(kv.second.data(), static_cast<Eigen::Index>(kv.second.size()));
+      if (kv.first == "joint_stiffness") g.joint_stiffness = val;
+      if (kv.first == "joint_damping") g.joint_damping = val;
+      if (kv.first == "task_stiffness") g.task_stiffness = val.asDiagonal();
+      if (kv.first == "task_damping") g.task_damping = val.asDiagonal();
+    }
+    a.controller = std::make_unique<CompliantController>(a.setup->model, opt, g);
+    a.controller->setBlendProfiles(forObserverMode(a.setup->profile(a.setup->blend_joint_profile)),
+                                   forObserverMode(a.setup->profile(a.setup->blend_task_profile)));
+    a.runtime = std::make_unique<ArmRuntime>(a.name, *a.controller, followerConfigFor(a.setup->model));
+    a.kin_meas = std::make_unique<KinematicsData>(a.setup->model);
+    a.kin_des = std::make_unique<KinematicsData>(a.setup->model);
+    a.base = a.setup->model.basePoseInRoot();
+    auto it = s.targets.find(a.name);
+    if (it != s.targets.end()) a.spec = it->second;
+  }
+}
+
+// The scenario's targets as reference sources.
+void ScenarioRun::Impl::buildSources() {
+  const double period = s.plant.control_period;
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    Arm& a = arms[i];
+    const RobotModel& model = a.setup->model;
+    switch (a.spec.kind) {
+      case TargetKind::kHold:
+        break;  // the follower holds the measured start position
+      case TargetKind::kJointWaypoints:
+        a.source = std::make_unique<JointWaypointSource>(a.spec.joint_waypoints, kSimArmJoints);
+        break;
+      case TargetKind::kSine:
+        a.source = std::make_unique<SineSource>(a.spec.sine_amplitude, a.spec.sine_frequency, a.spec.sine_fade_in,
+                                                a.spec.sine_start);
+        break;
+      case TargetKind::kCartesianWaypoints:
+        a.source = std::make_unique<CartesianWaypointSource>(model, period, a.spec.cartesian_waypoints);
+        break;
+      case TargetKind::kMirror: {
+        const int leader = armIndex(a.spec.mirror_of);
+        if (leader < 0) throw ScenarioError(s.source + ": arms." + a.name + ".of: no arm '" + a.spec.mirror_of + "'");
+        a.source = std::make_unique<MirrorSource>(model, period, arms[leader].setup->model,
+                                                  &loop->measuredState(static_cast<std::size_t>(leader)));
+        break;
+      }
+      case TargetKind::kPinInsertion: {
+        const PinInsertionSpec& p = s.pin;
+        tip_site = plant->siteId(p.tip_site);
+        const int hole_site = plant->siteId(p.hole_site);
+        pin_body = plant->bodyId(p.pin_body);
+        const int tool_site = plant->siteId(p.tool_site);
+        // The robot knows its pin (tip in the tool frame) and believes the hole is where the MJCF puts it;
+        // the real hole is moved by the estimation error.
+        const Eigen::Vector3d est_hole = plant->sitePosition(hole_site);
+        const Eigen::Vector3d tip_in_tool = plant->siteRotation(tool_site).transpose() *
+                                            (plant->sitePosition(tip_site) - plant->sitePosition(tool_site));
+        std::mt19937 rng(p.hole_seed + 1000u * static_cast<unsigned>(index));
+        std::uniform_real_distribution<double> u(-p.hole_error_mm * 1e-3, p.hole_error_mm * 1e-3);
+        const Eigen::Vector3d err(u(rng), u(rng), 0.0);
+        plant->offsetBody(p.hole_body, err);
+        real_hole_z = plant->sitePosition(hole_site).z();
+        std::ostringstream note;
+        note << "run " << index << ": hole moved by (" << err.x() * 1e3 << ", " << err.y() * 1e3 << ") mm";
+        notes.push_back(note.str());
+        auto src = std::make_unique<PinInsertionSource>(model, period, p, a.setup->options.torque_sensor_sign,
+                                                        est_hole, tip_in_tool);
+        pin = src.get();
+        pin_arm = static_cast<int>(i);
+        a.source = std::move(src);
+        break;
+      }
+    }
+    if (a.source) a.runtime->setReferenceSource(a.source.get());
+  }
+}
+
+// Every event's gain set built now; the ones due at the start go out before the first cycle.
+void ScenarioRun::Impl::buildSchedule() {
+  for (const ScheduleEvent& e : s.schedule) {
+    for (std::size_t i = 0; i < arms.size(); ++i) {
+      if (e.arm != "both" && e.arm != arms[i].name) continue;
+      Event ev;
+      ev.t = e.t;
+      ev.arm = i;
+      ev.gains = !e.profile.empty();
+      ev.g = ev.gains ? forObserverMode(arms[i].setup->profile(e.profile)) : arms[i].controller->activeGains();
+      ev.blend = e.blend;
+      ev.ramp = e.ramp;
+      events.push_back(std::move(ev));
+    }
+  }
+  sendDue(plant->time() + 1e-9);
+}
+
+// The static response to the first disturbance that the controller's gains predict at the initial
+// configuration (the arm's linearised spring; gravity is compensated and friction observed, so neither
+// enters):  (K_q' + J_tᵀ K_x J_t) δq = J_pᵀ F,  δx_tool = J_t,pos δq,  δp = J_p δq,
+// with J_t the tool Jacobian (controller model, base-aligned), J_p the point Jacobian of the push point
+// (MuJoCo, rotated into the base frame), K_q' = (I − J_t⁺J_t) K_q with null-space projection, else K_q.
+void ScenarioRun::Impl::predictStaticResponse() {
+  const DisturbanceSpec& ds = s.disturbances.front();
+  const int ai = armIndex(armOfBody(ds.body));
+  if (ai < 0) return;
+  constexpr int kN = kSimArmJoints;
+  const Arm& a = arms[static_cast<std::size_t>(ai)];
+  const PlantArm& pa = plant->arm(static_cast<std::size_t>(ai));
+  const mjModel* m = plant->model();
+  const mjData* d = plant->data();
+  Eigen::VectorXd q(kN);
+  for (int j = 0; j < kN; ++j) q[j] = d->qpos[pa.qpos_adr[static_cast<std::size_t>(j)]];
+  KinematicsData kin(a.setup->model);
+  kin.compute(q, KinematicsData::kJacobian);
+  const Jacobian& Jt = kin.jacobian();
+  const int b = dist_body.front();
+  Eigen::Matrix3d R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R(r, c) = d->xmat[9 * b + 3 * r + c];
+  const Eigen::Vector3d point = Eigen::Vector3d(d->xpos + 3 * b) + R * ds.offset;
+  std::vector<mjtNum> jp(3 * static_cast<std::size_t>(m->nv)), jr(jp.size());
+  mj_jac(m, d, jp.data(), jr.data(), point.data(), b);
+  const Eigen::Matrix3d Rb = a.base.linear();  // world → base: Rbᵀ
+  Eigen::Matrix<double, 3, kN> Jp_world;
+  for (int r = 0; r < 3; ++r)
+    for (int j = 0; j < kN; ++j) Jp_world(r, j) = jp[static_cast<std::size_t>(r * m->nv + pa.dof_adr[static_cast<std::size_t>(j)])];
+  const Eigen::Matrix<double, 3, kN> Jp = Rb.transpose() * Jp_world;
+  const GainSet& g = a.controller->activeGains();
+  Eigen::MatrixXd Kq = g.joint_stiffness.asDiagonal();
+  if (a.controller->options().null_space_projection) {
+    const Eigen::Matrix<double, 6, 6> JJt = Jt * Jt.transpose();
+    Kq = (Eigen::MatrixXd::Identity(kN, kN) - Jt.transpose() * JJt.inverse() * Jt) * Kq;
+  }
+  const Eigen::MatrixXd K = Kq + Jt.transpose() * g.task_stiffness * Jt;
+  const Eigen::VectorXd dq = K.fullPivLu().solve(Jp.transpose() * (Rb.transpose() * ds.force));
+  expected_tool = (Jt.topRows<3>() * dq).norm();
+  expected_point = (Jp * dq).norm();
+}
+
+// Sends every schedule event due at or before t [s] (the hook sends those of the next cycle).
+void ScenarioRun::Impl::sendDue(double t) {
+  while (next_event < events.size() && events[next_event].t <= t) {
+    const Event& e = events[next_event++];
+    ArmRuntime& rt = *arms[e.arm].runtime;
+    if (e.gains) {
+      rt.sendGains(e.g, e.ramp);  // same shape as the controller's: copied, no allocation
+    } else {
+      rt.sendBlend(e.blend, e.ramp);
+    }
+  }
+}
+
+// The cycle hook: after the torques are written, before the physics advances. Real-time safe.
+void ScenarioRun::Impl::record(const ControlLoop& l) {
+  const auto h0 = std::chrono::steady_clock::now();
+  const CycleSample& cs = l.lastSample();
+  const double t = cs.t;
+  sendDue(t + s.plant.control_period + 1e-9);  // applied in the next cycle's step, at its time
+
+  Sample& rec = samples.emplace_back();  // reserved: no allocation
+  rec.t = t;
+  // Disturbances over the coming physics step.
+  plant->clearForces();
+  const mjData* d = plant->data();
+  for (std::size_t k = 0; k < s.disturbances.size(); ++k) {
+    const DisturbanceSpec& ds = s.disturbances[k];
+    const int b = dist_body[k];
+    Eigen::Matrix3d R;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R(r, c) = d->xmat[9 * b + 3 * r + c];
+    const Eigen::Vector3d point = Eigen::Vector3d(d->xpos + 3 * b) + R * ds.offset;
+    if (k == 0) rec.dist_point = point;
+    if (t + 1e-9 >= ds.start && t < ds.end) {
+      plant->applyForce(b, ds.force, point);
+      rec.applied += ds.force;
+    }
+  }
+  // Both arms: measured and commanded tool positions, joints, torques.
+  double us = 0.0;
+  for (std::size_t i = 0; i < recordedArms(); ++i) {
+    Arm& a = arms[i];
+    ArmRecord& r = rec.arm[i];
+    const JointState& st = l.measuredState(i);
+    const DesiredJointState& des = a.runtime->desired();
+    a.kin_meas->compute(st.q, KinematicsData::kPose);
+    a.kin_des->compute(des.q, KinematicsData::kPose);
+    r.p = (a.base * a.kin_meas->tipPose()).translation();
+    r.p_des = (a.base * a.kin_des->tipPose()).translation();
+    r.q = st.q;
+    r.q_des = des.q;
+    r.tau = cs.arms[i].tau;
+    r.tau_J = st.tau_J;
+    if (samples.size() > 1) rec.torque_step = std::max(rec.torque_step, (r.tau - prev_tau[i]).cwiseAbs().maxCoeff());
+    prev_tau[i] = r.tau;
+    us += a.runtime->lastControllerSeconds() * 1e6;
+  }
+  controller_us.push_back(static_cast<float>(us));
+  cycle_us.push_back(static_cast<float>(cs.compute_time * 1e6));
+  if (pin != nullptr) {
+    rec.phase = pin->phase();
+    rec.fz_est = pin->forceEstimateZ();
+    rec.contact = plant->contactForceOn(pin_body);
+    rec.tip_depth = real_hole_z - plant->sitePosition(tip_site).z();
+    max_depth = std::max(max_depth, rec.tip_depth);
+    max_force = std::max(max_force, rec.contact.norm());
+  }
+  hook_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
+}
+
+ScenarioRun::ScenarioRun(const Scenario& scenario, int run, const VariantSpec* variant)
+    : impl_(std::make_unique<Impl>(scenario, run, variant)) {}
+ScenarioRun::~ScenarioRun() = default;
+std::size_t ScenarioRun::totalCycles() const { return impl_->total; }
+std::size_t ScenarioRun::cyclesDone() const { return impl_->done; }
+const ControlLoop& ScenarioRun::loop() const { return *impl_->loop; }
+int ScenarioRun::pinPhase() const { return impl_->pin != nullptr ? impl_->pin->phase() : -1; }
+
+std::size_t ScenarioRun::advance(std::size_t n) {
+  Impl& r = *impl_;
+  n = std::min(n, r.total - r.done);
+  if (n == 0) return 0;
+  const std::uint64_t before = r.loop->cycles();
+  const auto w0 = std::chrono::steady_clock::now();
+  r.loop->run(n);
+  r.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  const std::size_t ran = static_cast<std::size_t>(r.loop->cycles() - before);
+  r.done += ran;
+  return ran;
+}
+
+}  // namespace compliant

@@ -1,0 +1,111 @@
+// ScenarioRun::Impl: one run's plant, arms, loop and per-cycle record (private to sim/, not installed).
+// scenario_run.cpp builds and steps it; the metric families (metrics/) and run_output.cpp read it after
+// the run.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "compliant/control/compliant_controller.hpp"
+#include "compliant/model/kinematics.hpp"
+#include "compliant/runtime/arm_runtime.hpp"
+#include "compliant/runtime/control_loop.hpp"
+#include "compliant/setup/controller_setup.hpp"
+#include "compliant/sim/mujoco_plant.hpp"
+#include "compliant/sim/scenario_run.hpp"
+#include "compliant/sim/scenario_targets.hpp"
+
+namespace compliant {
+
+constexpr int kSimArmJoints = 7;  // joints per Gen3 arm
+using SimArmVector = Eigen::Matrix<double, kSimArmJoints, 1>;
+
+struct ArmRecord {
+  Eigen::Vector3d p, p_des;  // tool position, measured FK(q) and commanded FK(q*), world [m]
+  SimArmVector q, q_des;     // [rad]
+  SimArmVector tau, tau_J;   // command and sensor [N·m]
+};
+
+// One cycle as the recorder saw it (fixed-size members only: a preallocated vector of these never
+// allocates when a sample is added).
+struct Sample {
+  double t = 0.0;  // [s]
+  int phase = -1;  // PinInsertionSource::Phase, −1 without one
+  ArmRecord arm[2];
+  Eigen::Vector3d contact = Eigen::Vector3d::Zero();     // contact force on the pin (MuJoCo), world [N]
+  double fz_est = 0.0;                                   // from joint torques through Jᵀ, world z [N]
+  Eigen::Vector3d dist_point = Eigen::Vector3d::Zero();  // first disturbance's application point, world [m]
+  Eigen::Vector3d applied = Eigen::Vector3d::Zero();     // force applied by the disturbances, world [N]
+  double tip_depth = 0.0;    // pin tip below the real hole top [m]
+  double torque_step = 0.0;  // max_j |τ_k − τ_{k−1}| over both arms [N·m]
+};
+
+// "left_forearm" → "left": the arm a body of Frank belongs to ("" for neither).
+std::string armOfBody(const std::string& body);
+
+struct ScenarioRun::Impl {
+  struct Arm {
+    std::string name;
+    const ArmSetup* setup = nullptr;
+    std::unique_ptr<CompliantController> controller;
+    std::unique_ptr<ArmRuntime> runtime;
+    std::unique_ptr<ReferenceSource> source;  // nullptr: the follower holds
+    std::unique_ptr<KinematicsData> kin_meas, kin_des;
+    ArmTargetSpec spec;
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  // base link in the world
+  };
+  // A schedule event for one arm, its gain set built before the first cycle.
+  struct Event {
+    double t = 0.0;  // [s]
+    std::size_t arm = 0;
+    bool gains = false;  // true: send g, false: send blend
+    GainSet g;
+    double blend = 0.0, ramp = -1.0;  // ramp [s], < 0: the controller's default
+  };
+
+  Impl(const Scenario& scenario, int run, const VariantSpec* variant);
+  int armIndex(const std::string& name) const;
+  std::size_t recordedArms() const { return arms.size() < 2 ? arms.size() : 2; }
+
+  const Scenario& s;
+  const int index;               // repetition / variant number: noise seed, hole perturbation
+  const VariantSpec* variant;    // nullptr: the scenario as written
+  ControllerSetup setup;
+  ObserverMode mode = ObserverMode::kDefault;
+  std::unique_ptr<MujocoPlant> plant;
+  std::vector<Arm> arms;
+  std::unique_ptr<ControlLoop> loop;
+  std::vector<Event> events;
+  std::size_t next_event = 0;
+  std::vector<int> dist_body;  // MuJoCo body id per disturbance
+  // Pin insertion: the source (owned by its arm) and the plant's truth for the metrics.
+  PinInsertionSource* pin = nullptr;
+  int pin_arm = -1, tip_site = -1, pin_body = -1;
+  double real_hole_z = 0.0;                    // world [m]
+  double max_depth = 0.0, max_force = 0.0;     // [m], [N]
+  // The first disturbance's static response predicted by the controller's linearised spring [m]; < 0: none.
+  double expected_tool = -1.0, expected_point = -1.0;
+  // Record.
+  std::vector<Sample> samples;
+  std::vector<float> controller_us, cycle_us;  // per cycle [µs]
+  SimArmVector prev_tau[2];
+  double hook_s = 0.0, wall_s = 0.0;  // wall time in the cycle hook, in the loop [s]
+  std::size_t total = 0, done = 0;    // cycles
+  std::vector<std::string> notes;
+
+ private:
+  GainSet forObserverMode(GainSet g) const;  // kPd: without the observer's integral
+  void buildArms();
+  void buildSources();
+  void buildSchedule();
+  void predictStaticResponse();
+  void sendDue(double t);
+  void record(const ControlLoop& l);
+  static void hook(void* user, const ControlLoop& l, std::uint64_t) { static_cast<Impl*>(user)->record(l); }
+};
+
+}  // namespace compliant
