@@ -7,34 +7,16 @@
 #include <fstream>
 #include <random>
 
-#include "compliant/model/kinematics.hpp"
-#include "compliant/model/robot_model.hpp"
-#include "compliant/sim/mujoco_plant.hpp"
-#include "compliant/sim/scenario.hpp"
+#include "support/frank_plant.hpp"
 
 namespace compliant {
 namespace {
 
-const std::string kRoot = COMPLIANT_SOURCE_DIR;
-
-std::vector<ArmDescription> frankArms(std::vector<RobotModel>& models) {
-  std::vector<ArmDescription> arms;
-  for (const char* side : {"left", "right"}) {
-    models.push_back(RobotModel::fromUrdfFile(kRoot + "/models/frank.urdf", std::string(side) + "_base_link",
-                                              std::string(side) + "_tool_frame"));
-    arms.push_back({side, models.back().jointNames()});
-  }
-  return arms;
-}
-
 TEST(SimConsistency, FkAndGravityAgreeAtRandomConfigurations) {
-  std::vector<RobotModel> models;
-  models.reserve(2);
-  PlantOptions po;
-  po.model_path = kRoot + "/models/frank.xml";
-  MujocoPlant plant(po, frankArms(models));
-  const mjModel* m = plant.model();
-  mjData* d = plant.data();
+  const test::FrankPlant f;
+  MujocoPlant& plant = *f.plant;
+  const mjData* d = plant.data();
+  const std::vector<RobotModel>& models = f.models;
   std::mt19937 rng(42);
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<Eigen::VectorXd> q(2);
@@ -61,88 +43,66 @@ TEST(SimConsistency, FkAndGravityAgreeAtRandomConfigurations) {
       }
     }
   }
-  (void)m;
+}
+
+// Sends `tau` to both arms for `cycles` 1 ms steps; false if the plant refused a command.
+bool holdFor(const test::FrankPlant& f, const std::vector<Eigen::VectorXd>& tau, int cycles) {
+  bool accepted = true;
+  for (int k = 0; k < cycles && accepted; ++k) {
+    accepted = f.plant->write(tau);
+    f.plant->advance(0.001);
+  }
+  return accepted;
 }
 
 TEST(SimPlant, SensorReportsKinovaSignAndHoldsUnderGravityCompensation) {
-  std::vector<RobotModel> models;
-  models.reserve(2);
-  PlantOptions po;
-  po.model_path = kRoot + "/models/frank.xml";
-  MujocoPlant plant(po, frankArms(models));
-  plant.reset("home", {});
+  const test::FrankPlant f;
   std::vector<JointState> s(2, JointState(7));
-  std::vector<Eigen::VectorXd> tau(2);
-  ASSERT_TRUE(plant.read(s));
-  for (std::size_t i = 0; i < 2; ++i) {
-    KinematicsData kin(models[i]);
-    kin.compute(s[i].q);
-    tau[i] = kin.gravityTorque();
-    // At rest the link-side torque is the gravity load; Kinova reports its negative.
-    EXPECT_LT((s[i].tau_J + kin.gravityTorque()).norm(), 1e-6);
-  }
+  ASSERT_TRUE(f.plant->read(s));
+  const std::vector<Eigen::VectorXd> g = f.gravity(s);
+  // At rest the link-side torque is the gravity load; Kinova reports its negative.
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_LT((s[i].tau_J + g[i]).norm(), 1e-6);
   const Eigen::VectorXd q0 = s[1].q;
-  for (int k = 0; k < 500; ++k) {
-    ASSERT_TRUE(plant.write(tau));
-    plant.advance(0.001);
-  }
-  ASSERT_TRUE(plant.read(s));
+  ASSERT_TRUE(holdFor(f, g, 500));
+  ASSERT_TRUE(f.plant->read(s));
   EXPECT_LT((s[1].q - q0).norm(), 1e-3);  // pure gravity compensation holds the arm
-  EXPECT_NEAR(plant.time(), 0.5, 1e-9);
-  EXPECT_EQ(plant.warnings(), 0u);
+  EXPECT_NEAR(f.plant->time(), 0.5, 1e-9);
+  EXPECT_EQ(f.plant->warnings(), 0u);
 }
 
 TEST(SimPlant, FrictionResistsAConstantTorqueBelowCoulomb) {
-  std::vector<RobotModel> models;
-  models.reserve(2);
-  PlantOptions po;
-  po.model_path = kRoot + "/models/frank.xml";
-  MujocoPlant plant(po, frankArms(models));
-  plant.reset("home", {});
-  std::vector<JointState> s(2, JointState(7));
-  plant.read(s);
-  std::vector<Eigen::VectorXd> tau(2);
-  for (std::size_t i = 0; i < 2; ++i) {
-    KinematicsData kin(models[i]);
-    kin.compute(s[i].q);
-    tau[i] = kin.gravityTorque();
-  }
+  const test::FrankPlant f;
+  const std::vector<JointState> s0 = f.read();
+  std::vector<Eigen::VectorXd> tau = f.gravity(s0);
   tau[1][0] += 2.0;  // below J1's 3 N·m Coulomb level: the tanh model lets it creep only slowly
-  const double q_start = s[1].q[0];
-  for (int k = 0; k < 1000; ++k) {
-    plant.write(tau);
-    plant.advance(0.001);
-  }
-  plant.read(s);
-  const double creep = std::abs(s[1].q[0] - q_start);
+  holdFor(f, tau, 1000);
+  const std::vector<JointState> s = f.read();
+  const double creep = std::abs(s[1].q[0] - s0[1].q[0]);
   EXPECT_LT(creep, 0.01);  // [rad] in 1 s; a frictionless joint would move ~1 rad
   // The link-side sensor does not see the motor friction: it reads (minus) the torque that reaches the link.
   EXPECT_LT(std::abs(-s[1].tau_J[0] - tau[1][0]), 2.0);
 }
 
-TEST(SimScenarioFile, BadKeyIsNamedWithItsLine) {
+// The ScenarioError a scenario file holding `yaml` raises ("" if it loads).
+std::string scenarioError(const std::string& yaml) {
   const std::string path = "/tmp/compliant_bad_scenario.yaml";
   {
     std::ofstream f(path);
-    f << "name: bad\nduration: 1.0\nplant:\n  friction_scale: abc\n";
+    f << yaml;
   }
   try {
-    loadScenario(path, kRoot);
-    FAIL() << "expected a ScenarioError";
+    loadScenario(path, test::repoRoot());
   } catch (const ScenarioError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(":4: plant.friction_scale"), std::string::npos) << what;
+    return e.what();
   }
-  {
-    std::ofstream f(path);
-    f << "name: bad\nduration: 1.0\narms:\n  left: {target: hold, speed: 3}\n";
-  }
-  try {
-    loadScenario(path, kRoot);
-    FAIL() << "expected a ScenarioError";
-  } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find(":4: arms.left.speed: unknown key"), std::string::npos) << e.what();
-  }
+  return "";
+}
+
+TEST(SimScenarioFile, BadKeyIsNamedWithItsLine) {
+  const std::string bad_number = scenarioError("name: bad\nduration: 1.0\nplant:\n  friction_scale: abc\n");
+  EXPECT_NE(bad_number.find(":4: plant.friction_scale"), std::string::npos) << "expected a ScenarioError: " << bad_number;
+  const std::string bad_key = scenarioError("name: bad\nduration: 1.0\narms:\n  left: {target: hold, speed: 3}\n");
+  EXPECT_NE(bad_key.find(":4: arms.left.speed: unknown key"), std::string::npos) << "expected a ScenarioError: " << bad_key;
 }
 
 }  // namespace

@@ -12,40 +12,22 @@
 
 #include "compliant/control/compliant_controller.hpp"
 #include "compliant/setup/controller_setup.hpp"
-#include "compliant/model/kinematics.hpp"
-#include "compliant/model/robot_model.hpp"
-#include "compliant/sim/mujoco_plant.hpp"
+#include "support/frank_plant.hpp"
 
 namespace compliant {
 namespace {
 
-const std::string kRoot = COMPLIANT_SOURCE_DIR;
-
-struct Frank {
-  std::vector<RobotModel> models;
-  std::unique_ptr<MujocoPlant> plant;
-  explicit Frank(PlantOptions po) {
-    std::vector<ArmDescription> arms;
-    models.reserve(2);
-    for (const char* side : {"left", "right"}) {
-      models.push_back(RobotModel::fromUrdfFile(kRoot + "/models/frank.urdf", std::string(side) + "_base_link",
-                                                std::string(side) + "_tool_frame"));
-      arms.push_back({side, models.back().jointNames()});
-    }
-    plant = std::make_unique<MujocoPlant>(po, arms);
-  }
-};
+using test::FrankPlant;
 
 PlantOptions flexibleOptions() {
-  PlantOptions po;
-  po.model_path = kRoot + "/models/frank.xml";
+  PlantOptions po = test::frankPlantOptions();
   po.flexible_joints = true;  // → models/frank_flexible.xml
   return po;
 }
 
 TEST(PlantFlexible, LoadsWithRotorsSpringsAndMotorsOnTheRotors) {
-  EXPECT_EQ(plantModelPath(flexibleOptions()), kRoot + "/models/frank_flexible.xml");
-  Frank f(flexibleOptions());
+  EXPECT_EQ(plantModelPath(flexibleOptions()), test::repoPath("models/frank_flexible.xml"));
+  const FrankPlant f(flexibleOptions());
   const MujocoPlant& p = *f.plant;
   ASSERT_TRUE(p.flexible());
   const mjModel* m = p.model();
@@ -64,12 +46,10 @@ TEST(PlantFlexible, LoadsWithRotorsSpringsAndMotorsOnTheRotors) {
     }
   }
   // Rigid is still the default, and asking for flexible on a rigid MJCF is an error naming the key.
-  PlantOptions rigid_as_flexible;
-  rigid_as_flexible.model_path = kRoot + "/models/frank.xml";
-  rigid_as_flexible.flexible_joints = true;
-  rigid_as_flexible.flexible_model_path = kRoot + "/models/frank.xml";
+  PlantOptions rigid_as_flexible = flexibleOptions();
+  rigid_as_flexible.flexible_model_path = test::repoPath("models/frank.xml");
   try {
-    Frank bad(rigid_as_flexible);
+    const FrankPlant bad(rigid_as_flexible);
     FAIL() << "expected a SimError";
   } catch (const SimError& e) {
     EXPECT_NE(std::string(e.what()).find("plant.flexible_joints"), std::string::npos) << e.what();
@@ -77,12 +57,10 @@ TEST(PlantFlexible, LoadsWithRotorsSpringsAndMotorsOnTheRotors) {
 }
 
 TEST(PlantFlexible, KinematicsAndGravityOfTheLinksMatchTheUrdf) {
-  Frank f(flexibleOptions());
-  MujocoPlant& p = *f.plant;
-  p.reset("home", {});
+  const FrankPlant f(flexibleOptions());
+  const MujocoPlant& p = *f.plant;
   for (std::size_t i = 0; i < 2; ++i) {
-    std::vector<JointState> s(2, JointState(7));
-    p.read(s);
+    const std::vector<JointState> s = f.read();
     KinematicsData kin(f.models[i]);
     kin.compute(s[i].q);
     const Eigen::Isometry3d tool = f.models[i].basePoseInRoot() * kin.tipPose();
@@ -98,11 +76,10 @@ TEST(PlantFlexible, KinematicsAndGravityOfTheLinksMatchTheUrdf) {
 }
 
 TEST(PlantFlexible, SensorReadsTheSpringTorque) {
-  Frank f(flexibleOptions());
+  const FrankPlant f(flexibleOptions());
   MujocoPlant& p = *f.plant;
   const mjModel* m = p.model();
   mjData* d = p.data();
-  p.reset("home", {});
   std::vector<JointState> s(2, JointState(7));
   std::vector<Eigen::VectorXd> u(2);
   double worst = 0.0, worst_passive = 0.0, largest = 0.0;
@@ -137,11 +114,10 @@ TEST(PlantFlexible, SensorReadsTheSpringTorque) {
 }
 
 TEST(PlantFlexible, AtRestUnderGravityTheDeflectionIsGravityOverStiffness) {
-  Frank f(flexibleOptions());
+  const FrankPlant f(flexibleOptions());
   MujocoPlant& p = *f.plant;
   const mjModel* m = p.model();
   mjData* d = p.data();
-  p.reset("home", {});
   // Unload the springs (θ = q) and hold the motors at g(q₀): the links sag until the springs carry them.
   std::vector<Eigen::VectorXd> u(2, Eigen::VectorXd(7));
   for (std::size_t i = 0; i < 2; ++i) {
@@ -156,8 +132,7 @@ TEST(PlantFlexible, AtRestUnderGravityTheDeflectionIsGravityOverStiffness) {
     p.write(u);
     p.advance(0.001);
   }
-  std::vector<JointState> s(2, JointState(7));
-  p.read(s);
+  const std::vector<JointState> s = f.read();
   for (std::size_t i = 0; i < 2; ++i) {
     const PlantArm& a = p.arm(i);
     KinematicsData kin(f.models[i]);
@@ -186,9 +161,7 @@ struct Hold {
 // config/frank.yaml in `profile`, `options` changed by `tweak`; `s` holds the state read at the start.
 struct ControlledFrank {
   ControlledFrank(bool flexible, const std::string& profile, void (*tweak)(ControllerOptions&, bool), bool flag)
-      : f(plantOptions(flexible)), setup(loadControllerSetup(kRoot + "/config/frank.yaml")), s(2, JointState(7)) {
-    f.plant->reset("home", {});
-    f.plant->read(s);
+      : f(plantOptions(flexible)), setup(loadControllerSetup(test::repoPath("config/frank.yaml"))), s(f.read()) {
     for (std::size_t i = 0; i < 2; ++i) {
       const ArmSetup& arm = setup.arm(f.plant->arms()[i].name);
       options.push_back(arm.options);
@@ -197,13 +170,12 @@ struct ControlledFrank {
     }
   }
   static PlantOptions plantOptions(bool flexible) {
-    PlantOptions po;
-    po.model_path = kRoot + "/models/frank.xml";
+    PlantOptions po = test::frankPlantOptions();
     po.flexible_joints = flexible;
     po.torque_noise_std = 0.02;
     return po;
   }
-  Frank f;
+  FrankPlant f;
   ControllerSetup setup;
   std::vector<ControllerOptions> options;
   std::vector<std::unique_ptr<CompliantController>> ctl;

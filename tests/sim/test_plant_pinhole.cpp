@@ -13,18 +13,16 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "compliant/model/robot_model.hpp"
-#include "compliant/sim/mujoco_plant.hpp"
+#include "support/frank_plant.hpp"
 
 namespace compliant {
 namespace {
 
-const std::string kRoot = COMPLIANT_SOURCE_DIR;
 constexpr double kFullDepth = 0.0302;  // [m] shaft length below the head: the head rests on the block
 
 std::string modelPath() {
   const char* env = std::getenv("COMPLIANT_PINHOLE_MODEL");
-  return env && *env ? std::string(env) : kRoot + "/models/frank.xml";
+  return env && *env ? std::string(env) : test::repoPath("models/frank.xml");
 }
 
 struct PushResult {
@@ -37,19 +35,11 @@ struct PushResult {
 
 // lateral: hole moved by this in world x [m]; tilt: pin rotated about the tool x axis [rad].
 PushResult push(double lateral, double tilt, double seconds = 6.0) {
-  std::vector<RobotModel> models;
-  std::vector<ArmDescription> arms;
-  models.reserve(2);
-  for (const char* side : {"left", "right"}) {
-    models.push_back(RobotModel::fromUrdfFile(kRoot + "/models/frank.urdf", std::string(side) + "_base_link",
-                                              std::string(side) + "_tool_frame"));
-    arms.push_back({side, models.back().jointNames()});
-  }
   PlantOptions po;
   po.model_path = modelPath();
   po.friction_scale = 0.0;  // the contact is under test: no joint friction to bend the Cartesian spring
-  MujocoPlant plant(po, arms);
-  plant.reset("home", {});
+  const test::FrankPlant frank(po);
+  MujocoPlant& plant = *frank.plant;
   plant.offsetBody("hole_block", Eigen::Vector3d(lateral, 0.0, 0.0));
   const mjModel* m = plant.model();
   mjData* d = plant.data();

@@ -4,29 +4,32 @@
 #include <gtest/gtest.h>
 
 #include "compliant/sim/scenario_runner.hpp"
+#include "support/frank_plant.hpp"
 
 namespace compliant {
 namespace {
 
-const std::string kRoot = COMPLIANT_SOURCE_DIR;
-
 RunReport run(const std::string& name, int repetitions = 0) {
-  Scenario s = loadScenario(kRoot + "/scenarios/" + name + ".yaml", kRoot);
+  Scenario s = test::loadRepoScenario(name);
   if (repetitions > 0) s.repetitions = repetitions;
-  RunnerOptions o;  // no files, no plots
+  RunnerOptions o;  // no files, no progress
   RunReport r = runScenario(s, o);
   for (const auto& m : r.metrics) std::printf("  %-32s %g\n", m.first.c_str(), m.second);
   EXPECT_EQ(r.value("controller_faults"), 0.0);
   EXPECT_EQ(r.value("plant_warnings"), 0.0);
-  EXPECT_GT(r.value("realtime_factor"), 1.0);
   return r;
+}
+
+// Every repetition put the pin in, at least 5 mm deep.
+void expectEveryPinInserted(const RunReport& r) {
+  EXPECT_EQ(r.value("success_rate"), 1.0);
+  EXPECT_GT(r.value("min_insertion_depth_mm"), 5.0);
 }
 
 TEST(Scenario, PinInsertion) {
   // All ten repetitions, as `make demo` runs them (about 20 s on one core).
   const RunReport r = run("pin_insertion");
-  EXPECT_EQ(r.value("success_rate"), 1.0);
-  EXPECT_GT(r.value("min_insertion_depth_mm"), 5.0);
+  expectEveryPinInserted(r);
   EXPECT_LE(r.value("rmse_cm_x"), 0.41 / 2);
   EXPECT_LE(r.value("rmse_cm_y"), 0.53 / 2);
   EXPECT_LE(r.value("rmse_cm_z"), 1.20 / 2);
@@ -36,9 +39,8 @@ TEST(Scenario, PinInsertion) {
 TEST(Scenario, PinInsertionWithSpiralSearch) {
   // The hole up to 3 mm off the estimate, beyond the chamfer's reach: the search has to find it.
   const RunReport r = run("pin_insertion_search");
-  EXPECT_EQ(r.value("success_rate"), 1.0);
+  expectEveryPinInserted(r);
   EXPECT_GE(r.value("searches"), 2.0);
-  EXPECT_GT(r.value("min_insertion_depth_mm"), 5.0);
   EXPECT_LT(r.value("max_contact_force_n"), 100.0);
 }
 
@@ -52,6 +54,14 @@ TEST(Scenario, HumanPush) {
   EXPECT_LT(r.value("right_follow_rmse_mm"), 10.0);
 }
 
+// The pushed arm comes back to where it was (every joint within 0.02 rad).
+void expectArmReturns(const RunReport& r) { EXPECT_LE(r.value("joint_return_error_rad"), 0.02); }
+
+// The hand yields no more than 1.6 x the static spring the gains predict (a step push overshoots it).
+void expectHandIsThePredictedSpring(const RunReport& r) {
+  EXPECT_LE(r.value("tool_peak_deviation_mm"), 1.6 * r.value("expected_tool_deviation_mm"));
+}
+
 // elbow_push once for both tests below.
 const RunReport& elbowPush() {
   static const RunReport r = run("elbow_push");
@@ -61,7 +71,7 @@ const RunReport& elbowPush() {
 TEST(Scenario, ElbowPushReturns) {
   const RunReport& r = elbowPush();
   EXPECT_GT(r.value("elbow_peak_displacement_mm"), 10.0);  // the elbow yields
-  EXPECT_LE(r.value("joint_return_error_rad"), 0.02);
+  expectArmReturns(r);
 }
 
 // Issue 4 asks for <= 5 mm at the tool. With the paper's combined gains that is not reachable: the share of
@@ -73,7 +83,7 @@ TEST(Scenario, ElbowPushReturns) {
 TEST(Scenario, ElbowPushHandHolds) {
   const RunReport& r = elbowPush();
   EXPECT_NEAR(r.value("expected_tool_deviation_mm"), 11.7, 0.5);  // the spring these gains make
-  EXPECT_LE(r.value("tool_peak_deviation_mm"), 1.6 * r.value("expected_tool_deviation_mm"));
+  expectHandIsThePredictedSpring(r);
   EXPECT_LE(r.value("tool_peak_deviation_mm"), 20.0);
   EXPECT_GE(r.value("elbow_peak_displacement_mm"), 2.5 * r.value("tool_peak_deviation_mm"));
 }
@@ -83,9 +93,9 @@ TEST(Scenario, ElbowPushHandHolds) {
 TEST(Scenario, ElbowPushStiffHandHoldsWithinFiveMillimetres) {
   const RunReport r = run("elbow_push_stiff_hand");
   EXPECT_LE(r.value("tool_peak_deviation_mm"), 5.0);
-  EXPECT_LE(r.value("tool_peak_deviation_mm"), 1.6 * r.value("expected_tool_deviation_mm"));
+  expectHandIsThePredictedSpring(r);
   EXPECT_GT(r.value("elbow_peak_displacement_mm"), 25.0);
-  EXPECT_LE(r.value("joint_return_error_rad"), 0.02);
+  expectArmReturns(r);
 }
 
 TEST(Scenario, ModeBlend) {

@@ -13,11 +13,10 @@
 
 #include "compliant/sim/scenario_runner.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/frank_plant.hpp"
 
 namespace compliant {
 namespace {
-
-const std::string kRoot = COMPLIANT_SOURCE_DIR;
 
 // Runs `skip` cycles uncounted, then counts the allocations of the next `cycles` cycles.
 struct Counted {
@@ -27,7 +26,7 @@ struct Counted {
 };
 Counted allocationsDuring(const std::string& name, std::size_t skip, std::size_t cycles) {
   Counted c;
-  c.scenario = std::make_unique<Scenario>(loadScenario(kRoot + "/scenarios/" + name + ".yaml", kRoot));
+  c.scenario = std::make_unique<Scenario>(test::loadRepoScenario(name));
   c.run = std::make_unique<ScenarioRun>(*c.scenario, 0);
   EXPECT_EQ(c.run->advance(skip), skip);
   std::size_t ran = 0;
