@@ -11,7 +11,7 @@ BUILD ?= build
 ASAN_BUILD ?= build-asan
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
-  -DCOMPLIANT_BUILD_TESTS=ON -DCOMPLIANT_BUILD_BENCH=ON -DCOMPLIANT_BUILD_SIM=ON
+  -DCOMPLIANT_BUILD_TESTS=ON -DCOMPLIANT_BUILD_BENCH=ON -DCOMPLIANT_BUILD_SIM=ON -DCOMPLIANT_WERROR=ON
 
 # Debian packages the build, the tests and the demo need: one list per layer in deps/*.txt
 # (ros/debian-packages.txt adds ROS 1 when that layer is present).
@@ -41,7 +41,7 @@ unit-test: build
 # ASan + UBSan build of the unit tests (label "unit"); no benchmarks, no simulator scenarios.
 asan-test:
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOMPLIANT_SANITIZE=ON \
-	  -DCOMPLIANT_BUILD_BENCH=OFF -DPython3_EXECUTABLE=/usr/bin/python3
+	  -DCOMPLIANT_BUILD_BENCH=OFF -DPython3_EXECUTABLE=/usr/bin/python3 -DCOMPLIANT_WERROR=ON
 	cmake --build $(ASAN_BUILD) -j$(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j$(JOBS) -L unit --timeout 600

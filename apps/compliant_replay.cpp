@@ -31,8 +31,8 @@ void writeHeader(std::ostream& out, std::size_t n) {
 
 void writeRow(std::ostream& out, double time, const ControlOutput& o, const compliant::FrictionObserver& obs) {
   out << time;
-  for (const Eigen::VectorXd* v :
-       {&o.tau, &o.tau_joint, &o.tau_task, &o.tau_friction, &o.gravity, &obs.nominalPosition(), &obs.nominalVelocity()}) {
+  for (const Eigen::VectorXd* v : {&o.tau, &o.tau_joint, &o.tau_task, &o.tau_friction, &o.gravity,
+                                   &obs.nominalPosition(), &obs.nominalVelocity()}) {
     for (Eigen::Index i = 0; i < v->size(); ++i) out << ',' << (*v)[i];
   }
   out << ',' << compliant::toString(o.status) << '\n';
@@ -118,8 +118,8 @@ int main(int argc, char** argv) {
       previous_time = time;
       ++rows;
     }
-    std::cout << "replayed " << rows << " rows of " << input << " through arm '" << arm.name << "' → " << output
-              << " (" << controller.faultCount() << " faulty rows)\n";
+    std::cout << "replayed " << rows << " rows of " << input << " through arm '" << arm.name << "' → " << output << " ("
+              << controller.faultCount() << " faulty rows)\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "compliant_replay: " << e.what() << '\n';

@@ -34,8 +34,8 @@
 #include <string>
 #include <vector>
 
-#include "compliant/setup/controller_setup.hpp"
 #include "compliant/model/robot_model.hpp"
+#include "compliant/setup/controller_setup.hpp"
 #include "compliant/sim/mujoco_plant.hpp"
 #ifdef COMPLIANT_HAVE_RENDERER
 #include "compliant/sim/renderer.hpp"
@@ -51,7 +51,8 @@ struct LoggedPose {
 };
 
 // The rows of run `run` in DIR/log.csv (columns run, t, <arm>.q.<j>). Empty if the file or columns are missing.
-std::vector<LoggedPose> readLoggedPoses(const std::string& path, int run, const std::vector<compliant::ArmDescription>& arms) {
+std::vector<LoggedPose> readLoggedPoses(const std::string& path, int run,
+                                        const std::vector<compliant::ArmDescription>& arms) {
   std::vector<LoggedPose> rows;
   std::ifstream f(path);
   std::string line;
@@ -124,7 +125,8 @@ int renderSnapshots(const compliant::Scenario& s, const compliant::RunReport& re
 #ifndef COMPLIANT_HAVE_RENDERER
   (void)s;
   (void)rep;
-  std::cerr << "compliant_sim: --render: built without EGL/libpng (libegl-dev libopengl-dev libpng-dev); no snapshots\n";
+  std::cerr
+      << "compliant_sim: --render: built without EGL/libpng (libegl-dev libopengl-dev libpng-dev); no snapshots\n";
   return 0;
 #else
   std::unique_ptr<compliant::Renderer> renderer;

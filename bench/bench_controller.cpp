@@ -14,8 +14,8 @@ namespace compliant {
 namespace {
 
 const std::string kRoot = COMPLIANT_SOURCE_DIR;
-const Eigen::VectorXd kHome = (Eigen::VectorXd(7) << 0, 0.26179939, 3.14159265, -2.26892803, 0, 0.95993109,
-                               1.57079633).finished();
+const Eigen::VectorXd kHome =
+    (Eigen::VectorXd(7) << 0, 0.26179939, 3.14159265, -2.26892803, 0, 0.95993109, 1.57079633).finished();
 
 // A state that moves a little every call, so no branch sees the same numbers twice.
 void wiggle(std::int64_t k, JointState& state, JointTarget& target) {

@@ -4,8 +4,8 @@
 // Also a baseline: the two controller updates alone, so the runtime's own overhead reads as the difference.
 #include <benchmark/benchmark.h>
 
-#include "support/frank_rig.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/frank_rig.hpp"
 
 namespace compliant {
 namespace {
@@ -25,7 +25,8 @@ void BM_LoopCycleFrankNoPhysics(benchmark::State& bench) {
   for (int k = 1; k <= 10; ++k) {
     JointTrajectoryPoint p;
     p.time_from_start = 0.5 * k;
-    for (Eigen::Index j = 0; j < 7; ++j) p.positions.push_back(q0[j] + 0.05 * std::sin(0.3 * k + static_cast<double>(j)));
+    for (Eigen::Index j = 0; j < 7; ++j)
+      p.positions.push_back(q0[j] + 0.05 * std::sin(0.3 * k + static_cast<double>(j)));
     p.velocities.assign(7, 0.0);
     p.accelerations.assign(7, 0.0);
     traj.points.push_back(p);

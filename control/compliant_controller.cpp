@@ -109,8 +109,8 @@ bool CompliantController::inputsValid(const JointState& state, const JointTarget
   if (state.q.size() != n || state.dq.size() != n || state.tau_J.size() != n || target.q.size() != n ||
       target.dq.size() != n) {
     out_.status = ControlStatus::kBadSize;
-  } else if (!state.q.allFinite() || !state.dq.allFinite() || !state.tau_J.allFinite() ||
-             !target.q.allFinite() || !target.dq.allFinite()) {
+  } else if (!state.q.allFinite() || !state.dq.allFinite() || !state.tau_J.allFinite() || !target.q.allFinite() ||
+             !target.dq.allFinite()) {
     out_.status = ControlStatus::kNonFiniteInput;
   } else if (!(dt > 0.0) || !std::isfinite(dt)) {
     out_.status = ControlStatus::kBadPeriod;
@@ -202,9 +202,9 @@ void CompliantController::evaluateKinematics(const JointState& state, const Join
   if (feedback_pass) {
     // The task term looks at the link: with a motor-angle estimate, the link angle it implies.
     if (plan_.task_at_link_angle) link_fb_ = q_fb - tau_link_.cwiseQuotient(options_.joint_stiffness);
-    kin_fb_.compute(plan_.task_at_link_angle ? link_fb_ : q_fb,
-                    KinematicsData::kPose | KinematicsData::kJacobian |
-                        (gravity_on_feedback ? KinematicsData::kGravity : 0u));
+    kin_fb_.compute(
+        plan_.task_at_link_angle ? link_fb_ : q_fb,
+        KinematicsData::kPose | KinematicsData::kJacobian | (gravity_on_feedback ? KinematicsData::kGravity : 0u));
   }
   if (task_active) {
     kin_des_.compute(target.q, (desired_jacobian ? KinematicsData::kJacobian : 0u) |
@@ -236,8 +236,8 @@ void CompliantController::jointImpedance(const GainSet& gains, const Eigen::Vect
   }
 }
 
-void CompliantController::taskImpedance(const GainSet& gains, const Eigen::VectorXd& dq_fb,
-                                        const JointTarget& target, bool desired_jacobian) {
+void CompliantController::taskImpedance(const GainSet& gains, const Eigen::VectorXd& dq_fb, const JointTarget& target,
+                                        bool desired_jacobian) {
   const Jacobian& J = kin_fb_.jacobian();
   const Vector6d e = poseError(kin_fb_.tipPose(), kin_des_.tipPose(), options_.orientation_error);
   Vector6d velocity_error = J.lazyProduct(dq_fb);

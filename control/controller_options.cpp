@@ -13,7 +13,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 void requireSize(const Eigen::VectorXd& v, Eigen::Index n, const std::string& name) {
   if (v.size() != n) {
     throw InvalidArgument(name + ": expected " + std::to_string(n) + " entries (one per joint), got " +
-                                std::to_string(v.size()));
+                          std::to_string(v.size()));
   }
 }
 
@@ -21,8 +21,7 @@ void requirePositive(const Eigen::VectorXd& v, const std::string& name, bool all
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (!(allow_zero ? v[i] >= 0.0 : v[i] > 0.0)) {  // also rejects NaN
       throw InvalidArgument(name + "[" + std::to_string(i) + "]: expected a " +
-                                  (allow_zero ? "non-negative" : "positive") + " value, got " +
-                                  std::to_string(v[i]));
+                            (allow_zero ? "non-negative" : "positive") + " value, got " + std::to_string(v[i]));
     }
   }
 }
@@ -71,16 +70,16 @@ ControllerOptions completeOptions(ControllerOptions o, const RobotModel& model) 
 }
 
 bool validGains(const GainSet& g) {
-  return g.gravity_scale >= 0.0 && g.gravity_scale <= 1.0 && g.joint_stiffness.allFinite() && g.joint_damping.allFinite() && g.task_stiffness.allFinite() &&
-         g.task_damping.allFinite() && g.observer_gain.allFinite() && g.observer_proportional.allFinite() &&
-         g.observer_integral.allFinite();
+  return g.gravity_scale >= 0.0 && g.gravity_scale <= 1.0 && g.joint_stiffness.allFinite() &&
+         g.joint_damping.allFinite() && g.task_stiffness.allFinite() && g.task_damping.allFinite() &&
+         g.observer_gain.allFinite() && g.observer_proportional.allFinite() && g.observer_integral.allFinite();
 }
 
 const GainSet& checkedGains(const GainSet& g, const RobotModel& model) {
   const auto n = static_cast<Eigen::Index>(model.dof());
   if (g.dof() != n || !g.sameShape(g)) {
     throw InvalidArgument("gains: expected " + std::to_string(n) + " entries per joint vector, got " +
-                                std::to_string(g.dof()));
+                          std::to_string(g.dof()));
   }
   if (!validGains(g)) throw InvalidArgument("gains: every gain must be finite, gravity_scale in [0, 1]");
   return g;

@@ -7,8 +7,8 @@ namespace compliant {
 
 SlidingWindowIntegral::SlidingWindowIntegral(Eigen::Index channels, double window, double nominal_dt)
     : window_(window),
-      samples_(Eigen::MatrixXd::Zero(
-          channels, window > 0.0 ? static_cast<Eigen::Index>(std::ceil(window / nominal_dt)) + 1 : 1)),
+      samples_(Eigen::MatrixXd::Zero(channels,
+                                     window > 0.0 ? static_cast<Eigen::Index>(std::ceil(window / nominal_dt)) + 1 : 1)),
       periods_(Eigen::VectorXd::Zero(samples_.cols())),
       sum_(Eigen::VectorXd::Zero(channels)) {}
 

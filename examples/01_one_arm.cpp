@@ -12,18 +12,18 @@ int main(int argc, char** argv) {
   compliant::CompliantController controller(arm.model, arm.options, arm.profile("combined"));
   controller.setBlendProfiles(arm.profile("joint"), arm.profile("task"));
 
-  compliant::JointState state(7);   // q [rad], dq [rad/s], tau_J [N·m] as the robot reports them
-  compliant::JointTarget target(7); // q*, dq*, ddq* from a trajectory or a stream
+  compliant::JointState state(7);                  // q [rad], dq [rad/s], tau_J [N·m] as the robot reports them
+  compliant::JointTarget target(7);                // q*, dq*, ddq* from a trajectory or a stream
   state.q << 0, 0.26, 3.14, -2.27, 0, 0.96, 1.57;  // robot.read(state)
   // A robot at rest: its torque sensors read the gravity load (with Kinova's sign, the negative of it).
   compliant::KinematicsData kinematics(arm.model);
   kinematics.compute(state.q);
   state.tau_J = arm.options.torque_sensor_sign * kinematics.gravityTorque();
-  target.q = state.q;                                // hold where the arm is
+  target.q = state.q;  // hold where the arm is
   controller.start(state);
 
   for (int k = 0; k < 2000; ++k) {
-    if (k == 1000) controller.setBlend(1.0, 0.5);   // towards task-only compliance over 0.5 s
+    if (k == 1000) controller.setBlend(1.0, 0.5);  // towards task-only compliance over 0.5 s
     const compliant::ControlOutput& out = controller.update(state, target, 0.001);
     if (compliant::isFault(out.status)) std::printf("fault: %s\n", compliant::toString(out.status));
     // robot.write(out.tau); robot.read(state);

@@ -1,11 +1,11 @@
 #include "compliant/model/robot_model.hpp"
 
+#include <urdf_parser/urdf_parser.h>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/jntarray.hpp>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
-#include <urdf_parser/urdf_parser.h>
 
 #include <fstream>
 #include <limits>
@@ -108,7 +108,8 @@ RobotModel RobotModel::fromUrdfString(const std::string& urdf_xml, const std::st
       case urdf::Joint::PRISMATIC: model.joint_kinds_.push_back(JointKind::kPrismatic); break;
       case urdf::Joint::REVOLUTE: model.joint_kinds_.push_back(JointKind::kRevolute); break;
       default:
-        throw ModelError("joint '" + joint->name + "' has a type this library does not support "
+        throw ModelError("joint '" + joint->name +
+                         "' has a type this library does not support "
                          "(expected revolute, continuous or prismatic)");
     }
     const bool continuous = joint->type == urdf::Joint::CONTINUOUS;

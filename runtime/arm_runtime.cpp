@@ -34,15 +34,14 @@ FollowerConfig followerConfigFor(const RobotModel& model, std::size_t max_points
 }
 
 namespace {
-FollowerConfig checkedConfig(FollowerConfig config, const CompliantController& controller,
-                             const std::string& name) {
+FollowerConfig checkedConfig(FollowerConfig config, const CompliantController& controller, const std::string& name) {
   const auto& joints = controller.model().jointNames();
   if (config.joint_names != joints) {
     std::string expected, got;
     for (const auto& j : joints) expected += (expected.empty() ? "" : ", ") + j;
     for (const auto& j : config.joint_names) got += (got.empty() ? "" : ", ") + j;
-    throw RuntimeError("ArmRuntime '" + name + "': follower joints must be the controller's: expected [" +
-                       expected + "], got [" + got + "]");
+    throw RuntimeError("ArmRuntime '" + name + "': follower joints must be the controller's: expected [" + expected +
+                       "], got [" + got + "]");
   }
   return config;
 }
@@ -112,9 +111,9 @@ std::uint64_t ArmRuntime::sendSetpoint(const StreamSetpoint& setpoint) {
 std::uint64_t ArmRuntime::sendGains(const GainSet& gains, double ramp_time) {
   const GainSet& shape = controller_->activeGains();
   if (gains.dof() != shape.dof() || !gains.sameShape(shape)) {
-    throw RuntimeError("arm '" + name_ + "': gains: expected every per-joint gain with " +
-                       std::to_string(shape.dof()) + " entries, got joint_stiffness with " +
-                       std::to_string(gains.dof()) + " (or another field of a different size)");
+    throw RuntimeError("arm '" + name_ + "': gains: expected every per-joint gain with " + std::to_string(shape.dof()) +
+                       " entries, got joint_stiffness with " + std::to_string(gains.dof()) +
+                       " (or another field of a different size)");
   }
   GainCommand& draft = gains_.draft();
   draft.gains = gains;  // same shape: no reallocation of the slot

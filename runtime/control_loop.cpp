@@ -1,7 +1,6 @@
 #include "compliant/runtime/control_loop.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 namespace compliant {
@@ -185,10 +184,7 @@ StopReason ControlLoop::runImpl(std::uint64_t max_cycles) {
   const bool wall = hw_->clockKind() == ClockKind::kWall;
   if (!realtime_prepared_ && (wall || options_.realtime_on_simulated)) {
     realtime_ = prepareRealtimeThread(options_.realtime);
-    realtime_prepared_ = true;
-    if (!realtime_.notice.empty() && options_.print_realtime_notice) {
-      std::fprintf(stderr, "[compliant runtime] notice: %s\n", realtime_.notice.c_str());
-    }
+    realtime_prepared_ = true;  // what was refused is in stats().realtime.notice, for the app to report
   }
   std::int64_t next_ns = monotonicNanos();
   std::int64_t last_wake_ns = -1;

@@ -22,7 +22,7 @@ Eigen::VectorXd orDefault(const Eigen::VectorXd& v, Eigen::Index n, double fill,
   if (v.size() == 0) return Eigen::VectorXd::Constant(n, fill);
   if (v.size() != n) {
     throw InvalidArgument("MockHardware: " + what + ": expected " + std::to_string(n) + " values, got " +
-                                std::to_string(v.size()));
+                          std::to_string(v.size()));
   }
   return v;
 }

@@ -49,8 +49,8 @@ RealtimeReport prepareRealtimeThread(const RealtimeSettings& settings) {
   }
   if (settings.fifo_scheduling) {
     sched_param param{};
-    param.sched_priority = std::clamp(settings.priority, sched_get_priority_min(SCHED_FIFO),
-                                      sched_get_priority_max(SCHED_FIFO));
+    param.sched_priority =
+        std::clamp(settings.priority, sched_get_priority_min(SCHED_FIFO), sched_get_priority_max(SCHED_FIFO));
     const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
     if (err == 0) {
       report.fifo = true;

@@ -26,8 +26,8 @@ void writeCsvHeader(std::ostream& out, const std::vector<std::string>& arm_names
     for (const char* v : kVectorNames) {
       for (std::size_t j = 0; j < dofs[a]; ++j) out << ',' << arm_names[a] << '.' << v << '.' << j;
     }
-    out << ',' << arm_names[a] << ".status," << arm_names[a] << ".mode," << arm_names[a] << ".goal,"
-        << arm_names[a] << ".stale";
+    out << ',' << arm_names[a] << ".status," << arm_names[a] << ".mode," << arm_names[a] << ".goal," << arm_names[a]
+        << ".stale";
   }
   out << '\n';
 }

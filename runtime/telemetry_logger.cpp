@@ -6,7 +6,10 @@ namespace compliant {
 
 TelemetryLogger::TelemetryLogger(ControlLoop& loop, const std::string& csv_path, std::string fault_prefix,
                                  double poll_period)
-    : loop_(&loop), out_(csv_path), fault_prefix_(std::move(fault_prefix)), poll_period_(poll_period),
+    : loop_(&loop),
+      out_(csv_path),
+      fault_prefix_(std::move(fault_prefix)),
+      poll_period_(poll_period),
       arm_names_(loop.armNames()) {
   if (!out_) throw RuntimeError("TelemetryLogger: cannot open '" + csv_path + "' for writing");
   out_.precision(10);

@@ -38,8 +38,8 @@ void LatencyHistogram::clear() {
 std::int64_t LatencyHistogram::percentile(double p) const {
   if (count_ == 0) return 0;
   p = std::clamp(p, 0.0, 100.0);
-  const auto rank = std::max<std::uint64_t>(
-      1, static_cast<std::uint64_t>(std::ceil(p / 100.0 * static_cast<double>(count_) - 1e-9)));
+  const auto rank =
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(p / 100.0 * static_cast<double>(count_) - 1e-9)));
   std::uint64_t seen = 0;
   for (std::size_t b = 0; b + 1 < counts_.size(); ++b) {
     seen += counts_[b];

@@ -30,30 +30,36 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
     o.torque_rate_limit = r.number(v, key("torque_rate_limit"), 1e-3, kInf);
   }
   if (auto v = get("gravity_source"); v.IsDefined()) {
-    o.gravity_source = r.choice<GravitySource>(v, key("gravity_source"), {{"controller", GravitySource::kController},
-                                                                         {"driver", GravitySource::kDriver},
-                                                                         {"none", GravitySource::kNone}});
+    o.gravity_source = r.choice<GravitySource>(v, key("gravity_source"),
+                                               {{"controller", GravitySource::kController},
+                                                {"driver", GravitySource::kDriver},
+                                                {"none", GravitySource::kNone}});
   }
   if (auto v = get("gravity_at"); v.IsDefined()) {
     o.gravity_at = r.choice<GravityConfiguration>(
-        v, key("gravity_at"), {{"measured", GravityConfiguration::kMeasured}, {"desired", GravityConfiguration::kDesired}});
+        v, key("gravity_at"),
+        {{"measured", GravityConfiguration::kMeasured}, {"desired", GravityConfiguration::kDesired}});
   }
   if (auto v = get("feedback"); v.IsDefined()) {
-    o.feedback = r.choice<Feedback>(v, key("feedback"), {{"nominal", Feedback::kNominal}, {"measured", Feedback::kMeasured}});
+    o.feedback =
+        r.choice<Feedback>(v, key("feedback"), {{"nominal", Feedback::kNominal}, {"measured", Feedback::kMeasured}});
   }
   if (auto obs = get("observer"); obs.IsDefined()) {
     const std::string ok = key("observer");
     if (auto v = r.child(obs, ok, "enabled", false); v.IsDefined()) o.observer_enabled = r.boolean(v, ok + ".enabled");
-    if (auto v = r.child(obs, ok, "window", false); v.IsDefined()) o.observer_window = r.number(v, ok + ".window", 0, 60);
+    if (auto v = r.child(obs, ok, "window", false); v.IsDefined())
+      o.observer_window = r.number(v, ok + ".window", 0, 60);
     if (auto v = r.child(obs, ok, "integral_clamp", false); v.IsDefined()) {
       o.observer_integral_clamp = r.number(v, ok + ".integral_clamp", 0, 10);
     }
   }
-  if (auto v = get("flexible_joint_offset"); v.IsDefined()) o.flexible_joint_offset = r.boolean(v, key("flexible_joint_offset"));
+  if (auto v = get("flexible_joint_offset"); v.IsDefined())
+    o.flexible_joint_offset = r.boolean(v, key("flexible_joint_offset"));
   if (auto v = get("motor_angle_from_torque"); v.IsDefined()) {
     o.motor_angle_from_torque = r.boolean(v, key("motor_angle_from_torque"));
   }
-  if (auto v = get("joint_stiffness"); v.IsDefined()) o.joint_stiffness = r.vector(v, key("joint_stiffness"), n, 1.0, 1e7);
+  if (auto v = get("joint_stiffness"); v.IsDefined())
+    o.joint_stiffness = r.vector(v, key("joint_stiffness"), n, 1.0, 1e7);
   if ((o.flexible_joint_offset || o.motor_angle_from_torque) && o.joint_stiffness.size() == 0) {
     r.fail(node, key("joint_stiffness"), "required when flexible_joint_offset or motor_angle_from_torque is true");
   }
@@ -62,14 +68,16 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
         v, key("orientation_error"),
         {{"rotation_vector", OrientationError::kRotationVector}, {"quaternion", OrientationError::kQuaternion}});
   }
-  if (auto v = get("velocity_feedforward"); v.IsDefined()) o.velocity_feedforward = r.boolean(v, key("velocity_feedforward"));
+  if (auto v = get("velocity_feedforward"); v.IsDefined())
+    o.velocity_feedforward = r.boolean(v, key("velocity_feedforward"));
   if (auto v = get("max_joint_damping_torque"); v.IsDefined()) {
     o.max_joint_damping_torque = r.vector(v, key("max_joint_damping_torque"), n, 1e-6, kInf);
   }
   if (auto v = get("max_task_damping_wrench"); v.IsDefined()) {
     o.max_task_damping_wrench = r.vector(v, key("max_task_damping_wrench"), 6, 1e-6, kInf);
   }
-  if (auto v = get("null_space_projection"); v.IsDefined()) o.null_space_projection = r.boolean(v, key("null_space_projection"));
+  if (auto v = get("null_space_projection"); v.IsDefined())
+    o.null_space_projection = r.boolean(v, key("null_space_projection"));
   if (auto v = get("null_space_regularization"); v.IsDefined()) {
     o.null_space_regularization = r.number(v, key("null_space_regularization"), 1e-6, 10);
   }
@@ -77,11 +85,26 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
   if (auto v = get("max_period"); v.IsDefined()) o.max_period = r.number(v, key("max_period"), o.nominal_period, 10);
   if (auto v = get("fault_damping"); v.IsDefined()) o.fault_damping = r.vector(v, key("fault_damping"), n, 0, 1e3);
   if (auto v = get("ramp_time"); v.IsDefined()) o.ramp_time = r.number(v, key("ramp_time"), 0, 60);
-  std::set<std::string> known = {"rotor_inertia", "torque_sensor_sign", "torque_limit", "torque_rate_limit",
-                                 "gravity_source", "gravity_at", "feedback", "observer", "flexible_joint_offset", "motor_angle_from_torque",
-                                 "joint_stiffness", "orientation_error", "velocity_feedforward",
-                                 "max_joint_damping_torque", "max_task_damping_wrench", "null_space_projection",
-                                 "null_space_regularization", "nominal_period", "max_period", "fault_damping",
+  std::set<std::string> known = {"rotor_inertia",
+                                 "torque_sensor_sign",
+                                 "torque_limit",
+                                 "torque_rate_limit",
+                                 "gravity_source",
+                                 "gravity_at",
+                                 "feedback",
+                                 "observer",
+                                 "flexible_joint_offset",
+                                 "motor_angle_from_torque",
+                                 "joint_stiffness",
+                                 "orientation_error",
+                                 "velocity_feedforward",
+                                 "max_joint_damping_torque",
+                                 "max_task_damping_wrench",
+                                 "null_space_projection",
+                                 "null_space_regularization",
+                                 "nominal_period",
+                                 "max_period",
+                                 "fault_damping",
                                  "ramp_time"};
   for (const auto& entry : node) {
     const std::string name = entry.first.Scalar();
@@ -101,9 +124,8 @@ void readObserverGains(const Reader& r, const YAML::Node& node, const std::strin
     // Kim et al.'s PID observer is stable for L_i < L_p² / 2 (also the paper's note on its Li range).
     if (g.observer_integral[i] >= 0.5 * g.observer_proportional[i] * g.observer_proportional[i] &&
         g.observer_integral[i] > 0) {
-      r.fail(node, k + ".Li[" + std::to_string(i) + "]", "must be below Lp²/2 = " +
-                                                          std::to_string(0.5 * g.observer_proportional[i] *
-                                                                         g.observer_proportional[i]));
+      r.fail(node, k + ".Li[" + std::to_string(i) + "]",
+             "must be below Lp²/2 = " + std::to_string(0.5 * g.observer_proportional[i] * g.observer_proportional[i]));
     }
   }
 }
@@ -191,10 +213,10 @@ ControllerSetup loadControllerSetupFromString(const std::string& yaml_text, cons
     };
     a.initial_profile = profile_name(r.child(root, "", "initial_profile", true), "initial_profile");
     const YAML::Node blend = r.child(root, "", "blend", false);
-    a.blend_joint_profile = blend.IsDefined() ? profile_name(r.child(blend, "blend", "joint", true), "blend.joint")
-                                              : a.initial_profile;
-    a.blend_task_profile = blend.IsDefined() ? profile_name(r.child(blend, "blend", "task", true), "blend.task")
-                                             : a.initial_profile;
+    a.blend_joint_profile =
+        blend.IsDefined() ? profile_name(r.child(blend, "blend", "joint", true), "blend.joint") : a.initial_profile;
+    a.blend_task_profile =
+        blend.IsDefined() ? profile_name(r.child(blend, "blend", "task", true), "blend.task") : a.initial_profile;
     setup.arms.push_back(std::move(a));
   }
   return setup;
@@ -205,8 +227,7 @@ ControllerSetup loadControllerSetup(const std::string& yaml_path) {
   if (!file) throw ConfigError("cannot open controller configuration '" + yaml_path + "'");
   std::stringstream text;
   text << file.rdbuf();
-  return loadControllerSetupFromString(text.str(), std::filesystem::path(yaml_path).parent_path().string(),
-                                       yaml_path);
+  return loadControllerSetupFromString(text.str(), std::filesystem::path(yaml_path).parent_path().string(), yaml_path);
 }
 
 }  // namespace compliant

@@ -91,8 +91,9 @@ Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& ke
                                    double hi) const {
   if (node.IsScalar() && n > 0) return Eigen::VectorXd::Constant(n, number(node, key, lo, hi));
   if (!node.IsSequence()) {
-    fail(node, key, n > 0 ? "expected a number or a list of " + std::to_string(n) + " numbers, got " + describe(node)
-                          : "expected a list of numbers, got " + describe(node));
+    fail(node, key,
+         n > 0 ? "expected a number or a list of " + std::to_string(n) + " numbers, got " + describe(node)
+               : "expected a list of numbers, got " + describe(node));
   }
   if (n > 0 && static_cast<Eigen::Index>(node.size()) != n) {
     fail(node, key, "expected " + std::to_string(n) + " values, got " + std::to_string(node.size()));
@@ -104,9 +105,7 @@ Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& ke
   return v;
 }
 
-Eigen::Vector3d YamlReader::vec3(const YAML::Node& node, const std::string& key) const {
-  return vector(node, key, 3);
-}
+Eigen::Vector3d YamlReader::vec3(const YAML::Node& node, const std::string& key) const { return vector(node, key, 3); }
 
 Matrix6d YamlReader::matrix6(const YAML::Node& node, const std::string& key, double lo, double hi) const {
   if (node.IsSequence() && node.size() == 36) {

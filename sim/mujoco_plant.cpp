@@ -75,7 +75,8 @@ int actuatorOf(const mjModel* m, int jid, const std::string& name) {
 int springTendon(const mjModel* m, const std::string& joint, int rotor, int link) {
   const std::string name = joint + "_spring";
   const int t = mj_name2id(m, mjOBJ_TENDON, name.c_str());
-  if (t < 0) throw SimError("flexible MJCF: no tendon '" + name + "' coupling '" + joint + "_rotor' to '" + joint + "'");
+  if (t < 0)
+    throw SimError("flexible MJCF: no tendon '" + name + "' coupling '" + joint + "_rotor' to '" + joint + "'");
   const int adr = m->tendon_adr[t];
   bool ok = m->tendon_num[t] == 2;
   for (int w = adr; ok && w < adr + 2; ++w) {
@@ -264,7 +265,8 @@ void MujocoPlant::reset(const std::string& key, const std::vector<Eigen::VectorX
     for (std::size_t j = 0; j < arms_[i].qpos_adr.size(); ++j) data_->qpos[arms_[i].qpos_adr[j]] = q[i][j];
   }
   for (auto& a : arms_) {  // rotors at the links' angles, so the rotor's qpos0 of the MJCF does not leak in
-    for (std::size_t j = 0; j < a.rotor_qpos_adr.size(); ++j) data_->qpos[a.rotor_qpos_adr[j]] = data_->qpos[a.qpos_adr[j]];
+    for (std::size_t j = 0; j < a.rotor_qpos_adr.size(); ++j)
+      data_->qpos[a.rotor_qpos_adr[j]] = data_->qpos[a.qpos_adr[j]];
   }
   mj_forward(model_, data_);
   for (auto& a : arms_) {
@@ -391,7 +393,8 @@ Eigen::Vector3d MujocoPlant::contactForceOn(int body) const {
     mj_contactForce(model_, data_, c, f);
     // f is in the contact frame (rows of con.frame: normal, tangents); it is the force geom1 exerts on geom2.
     Eigen::Vector3d fw = Eigen::Vector3d::Zero();
-    for (int r = 0; r < 3; ++r) fw += f[r] * Eigen::Vector3d(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
+    for (int r = 0; r < 3; ++r)
+      fw += f[r] * Eigen::Vector3d(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
     total += (b2 == body) ? fw : Eigen::Vector3d(-fw);
   }
   return total;

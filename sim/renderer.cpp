@@ -57,8 +57,9 @@ Renderer::Renderer(const mjModel* model, int width, int height) : model_(model) 
   EGLConfig config;
   EGLint n = 0;
   for (const EGLint surface : {EGL_PBUFFER_BIT, 0}) {
-    const EGLint attribs[] = {EGL_SURFACE_TYPE, surface, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                              EGL_DEPTH_SIZE, 24, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint attribs[] = {EGL_SURFACE_TYPE, surface, EGL_RED_SIZE,   8,  EGL_GREEN_SIZE,      8,
+                              EGL_BLUE_SIZE,    8,       EGL_DEPTH_SIZE, 24, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                              EGL_NONE};
     if (eglChooseConfig(dpy, attribs, &config, 1, &n) && n > 0) break;
     n = 0;
   }

@@ -40,9 +40,11 @@ void RunOutput::appendLog(const ScenarioRun::Impl& run) {
       const std::string& a = run.arms[i].name;
       for (const char* f : {"q_d", "q", "tau", "tau_J"})
         for (int j = 0; j < kN; ++j) csv_ << "," << a << "." << f << "." << j;
-      for (const char* f : {"tool_x", "tool_y", "tool_z", "tool_d_x", "tool_d_y", "tool_d_z"}) csv_ << "," << a << "." << f;
+      for (const char* f : {"tool_x", "tool_y", "tool_z", "tool_d_x", "tool_d_y", "tool_d_z"})
+        csv_ << "," << a << "." << f;
     }
-    csv_ << ",contact_fx,contact_fy,contact_fz,f_est_z,applied_fx,applied_fy,applied_fz,dist_x,dist_y,dist_z,tip_depth\n";
+    csv_ << ",contact_fx,contact_fy,contact_fz,f_est_z,applied_fx,applied_fy,applied_fz,dist_x,dist_y,dist_z,tip_"
+            "depth\n";
     header_written_ = true;
   }
   csv_ << std::setprecision(7);

@@ -16,7 +16,7 @@ class RunOutput {
  public:
   // Creates `dir` (and its parents) and opens DIR/log.csv. Throws ScenarioError.
   explicit RunOutput(const std::string& dir);
-  void appendLog(const ScenarioRun::Impl& run);  // the header before the first run's rows
+  void appendLog(const ScenarioRun::Impl& run);     // the header before the first run's rows
   void writeReport(const RunReport& report) const;  // metrics.json, notes.txt
 
  private:

@@ -37,7 +37,8 @@ void parsePlant(const Ctx& c, const YAML::Node& p, PlantOptions& o) {
                "torque_noise_std", "seed", "substeps", "payload", "flexible_joints", "integrator"});
   if (p["integrator"]) {
     const std::string i = c.text(p["integrator"], "plant.integrator");
-    if (i != "euler" && i != "implicit") c.fail(p["integrator"], "plant.integrator", "expected euler or implicit, got '" + i + "'");
+    if (i != "euler" && i != "implicit")
+      c.fail(p["integrator"], "plant.integrator", "expected euler or implicit, got '" + i + "'");
     o.implicit_integrator = i == "implicit";
   }
   if (p["model"]) o.model_path = c.text(p["model"], "plant.model");
@@ -102,17 +103,17 @@ void parseTarget(const Ctx& c, const YAML::Node& a, const std::string& key, ArmT
     t.kind = TargetKind::kHold;
   } else if (kind == "joint_waypoints") {
     t.kind = TargetKind::kJointWaypoints;
-    t.joint_waypoints = parseWaypoints<JointWaypoint>(
-        c, a, key, {"t", "q", "offset"}, [&](const YAML::Node& w, const std::string& k, JointWaypoint& p) {
-          if (w["q"]) {
-            p.q = c.vector(w["q"], k + ".q", 7);
-          } else if (w["offset"]) {
-            p.q = c.vector(w["offset"], k + ".offset", 7);
-            p.relative = true;
-          } else {
-            c.fail(w, k, "needs q or offset");
-          }
-        });
+    t.joint_waypoints = parseWaypoints<JointWaypoint>(c, a, key, {"t", "q", "offset"},
+                                                      [&](const YAML::Node& w, const std::string& k, JointWaypoint& p) {
+                                                        if (w["q"]) {
+                                                          p.q = c.vector(w["q"], k + ".q", 7);
+                                                        } else if (w["offset"]) {
+                                                          p.q = c.vector(w["offset"], k + ".offset", 7);
+                                                          p.relative = true;
+                                                        } else {
+                                                          c.fail(w, k, "needs q or offset");
+                                                        }
+                                                      });
   } else if (kind == "cartesian_waypoints") {
     t.kind = TargetKind::kCartesianWaypoints;
     t.cartesian_waypoints = parseWaypoints<CartesianWaypoint>(
@@ -141,9 +142,9 @@ void parseTarget(const Ctx& c, const YAML::Node& a, const std::string& key, ArmT
 
 void parsePin(const Ctx& c, const YAML::Node& p, PinInsertionSpec& s) {
   c.allowKeys(p, "pin_insertion",
-              {"approach_time", "settle_time", "hover_mm", "descend_speed_mm_s", "force_threshold_n",
-               "force_filter_hz", "press_mm", "entry_drop_mm", "success_depth_mm", "insert_depth_mm",
-               "hold_time", "spiral", "hole_error_mm", "hole_seed"});
+              {"approach_time", "settle_time", "hover_mm", "descend_speed_mm_s", "force_threshold_n", "force_filter_hz",
+               "press_mm", "entry_drop_mm", "success_depth_mm", "insert_depth_mm", "hold_time", "spiral",
+               "hole_error_mm", "hole_seed"});
   auto num = [&](const char* k, double& v, double lo, double hi) {
     if (p[k]) v = c.number(p[k], std::string("pin_insertion.") + k, lo, hi);
   };
@@ -159,7 +160,8 @@ void parsePin(const Ctx& c, const YAML::Node& p, PinInsertionSpec& s) {
   num("insert_depth_mm", s.insert_depth_mm, 0.1, 50);
   num("hold_time", s.hold_time, 0.0, 60);
   num("hole_error_mm", s.hole_error_mm, 0.0, 20);
-  if (p["hole_seed"]) s.hole_seed = static_cast<std::uint32_t>(c.number(p["hole_seed"], "pin_insertion.hole_seed", 0, 4e9));
+  if (p["hole_seed"])
+    s.hole_seed = static_cast<std::uint32_t>(c.number(p["hole_seed"], "pin_insertion.hole_seed", 0, 4e9));
   if (const YAML::Node sp = p["spiral"]) {
     c.allowKeys(sp, "pin_insertion.spiral", {"r0_mm", "growth", "step_deg", "steps", "step_time"});
     if (sp["r0_mm"]) s.spiral_r0_mm = c.number(sp["r0_mm"], "pin_insertion.spiral.r0_mm", 0.0, 50);
@@ -173,12 +175,31 @@ void parsePin(const Ctx& c, const YAML::Node& p, PinInsertionSpec& s) {
 }  // namespace
 
 const std::vector<std::string>& knownMetrics() {
-  static const std::vector<std::string> names = {
-      "success_rate", "insertion_depth_mm", "min_insertion_depth_mm", "rmse_cm_x", "rmse_cm_y", "rmse_cm_z",
-      "max_contact_force_n", "searches", "left_peak_deflection_mm", "expected_deflection_mm",
-      "left_return_error_mm", "right_follow_rmse_mm", "tool_peak_deviation_mm", "elbow_peak_displacement_mm",
-      "joint_return_error_rad", "expected_tool_deviation_mm", "expected_elbow_displacement_mm", "max_torque_step_nm", "max_tool_jump_mm", "max_tool_error_change_mm", "rmse_mm_<label>",
-      "rmse_mm_observer_<variant>", "observer_rmse_ratio", "joint_rmse_rad", "tool_rmse_mm"};
+  static const std::vector<std::string> names = {"success_rate",
+                                                 "insertion_depth_mm",
+                                                 "min_insertion_depth_mm",
+                                                 "rmse_cm_x",
+                                                 "rmse_cm_y",
+                                                 "rmse_cm_z",
+                                                 "max_contact_force_n",
+                                                 "searches",
+                                                 "left_peak_deflection_mm",
+                                                 "expected_deflection_mm",
+                                                 "left_return_error_mm",
+                                                 "right_follow_rmse_mm",
+                                                 "tool_peak_deviation_mm",
+                                                 "elbow_peak_displacement_mm",
+                                                 "joint_return_error_rad",
+                                                 "expected_tool_deviation_mm",
+                                                 "expected_elbow_displacement_mm",
+                                                 "max_torque_step_nm",
+                                                 "max_tool_jump_mm",
+                                                 "max_tool_error_change_mm",
+                                                 "rmse_mm_<label>",
+                                                 "rmse_mm_observer_<variant>",
+                                                 "observer_rmse_ratio",
+                                                 "joint_rmse_rad",
+                                                 "tool_rmse_mm"};
   return names;
 }
 
@@ -197,9 +218,9 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
   Scenario s;
   s.source = path;
   s.plant.model_path = "models/frank.xml";
-  c.allowKeys(doc, "", {"name", "description", "duration", "repetitions", "log_decimation", "controller", "plant",
-                        "initial", "arms", "pin_insertion", "disturbances", "schedule", "variants", "metrics",
-                        "metric_options"});
+  c.allowKeys(doc, "",
+              {"name", "description", "duration", "repetitions", "log_decimation", "controller", "plant", "initial",
+               "arms", "pin_insertion", "disturbances", "schedule", "variants", "metrics", "metric_options"});
   if (!doc["name"]) c.fail(doc, "name", "required");
   s.name = c.text(doc["name"], "name");
   if (doc["description"]) s.description = c.text(doc["description"], "description");
@@ -210,11 +231,13 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
     s.log_decimation = static_cast<int>(c.number(doc["log_decimation"], "log_decimation", 1, 100000));
 
   if (const YAML::Node n = doc["controller"]) {
-    c.allowKeys(n, "controller", {"config", "profile", "observer", "gains", "torque_rate_limit", "null_space_projection"});
+    c.allowKeys(n, "controller",
+                {"config", "profile", "observer", "gains", "torque_rate_limit", "null_space_projection"});
     if (n["config"]) s.controller_config = c.text(n["config"], "controller.config");
     if (n["profile"]) s.profile = c.text(n["profile"], "controller.profile");
     if (n["observer"]) s.observer = c.observer(n["observer"], "controller.observer");
-    if (n["torque_rate_limit"]) s.torque_rate_limit = c.number(n["torque_rate_limit"], "controller.torque_rate_limit", 1e-3);
+    if (n["torque_rate_limit"])
+      s.torque_rate_limit = c.number(n["torque_rate_limit"], "controller.torque_rate_limit", 1e-3);
     if (n["null_space_projection"]) {
       s.null_space_projection = c.boolean(n["null_space_projection"], "controller.null_space_projection");
       s.null_space_set = true;
@@ -263,7 +286,8 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
     }
   }
   if (doc["pin_insertion"]) {
-    if (!s.has_pin_insertion) c.fail(doc["pin_insertion"], "pin_insertion", "given, but no arm has target: pin_insertion");
+    if (!s.has_pin_insertion)
+      c.fail(doc["pin_insertion"], "pin_insertion", "given, but no arm has target: pin_insertion");
     parsePin(c, doc["pin_insertion"], s.pin);
   }
   if (const YAML::Node n = doc["disturbances"]) {
@@ -300,7 +324,8 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
       if (e.profile.empty() == (e.blend < 0.0)) c.fail(n[i], k, "needs exactly one of profile or blend");
       if (n[i]["ramp"]) e.ramp = c.number(n[i]["ramp"], k + ".ramp", 0.0, 100.0);
       if (n[i]["label"]) e.label = c.text(n[i]["label"], k + ".label");
-      if (!s.schedule.empty() && e.t < s.schedule.back().t) c.fail(n[i]["t"], k + ".t", "schedule times must not decrease");
+      if (!s.schedule.empty() && e.t < s.schedule.back().t)
+        c.fail(n[i]["t"], k + ".t", "schedule times must not decrease");
       s.schedule.push_back(e);
     }
   }
@@ -313,7 +338,8 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
       if (!n[i]["name"]) c.fail(n[i], k + ".name", "required");
       v.name = c.text(n[i]["name"], k + ".name");
       if (n[i]["observer"]) v.observer = c.observer(n[i]["observer"], k + ".observer");
-      if (n[i]["friction_scale"]) v.friction_scale = c.number(n[i]["friction_scale"], k + ".friction_scale", 0.0, 100.0);
+      if (n[i]["friction_scale"])
+        v.friction_scale = c.number(n[i]["friction_scale"], k + ".friction_scale", 0.0, 100.0);
       s.variants.push_back(v);
     }
   }
@@ -324,8 +350,10 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
   if (const YAML::Node n = doc["metric_options"]) {
     c.allowKeys(n, "metric_options", {"return_delay", "rmse_window_start", "rmse_window_length", "settle_time"});
     if (n["return_delay"]) s.return_delay = c.number(n["return_delay"], "metric_options.return_delay", 0.0);
-    if (n["rmse_window_start"]) s.rmse_window_start = c.number(n["rmse_window_start"], "metric_options.rmse_window_start", 0.0);
-    if (n["rmse_window_length"]) s.rmse_window_length = c.number(n["rmse_window_length"], "metric_options.rmse_window_length", 0.001);
+    if (n["rmse_window_start"])
+      s.rmse_window_start = c.number(n["rmse_window_start"], "metric_options.rmse_window_start", 0.0);
+    if (n["rmse_window_length"])
+      s.rmse_window_length = c.number(n["rmse_window_length"], "metric_options.rmse_window_length", 0.001);
     if (n["settle_time"]) s.settle_time = c.number(n["settle_time"], "metric_options.settle_time", 0.0);
   }
   return s;

@@ -53,7 +53,6 @@ ScenarioRun::Impl::Impl(const Scenario& scenario, int run, const VariantSpec* v)
   lo.period = s.plant.control_period;
   lo.telemetry_decimation = 0;
   lo.telemetry_capacity = 1;
-  lo.print_realtime_notice = false;
   std::vector<ArmRuntime*> runtimes;
   for (Arm& a : arms) runtimes.push_back(a.runtime.get());
   loop = std::make_unique<ControlLoop>(*plant, runtimes, lo);
@@ -115,8 +114,7 @@ void ScenarioRun::Impl::buildSources() {
     Arm& a = arms[i];
     const RobotModel& model = a.setup->model;
     switch (a.spec.kind) {
-      case TargetKind::kHold:
-        break;  // the follower holds the measured start position
+      case TargetKind::kHold: break;  // the follower holds the measured start position
       case TargetKind::kJointWaypoints:
         a.source = std::make_unique<JointWaypointSource>(a.spec.joint_waypoints, kSimArmJoints);
         break;
@@ -153,8 +151,8 @@ void ScenarioRun::Impl::buildSources() {
         std::ostringstream note;
         note << "run " << index << ": hole moved by (" << err.x() * 1e3 << ", " << err.y() * 1e3 << ") mm";
         notes.push_back(note.str());
-        auto src = std::make_unique<PinInsertionSource>(model, period, p, a.setup->options.torque_sensor_sign,
-                                                        est_hole, tip_in_tool);
+        auto src = std::make_unique<PinInsertionSource>(model, period, p, a.setup->options.torque_sensor_sign, est_hole,
+                                                        tip_in_tool);
         pin = src.get();
         pin_arm = static_cast<int>(i);
         a.source = std::move(src);
@@ -212,7 +210,8 @@ void ScenarioRun::Impl::predictStaticResponse() {
   const Eigen::Matrix3d Rb = a.base.linear();  // world → base: Rbᵀ
   Eigen::Matrix<double, 3, kN> Jp_world;
   for (int r = 0; r < 3; ++r)
-    for (int j = 0; j < kN; ++j) Jp_world(r, j) = jp[static_cast<std::size_t>(r * m->nv + pa.dof_adr[static_cast<std::size_t>(j)])];
+    for (int j = 0; j < kN; ++j)
+      Jp_world(r, j) = jp[static_cast<std::size_t>(r * m->nv + pa.dof_adr[static_cast<std::size_t>(j)])];
   const Eigen::Matrix<double, 3, kN> Jp = Rb.transpose() * Jp_world;
   const GainSet& g = a.controller->activeGains();
   Eigen::MatrixXd Kq = g.joint_stiffness.asDiagonal();

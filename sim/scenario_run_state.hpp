@@ -40,8 +40,8 @@ struct Sample {
   double fz_est = 0.0;                                   // from joint torques through Jᵀ, world z [N]
   Eigen::Vector3d dist_point = Eigen::Vector3d::Zero();  // first disturbance's application point, world [m]
   Eigen::Vector3d applied = Eigen::Vector3d::Zero();     // force applied by the disturbances, world [N]
-  double tip_depth = 0.0;    // pin tip below the real hole top [m]
-  double torque_step = 0.0;  // max_j |τ_k − τ_{k−1}| over both arms [N·m]
+  double tip_depth = 0.0;                                // pin tip below the real hole top [m]
+  double torque_step = 0.0;                              // max_j |τ_k − τ_{k−1}| over both arms [N·m]
 };
 
 // "left_forearm" → "left": the arm a body of Frank belongs to ("" for neither).
@@ -72,8 +72,8 @@ struct ScenarioRun::Impl {
   std::size_t recordedArms() const { return arms.size() < 2 ? arms.size() : 2; }
 
   const Scenario& s;
-  const int index;               // repetition / variant number: noise seed, hole perturbation
-  const VariantSpec* variant;    // nullptr: the scenario as written
+  const int index;             // repetition / variant number: noise seed, hole perturbation
+  const VariantSpec* variant;  // nullptr: the scenario as written
   ControllerSetup setup;
   ObserverMode mode = ObserverMode::kDefault;
   std::unique_ptr<MujocoPlant> plant;
@@ -85,8 +85,8 @@ struct ScenarioRun::Impl {
   // Pin insertion: the source (owned by its arm) and the plant's truth for the metrics.
   PinInsertionSource* pin = nullptr;
   int pin_arm = -1, tip_site = -1, pin_body = -1;
-  double real_hole_z = 0.0;                    // world [m]
-  double max_depth = 0.0, max_force = 0.0;     // [m], [N]
+  double real_hole_z = 0.0;                 // world [m]
+  double max_depth = 0.0, max_force = 0.0;  // [m], [N]
   // The first disturbance's static response predicted by the controller's linearised spring [m]; < 0: none.
   double expected_tool = -1.0, expected_point = -1.0;
   // Record.

@@ -44,7 +44,8 @@ Metrics requested(const Scenario& s, const Metrics& all) {
     if (it == all.end()) {
       std::string have;
       for (const auto& m : all) have += (have.empty() ? "" : ", ") + m.first;
-      throw ScenarioError(s.source + ": metrics: '" + name + "' is not produced by this scenario (it produces: " + have + ")");
+      throw ScenarioError(s.source + ": metrics: '" + name +
+                          "' is not produced by this scenario (it produces: " + have + ")");
     }
     out.push_back(*it);
   }
@@ -71,7 +72,8 @@ RunReport runScenario(const Scenario& scenario, const RunnerOptions& options) {
       if (options.progress) {
         progress.run = i;
         progress.fraction = (static_cast<double>(i) * scenario.duration +
-                             static_cast<double>(run.cyclesDone()) * scenario.plant.control_period) / total_s;
+                             static_cast<double>(run.cyclesDone()) * scenario.plant.control_period) /
+                            total_s;
         options.progress(progress);
       }
     }

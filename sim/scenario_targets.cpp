@@ -31,7 +31,7 @@ CartesianFrontEndOptions WorldPoseTracker::defaultOptions() {
   // The front-end's own speed limits (0.25 m/s, 1 rad/s): no scenario path is faster, except the pin
   // routine's 3 mm step of z* at contact, which the limit spreads over 12 cycles instead of one.
   CartesianFrontEndOptions o;
-  o.posture_gain = 10.0;      // [1/s]
+  o.posture_gain = 10.0;  // [1/s]
   return o;
 }
 
@@ -101,8 +101,11 @@ void JointWaypointSource::reference(double t_loop, const JointState&, DesiredJoi
 // ---- SineSource ----
 
 SineSource::SineSource(const Eigen::VectorXd& amplitude, double frequency, double fade_in, double start)
-    : amplitude_(amplitude), q0_(Eigen::VectorXd::Zero(amplitude.size())), frequency_(frequency),
-      fade_in_(fade_in), start_(start) {}
+    : amplitude_(amplitude),
+      q0_(Eigen::VectorXd::Zero(amplitude.size())),
+      frequency_(frequency),
+      fade_in_(fade_in),
+      start_(start) {}
 
 void SineSource::begin(double t, const JointState&, const DesiredJointState& current) {
   t0_ = t;
@@ -301,8 +304,7 @@ void PinInsertionSource::reference(double t_loop, const JointState& measured, De
       if (tip_des_.z() <= z_contact_ - p.insert_depth_mm * 1e-3 + 1e-9) enter(kHoldIn, t);
       break;
     case kHoldIn:
-    case kFailed:
-      break;
+    case kFailed: break;
   }
   goal_.linear() = tool0_.linear();
   goal_.translation() = tip_des_ - goal_.linear() * tip_in_tool_;

@@ -9,6 +9,10 @@ foreach(layer trajectory runtime sim)
   endif()
 endforeach()
 
+# Every tracked C++ file follows the root .clang-format.
+add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format PROPERTIES LABELS unit)
+
 add_test(NAME replay_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/replay_test.sh
          $<TARGET_FILE:compliant_replay> ${PROJECT_SOURCE_DIR})
 set_tests_properties(replay_end_to_end PROPERTIES LABELS unit)

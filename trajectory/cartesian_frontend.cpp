@@ -5,8 +5,8 @@
 #include <Eigen/Cholesky>
 #include <stdexcept>
 
-#include "compliant/core/spatial.hpp"
 #include "compliant/core/pose_error.hpp"
+#include "compliant/core/spatial.hpp"
 
 namespace compliant {
 

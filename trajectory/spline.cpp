@@ -7,12 +7,9 @@ namespace compliant {
 
 const char* toString(SplineKind kind) {
   switch (kind) {
-    case SplineKind::kLinear:
-      return "linear";
-    case SplineKind::kCubic:
-      return "cubic";
-    case SplineKind::kQuintic:
-      return "quintic";
+    case SplineKind::kLinear: return "linear";
+    case SplineKind::kCubic: return "cubic";
+    case SplineKind::kQuintic: return "quintic";
   }
   return "unknown";
 }

@@ -8,8 +8,7 @@ TrajectoryBuffer::TrajectoryBuffer(std::size_t n_joints, std::size_t cap)
     : time_from_start(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(cap))),
       positions(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_joints), static_cast<Eigen::Index>(cap))),
       velocities(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_joints), static_cast<Eigen::Index>(cap))),
-      accelerations(
-          Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_joints), static_cast<Eigen::Index>(cap))),
+      accelerations(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_joints), static_cast<Eigen::Index>(cap))),
       commanded(n_joints, 0),
       tolerances(n_joints) {}
 

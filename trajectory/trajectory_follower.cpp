@@ -21,9 +21,13 @@ bool finite(double x) { return std::isfinite(x); }
 
 // Tables in enum order (the static_asserts catch a new enumerator without a name).
 const char* toString(CommandStatus s) {
-  static constexpr const char* kNames[] = {
-      "accepted", "queued", "stopping", "rejected: buffer not validated by prepare()", "rejected: shape mismatch",
-      "rejected: all points in the past", "rejected: invalid values"};
+  static constexpr const char* kNames[] = {"accepted",
+                                           "queued",
+                                           "stopping",
+                                           "rejected: buffer not validated by prepare()",
+                                           "rejected: shape mismatch",
+                                           "rejected: all points in the past",
+                                           "rejected: invalid values"};
   static_assert(std::size(kNames) == static_cast<std::size_t>(CommandStatus::kRejectedInvalid) + 1);
   const auto i = static_cast<std::size_t>(s);
   return i < std::size(kNames) ? kNames[i] : "unknown";
@@ -133,8 +137,7 @@ void TrajectoryFollower::evaluate(double t, DesiredJointState& out) const {
       s = join_[j].evaluate(t - t0_);
     } else if (in_points) {
       const auto k = static_cast<Eigen::Index>(seg);
-      const Polynomial poly =
-          fitSegment(active_.kind, knot(j, seg), knot(j, seg + 1), abs_time_[k + 1] - abs_time_[k]);
+      const Polynomial poly = fitSegment(active_.kind, knot(j, seg), knot(j, seg + 1), abs_time_[k + 1] - abs_time_[k]);
       s = poly.evaluate(t - abs_time_[k]);
     } else {
       s = tail_[j].evaluateHeld(t - t_end_);
@@ -150,8 +153,8 @@ void TrajectoryFollower::planStop(double t, const DesiredJointState& from) {
   double T = cfg_.stop_min_duration;
   for (std::size_t j = 0; j < n_; ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
-    T = std::max(T, stopDuration({from.q[jj], from.dq[jj], from.ddq[jj]}, cfg_.max_acceleration[jj],
-                                 cfg_.stop_min_duration));
+    T = std::max(
+        T, stopDuration({from.q[jj], from.dq[jj], from.ddq[jj]}, cfg_.max_acceleration[jj], cfg_.stop_min_duration));
   }
   for (std::size_t j = 0; j < n_; ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
@@ -242,11 +245,9 @@ FollowerMode TrajectoryFollower::mode() const { return mode_; }
 double TrajectoryFollower::endTime() const {
   switch (mode_) {
     case FollowerMode::kTrajectory:
-    case FollowerMode::kStreaming:
-      return std::max(t_end_, stop_end_);
+    case FollowerMode::kStreaming: return std::max(t_end_, stop_end_);
     case FollowerMode::kStopping:
-    case FollowerMode::kHold:
-      return stop_end_;
+    case FollowerMode::kHold: return stop_end_;
   }
   return stop_end_;
 }
@@ -262,8 +263,8 @@ void TrajectoryFollower::stop(double t) {
 CommandStatus TrajectoryFollower::setTrajectory(const TrajectoryBuffer& traj, double t) {
   advance(t);
   if (!traj.sameShape(active_)) {
-    reject("trajectory buffer shape %zu joints x %zu points, expected %zu x %zu", traj.numJoints(),
-           traj.capacity(), n_, cfg_.max_points);
+    reject("trajectory buffer shape %zu joints x %zu points, expected %zu x %zu", traj.numJoints(), traj.capacity(), n_,
+           cfg_.max_points);
     return CommandStatus::kRejectedShape;
   }
   if (!traj.validated) {
@@ -282,8 +283,7 @@ CommandStatus TrajectoryFollower::setTrajectory(const TrajectoryBuffer& traj, do
   const double t_eff = std::max(start, t);
   const double last = start + traj.time_from_start[static_cast<Eigen::Index>(m - 1)];
   if (last <= t_eff + kTimeEpsilon) {
-    reject("all %zu points lie in the past: the last is %.6f s before the time it would take effect", m,
-           t_eff - last);
+    reject("all %zu points lie in the past: the last is %.6f s before the time it would take effect", m, t_eff - last);
     return CommandStatus::kRejectedAllInPast;
   }
   if (t_eff > t) {
@@ -368,8 +368,8 @@ CommandStatus TrajectoryFollower::setSetpoint(const StreamSetpoint& sp, double t
       return CommandStatus::kRejectedInvalid;
     }
     if (sp.has_velocities && std::abs(sp.velocities[jj]) > cfg_.max_velocity[jj]) {
-      reject("setpoint joint '%s': velocity %g exceeds the limit %g", cfg_.joint_names[j].c_str(),
-             sp.velocities[jj], cfg_.max_velocity[jj]);
+      reject("setpoint joint '%s': velocity %g exceeds the limit %g", cfg_.joint_names[j].c_str(), sp.velocities[jj],
+             cfg_.max_velocity[jj]);
       return CommandStatus::kRejectedInvalid;
     }
   }

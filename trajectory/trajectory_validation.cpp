@@ -30,8 +30,8 @@ FollowerConfig checkedConfig(FollowerConfig c) {
   }
   auto need = [n](const Eigen::VectorXd& v, const char* field) {
     if (static_cast<std::size_t>(v.size()) != n)
-      throw TrajectoryError(std::string("FollowerConfig.") + field + ": expected size " + std::to_string(n) +
-                            ", got " + std::to_string(v.size()));
+      throw TrajectoryError(std::string("FollowerConfig.") + field + ": expected size " + std::to_string(n) + ", got " +
+                            std::to_string(v.size()));
   };
   need(c.lower_limits, "lower_limits");
   need(c.upper_limits, "upper_limits");
@@ -65,8 +65,7 @@ FollowerConfig checkedConfig(FollowerConfig c) {
       throw TrajectoryError(std::string("FollowerConfig.default_tolerances.") + field + ": expected size " +
                             std::to_string(n) + " or 0, got " + std::to_string(v.size()));
     if (!((v.array() >= 0.0).all()) || !v.allFinite())
-      throw TrajectoryError(std::string("FollowerConfig.default_tolerances.") + field +
-                            ": expected finite values ≥ 0");
+      throw TrajectoryError(std::string("FollowerConfig.default_tolerances.") + field + ": expected finite values ≥ 0");
   };
   tol(t.path_position, "path_position");
   tol(t.path_velocity, "path_velocity");
@@ -85,8 +84,8 @@ Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& i
   };
   if (out.numJoints() != n || out.capacity() != cfg.max_points) {
     std::ostringstream s;
-    s << "buffer shape: expected " << n << " joints × " << cfg.max_points << " points, got "
-      << out.numJoints() << " × " << out.capacity() << " (use makeBuffer())";
+    s << "buffer shape: expected " << n << " joints × " << cfg.max_points << " points, got " << out.numJoints() << " × "
+      << out.capacity() << " (use makeBuffer())";
     return fail(s.str());
   }
   const std::size_t m = in.joint_names.size();
@@ -99,8 +98,8 @@ Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& i
   if (m == 0 && np > 0) return fail("joint_names: empty, but the trajectory has points");
   for (std::size_t i = 0; i < m; ++i) {
     const auto it = std::find(cfg.joint_names.begin(), cfg.joint_names.end(), in.joint_names[i]);
-    if (it == cfg.joint_names.end()) return fail("joint_names[" + std::to_string(i) + "]: unknown joint '" +
-                                                  in.joint_names[i] + "'");
+    if (it == cfg.joint_names.end())
+      return fail("joint_names[" + std::to_string(i) + "]: unknown joint '" + in.joint_names[i] + "'");
     for (std::size_t k = 0; k < i; ++k)
       if (in.joint_names[k] == in.joint_names[i])
         return fail("joint_names: duplicate joint '" + in.joint_names[i] + "'");
@@ -144,14 +143,13 @@ Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& i
       if (has_a && !finite(p.accelerations[i])) return fail(at + ".accelerations" + who + ": not finite");
       if (!cfg.continuous[j] && (p.positions[i] < cfg.lower_limits[ji] || p.positions[i] > cfg.upper_limits[ji])) {
         std::ostringstream s;
-        s << at << ".positions" << who << ": " << p.positions[i] << " outside the limits ["
-          << cfg.lower_limits[ji] << ", " << cfg.upper_limits[ji] << "]";
+        s << at << ".positions" << who << ": " << p.positions[i] << " outside the limits [" << cfg.lower_limits[ji]
+          << ", " << cfg.upper_limits[ji] << "]";
         return fail(s.str());
       }
       if (has_v && std::abs(p.velocities[i]) > cfg.max_velocity[ji]) {
         std::ostringstream s;
-        s << at << ".velocities" << who << ": |" << p.velocities[i] << "| exceeds the limit "
-          << cfg.max_velocity[ji];
+        s << at << ".velocities" << who << ": |" << p.velocities[i] << "| exceeds the limit " << cfg.max_velocity[ji];
         return fail(s.str());
       }
     }
@@ -176,11 +174,10 @@ Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& i
     }
     return {};
   };
-  std::string why = overrides(in.path_tolerance, out.tolerances.path_position, out.tolerances.path_velocity,
-                              "path_tolerance");
+  std::string why =
+      overrides(in.path_tolerance, out.tolerances.path_position, out.tolerances.path_velocity, "path_tolerance");
   if (!why.empty()) return fail(why);
-  why = overrides(in.goal_tolerance, out.tolerances.goal_position, out.tolerances.goal_velocity,
-                  "goal_tolerance");
+  why = overrides(in.goal_tolerance, out.tolerances.goal_position, out.tolerances.goal_velocity, "goal_tolerance");
   if (!why.empty()) return fail(why);
   if (std::isnan(in.goal_time_tolerance)) return fail("goal_time_tolerance: NaN");
   if (in.goal_time_tolerance >= 0.0) out.tolerances.goal_time = in.goal_time_tolerance;

@@ -139,9 +139,7 @@ void FollowTrajectoryAction::onFeedback(const ArmFeedback& fb, const std::string
   if (!goal_.active) return;
   if (fb.goal.trajectory_id == goal_.seq) {
     switch (fb.goal.state) {
-      case GoalState::kSucceeded:
-        endGoal(Result::SUCCESSFUL, "", true);
-        return;
+      case GoalState::kSucceeded: endGoal(Result::SUCCESSFUL, "", true); return;
       case GoalState::kAborted: {
         const bool path = fb.goal.fault == GoalFault::kPathPosition || fb.goal.fault == GoalFault::kPathVelocity;
         const bool goal = fb.goal.fault == GoalFault::kGoalTolerance || fb.goal.fault == GoalFault::kGoalTimeExceeded;
@@ -154,8 +152,7 @@ void FollowTrajectoryAction::onFeedback(const ArmFeedback& fb, const std::string
       case GoalState::kPreempted:
         preempt(std::string("preempted in the loop") + (fb.goal.reason[0] ? ": " : "") + fb.goal.reason);
         return;
-      default:
-        break;
+      default: break;
     }
   } else if (fb.trajectory_seq == goal_.seq && isRejection(fb.last_motion_status)) {
     endGoal(fb.last_motion_status == CommandStatus::kRejectedAllInPast ? Result::OLD_HEADER_TIMESTAMP

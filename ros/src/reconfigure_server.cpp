@@ -12,12 +12,9 @@ namespace {
 
 const char* typeName(ReconfigureParam::Type t) {
   switch (t) {
-    case ReconfigureParam::Type::kDouble:
-      return "double";
-    case ReconfigureParam::Type::kInt:
-      return "int";
-    case ReconfigureParam::Type::kBool:
-      return "bool";
+    case ReconfigureParam::Type::kDouble: return "double";
+    case ReconfigureParam::Type::kInt: return "int";
+    case ReconfigureParam::Type::kBool: return "bool";
   }
   return "double";
 }

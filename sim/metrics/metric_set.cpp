@@ -36,21 +36,11 @@ Metrics MetricSet::combined() const {
     const std::vector<double>& v = e.values;
     double value = 0.0;
     switch (e.rule) {
-      case OverRuns::kMean:
-        value = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-        break;
-      case OverRuns::kMax:
-        value = *std::max_element(v.begin(), v.end());
-        break;
-      case OverRuns::kMin:
-        value = *std::min_element(v.begin(), v.end());
-        break;
-      case OverRuns::kSum:
-        value = std::accumulate(v.begin(), v.end(), 0.0);
-        break;
-      case OverRuns::kPooledRms:
-        value = rms(e.sum_squares, e.count);
-        break;
+      case OverRuns::kMean: value = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); break;
+      case OverRuns::kMax: value = *std::max_element(v.begin(), v.end()); break;
+      case OverRuns::kMin: value = *std::min_element(v.begin(), v.end()); break;
+      case OverRuns::kSum: value = std::accumulate(v.begin(), v.end(), 0.0); break;
+      case OverRuns::kPooledRms: value = rms(e.sum_squares, e.count); break;
     }
     out.emplace_back(e.name, value);
   }

@@ -34,8 +34,8 @@ void pinInsertionMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& no
   out.add("searches", OverRuns::kSum, run.pin->searched() ? 1.0 : 0.0);
 
   std::ostringstream note;
-  note << "run " << run.index << ": " << (success ? "inserted" : "NOT inserted") << ", depth "
-       << std::setprecision(3) << depth * 1e3 << " mm, phase " << run.pin->phase()
+  note << "run " << run.index << ": " << (success ? "inserted" : "NOT inserted") << ", depth " << std::setprecision(3)
+       << depth * 1e3 << " mm, phase " << run.pin->phase()
        << (run.pin->searched() ? ", spiral search used" : ", no search needed") << ", contact at "
        << (run.real_hole_z - run.pin->contactHeight()) * 1e3 << " mm below the hole top";
   notes.push_back(note.str());

@@ -14,7 +14,7 @@ void pushMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes&) {
   const DisturbanceSpec& ds = s.disturbances.front();
   const int ai = run.armIndex(armOfBody(ds.body));
   if (ai < 0) return;
-  const double t_return = ds.end + s.return_delay;  // [s]
+  const double t_return = ds.end + s.return_delay;      // [s]
   double peak = 0, deviation_peak = 0, point_peak = 0;  // [m]
   bool have_start = false;
   Eigen::Vector3d point0 = Eigen::Vector3d::Zero();

@@ -6,9 +6,9 @@
 #include "compliant/control/compliant_controller.hpp"
 #include "compliant/setup/controller_setup.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/gen3.hpp"
 #include "support/planar_arm.hpp"
 #include "support/rigid_arm_plant.hpp"
-#include "support/gen3.hpp"
 
 namespace compliant {
 namespace {
@@ -59,14 +59,16 @@ TEST_F(Gen3Controller, NoHeapAllocationOver10000UpdatesInEveryMode) {
       {"task", [](ControllerOptions&) {}},
       {"combined", [](ControllerOptions&) {}},
       {"combined", [](ControllerOptions& o) { o.null_space_projection = true; }},
-      {"combined", [](ControllerOptions& o) {
+      {"combined",
+       [](ControllerOptions& o) {
          o.orientation_error = OrientationError::kQuaternion;
          o.gravity_at = GravityConfiguration::kDesired;
          o.flexible_joint_offset = true;
          o.velocity_feedforward = false;
        }},
       {"combined", [](ControllerOptions& o) { o.feedback = Feedback::kMeasured; }},
-      {"combined", [](ControllerOptions& o) {
+      {"combined",
+       [](ControllerOptions& o) {
          o.motor_angle_from_torque = true;
          o.flexible_joint_offset = true;
        }},
@@ -87,7 +89,7 @@ TEST_F(Gen3Controller, NoHeapAllocationOver10000UpdatesInEveryMode) {
       {
         test::ScopedAllocationCount count;
         const ControlOutput& out = controller.update(state, target, dt);
-        if (k == 5000) controller.setBlend(0.5, 0.2);          // a blend change in the loop
+        if (k == 5000) controller.setBlend(0.5, 0.2);              // a blend change in the loop
         if (k == 7000) controller.setGains(arm.profile("joint"));  // a profile change in the loop
         allocations += count.count();
         ASSERT_TRUE(out.tau.allFinite());
@@ -137,8 +139,8 @@ TEST_F(Gen3Controller, SwitchingModesWhileMovingMakesNoTorqueStep) {
   const double with_ramp = largestTorqueStep(*this, ramped, arm, 0.5);
   CompliantController abrupt = make("joint", options);
   const double without_ramp = largestTorqueStep(*this, abrupt, arm, 0.0);
-  std::printf("largest torque step per cycle: %.3f N·m with a 0.5 s ramp, %.3f N·m switching at once\n",
-              with_ramp, without_ramp);
+  std::printf("largest torque step per cycle: %.3f N·m with a 0.5 s ramp, %.3f N·m switching at once\n", with_ramp,
+              without_ramp);
   EXPECT_LT(with_ramp, 1.0);
   EXPECT_GT(without_ramp, 1.0) << "switching at once must show a step, or this test measures nothing";
 }
@@ -186,12 +188,18 @@ TEST_F(Gen3Controller, BadInputGivesASafeFiniteCommandAndNoSpike) {
   };
   const Case cases[] = {
       {"NaN position", ControlStatus::kNonFiniteInput, [](JointState& s, JointTarget&, double&) { s.q[2] = NAN; }},
-      {"Inf velocity", ControlStatus::kNonFiniteInput, [](JointState& s, JointTarget&, double&) { s.dq[0] = INFINITY; }},
+      {"Inf velocity", ControlStatus::kNonFiniteInput,
+       [](JointState& s, JointTarget&, double&) { s.dq[0] = INFINITY; }},
       {"NaN torque", ControlStatus::kNonFiniteInput, [](JointState& s, JointTarget&, double&) { s.tau_J[6] = NAN; }},
       {"NaN target", ControlStatus::kNonFiniteInput, [](JointState&, JointTarget& t, double&) { t.q[4] = NAN; }},
-      {"Inf target velocity", ControlStatus::kNonFiniteInput, [](JointState&, JointTarget& t, double&) { t.dq[1] = -INFINITY; }},
+      {"Inf target velocity", ControlStatus::kNonFiniteInput,
+       [](JointState&, JointTarget& t, double&) { t.dq[1] = -INFINITY; }},
       {"short state", ControlStatus::kBadSize, [](JointState& s, JointTarget&, double&) { s.q.resize(6); }},
-      {"long target", ControlStatus::kBadSize, [](JointState&, JointTarget& t, double&) { t.dq.resize(8); t.dq.setZero(); }},
+      {"long target", ControlStatus::kBadSize,
+       [](JointState&, JointTarget& t, double&) {
+         t.dq.resize(8);
+         t.dq.setZero();
+       }},
       {"zero dt", ControlStatus::kBadPeriod, [](JointState&, JointTarget&, double& period) { period = 0.0; }},
       {"negative dt", ControlStatus::kBadPeriod, [](JointState&, JointTarget&, double& period) { period = -0.001; }},
       {"NaN dt", ControlStatus::kBadPeriod, [](JointState&, JointTarget&, double& period) { period = NAN; }},
@@ -286,7 +294,8 @@ TEST_F(Gen3Controller, ManyTurnsOfAContinuousJointStayBounded) {
     ASSERT_TRUE(out.tau.allFinite());
     p.step(out.tau, dt, 1);
     if (t > 2.0) {
-      for (Eigen::Index i : {0, 6}) worst = std::max(worst, std::abs(std::remainder(state.q[i] - target.q[i], 2 * M_PI)));
+      for (Eigen::Index i : {0, 6})
+        worst = std::max(worst, std::abs(std::remainder(state.q[i] - target.q[i], 2 * M_PI)));
     }
     ASSERT_LT(controller.observer().nominalPosition().cwiseAbs().maxCoeff(), 2 * M_PI) << "t " << t;
   }
@@ -352,7 +361,7 @@ TEST_F(Gen3Controller, GravityCompensationSwitchesOffAndOnWithoutAStep) {
     largest = std::max(largest, (out.tau - previous).cwiseAbs().maxCoeff());
     previous = out.tau;
   }
-  EXPECT_LT(controller.lastOutput().tau.norm(), 1e-9);         // no gravity term any more
+  EXPECT_LT(controller.lastOutput().tau.norm(), 1e-9);            // no gravity term any more
   EXPECT_LT((controller.lastOutput().gravity - g).norm(), 1e-9);  // but still reported
   EXPECT_LE(largest, 1.5 * g.cwiseAbs().maxCoeff() * dt / 0.5 + 1e-9);
   GainSet invalid = off;

@@ -69,7 +69,8 @@ TEST(PoseError, ConventionsAgreeForSmallAnglesAndDifferAsDocumented) {
   // Past π the short way is the other way round.
   Eigen::Isometry3d actual = desired;
   actual.linear() = Eigen::AngleAxisd(M_PI + 0.2, axis).toRotationMatrix() * desired.linear();
-  EXPECT_NEAR((poseError(actual, desired, OrientationError::kRotationVector).tail<3>() + (M_PI - 0.2) * axis).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((poseError(actual, desired, OrientationError::kRotationVector).tail<3>() + (M_PI - 0.2) * axis).norm(),
+              0.0, 1e-9);
 }
 
 }  // namespace

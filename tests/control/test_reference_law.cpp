@@ -18,8 +18,8 @@ using V2 = Eigen::Vector2d;
 using M62 = Eigen::Matrix<double, 6, 2>;
 
 struct Law {  // the options that change τ
-  bool observer, nominal_feedback, gravity_desired, flexible_offset, motor_from_torque, quaternion,
-      velocity_ff, clamp_damping, null_space, kinova_sign;
+  bool observer, nominal_feedback, gravity_desired, flexible_offset, motor_from_torque, quaternion, velocity_ff,
+      clamp_damping, null_space, kinova_sign;
   int gravity_source;  // 0 controller, 1 driver, 2 none
 };
 
@@ -58,17 +58,21 @@ struct Reference {
     integral += dt * (th_n - th);
     const V2 I = integral.cwiseMin(1.0).cwiseMax(-1.0);
     V2 tau_f = V2::Zero();
-    if (law.observer) tau_f = B.cwiseProduct(k.observer_gain).cwiseProduct(
-        dth_n - dth + k.observer_proportional.cwiseProduct(th_n - th) + k.observer_integral.cwiseProduct(I));
+    if (law.observer)
+      tau_f = B.cwiseProduct(k.observer_gain)
+                  .cwiseProduct(dth_n - dth + k.observer_proportional.cwiseProduct(th_n - th) +
+                                k.observer_integral.cwiseProduct(I));
     const bool nominal = law.observer && law.nominal_feedback;
     const V2 q_fb = nominal ? th_n : th, dq_fb = nominal ? dth_n : dth;
     const V2 q_x = law.motor_from_torque ? V2(q_fb - tau_link.cwiseQuotient(Ks)) : q_fb;
     const V2 g = law.gravity_source == 2 ? V2::Zero() : gravity(law.gravity_desired ? qd : q);
     const V2 dqd_ff = law.velocity_ff ? dqd : V2::Zero();
-    V2 tau_q = -k.joint_stiffness.cwiseProduct(q_fb - qd - (law.flexible_offset ? V2(g.cwiseQuotient(Ks)) : V2::Zero())) -
-               k.joint_damping.cwiseProduct(dq_fb - dqd_ff).cwiseMin(Dq_max).cwiseMax(-Dq_max);
+    V2 tau_q =
+        -k.joint_stiffness.cwiseProduct(q_fb - qd - (law.flexible_offset ? V2(g.cwiseQuotient(Ks)) : V2::Zero())) -
+        k.joint_damping.cwiseProduct(dq_fb - dqd_ff).cwiseMin(Dq_max).cwiseMax(-Dq_max);
     const M62 J = jacobian(q_x);
-    if (law.null_space) tau_q -= J.transpose() * (J * J.transpose() + lambda * lambda * Matrix6d::Identity()).inverse() * J * tau_q;
+    if (law.null_space)
+      tau_q -= J.transpose() * (J * J.transpose() + lambda * lambda * Matrix6d::Identity()).inverse() * J * tau_q;
     Vector6d e;
     e.head<3>() = tip(q_x) - tip(qd);
     const double angle = std::remainder(q_x.sum() - qd.sum(), 2 * M_PI);  // rotation about y
@@ -106,8 +110,9 @@ TEST(ReferenceLaw, ControllerAgreesWithTheEquationsForEveryOptionCombination) {
   int combinations = 0;
   double worst = 0.0, largest_term = 0.0;
   for (int bits = 0; bits < (1 << 10) * 3; ++bits) {
-    const Law law{bool(bits & 1), bool(bits & 2), bool(bits & 4), bool(bits & 8), bool(bits & 16), bool(bits & 32),
-                  bool(bits & 64), bool(bits & 128), bool(bits & 256), bool(bits & 512), bits >> 10};
+    const Law law{bool(bits & 1),   bool(bits & 2),   bool(bits & 4),  bool(bits & 8),
+                  bool(bits & 16),  bool(bits & 32),  bool(bits & 64), bool(bits & 128),
+                  bool(bits & 256), bool(bits & 512), bits >> 10};
     ControllerOptions o;
     o.rotor_inertia = V2(0.3 + 0.2 * u(rng), 0.3 + 0.2 * u(rng));
     o.joint_stiffness = V2(3000 + 1000 * u(rng), 3000 + 1000 * u(rng));
@@ -115,7 +120,8 @@ TEST(ReferenceLaw, ControllerAgreesWithTheEquationsForEveryOptionCombination) {
     o.observer_enabled = law.observer;
     o.feedback = law.nominal_feedback ? Feedback::kNominal : Feedback::kMeasured;
     o.gravity_at = law.gravity_desired ? GravityConfiguration::kDesired : GravityConfiguration::kMeasured;
-    o.gravity_source = std::array{GravitySource::kController, GravitySource::kDriver, GravitySource::kNone}[law.gravity_source];
+    o.gravity_source =
+        std::array{GravitySource::kController, GravitySource::kDriver, GravitySource::kNone}[law.gravity_source];
     o.flexible_joint_offset = law.flexible_offset;
     o.motor_angle_from_torque = law.motor_from_torque;
     o.orientation_error = law.quaternion ? OrientationError::kQuaternion : OrientationError::kRotationVector;
@@ -147,7 +153,8 @@ TEST(ReferenceLaw, ControllerAgreesWithTheEquationsForEveryOptionCombination) {
       const V2 expected = ref.tau(state.q, state.dq, state.tau_J, target.q, target.dq, gains, dt);
       const double error = (out.tau - expected).cwiseAbs().maxCoeff();
       worst = std::max(worst, error);
-      largest_term = std::max({largest_term, out.tau_task.cwiseAbs().maxCoeff(), out.tau_friction.cwiseAbs().maxCoeff()});
+      largest_term =
+          std::max({largest_term, out.tau_task.cwiseAbs().maxCoeff(), out.tau_friction.cwiseAbs().maxCoeff()});
       ASSERT_LT(error, 1e-9) << "option bits " << bits << ", cycle " << cycle << ": controller " << out.tau.transpose()
                              << ", reference " << expected.transpose();
     }

@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "compliant/model/kinematics.hpp"
-#include "support/planar_arm.hpp"
 #include "support/gen3.hpp"
+#include "support/planar_arm.hpp"
 
 namespace compliant {
 namespace {
@@ -62,7 +62,8 @@ TEST(Gen3Urdf, GripperVariantMovesTheToolAndCarriesTheGripperMass) {
   KinematicsData a(bare), b(grip);
   a.compute(kGen3Home);
   b.compute(kGen3Home);
-  const Eigen::Vector3d offset = a.tipPose().linear().transpose() * (b.tipPose().translation() - a.tipPose().translation());
+  const Eigen::Vector3d offset =
+      a.tipPose().linear().transpose() * (b.tipPose().translation() - a.tipPose().translation());
   EXPECT_NEAR(offset.z(), 0.120, 1e-9);
   EXPECT_NEAR(offset.head<2>().norm(), 0.0, 1e-9);
   // The gripper hangs off the chain as a side branch: it must load the wrist joints.

@@ -49,8 +49,10 @@ TEST(RobotModel, GravityFollowsTheBaseOrientationInTheTree) {
   // A base link rolled by +90° about x: world −z is base −y... (R_x(90°)ᵀ·(0,0,−g) = (0, −g, 0)).
   const std::string urdf =
       "<robot name='r'><link name='world'/><link name='base'/>"
-      "<link name='l'><inertial><mass value='1'/><inertia ixx='1' iyy='1' izz='1' ixy='0' ixz='0' iyz='0'/></inertial></link>"
-      "<joint name='mount' type='fixed'><parent link='world'/><child link='base'/><origin rpy='1.5707963267948966 0 0'/></joint>"
+      "<link name='l'><inertial><mass value='1'/><inertia ixx='1' iyy='1' izz='1' ixy='0' ixz='0' "
+      "iyz='0'/></inertial></link>"
+      "<joint name='mount' type='fixed'><parent link='world'/><child link='base'/><origin rpy='1.5707963267948966 0 "
+      "0'/></joint>"
       "<joint name='j' type='revolute'><parent link='base'/><child link='l'/><axis xyz='0 0 1'/>"
       "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>";
   const RobotModel m = RobotModel::fromUrdfString(urdf, "base", "l");

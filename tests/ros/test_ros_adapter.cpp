@@ -7,15 +7,15 @@
 #include <cmath>
 #include <limits>
 
+#include "compliant/model/kinematics.hpp"
+#include "compliant/runtime/control_loop.hpp"
+#include "compliant/runtime/mock_hardware.hpp"
+#include "compliant/setup/controller_setup.hpp"
 #include "compliant_control_ros/ControllerState.h"
 #include "compliant_control_ros/arm_tuning.hpp"
 #include "compliant_control_ros/cartesian_source.hpp"
 #include "compliant_control_ros/conversions.hpp"
 #include "compliant_control_ros/snapshot.hpp"
-#include "compliant/setup/controller_setup.hpp"
-#include "compliant/model/kinematics.hpp"
-#include "compliant/runtime/control_loop.hpp"
-#include "compliant/runtime/mock_hardware.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace compliant::ros_bridge {

@@ -9,14 +9,14 @@
 #include <string>
 #include <thread>
 
-#include "support/frank_rig.hpp"
 #include "compliant/runtime/telemetry_logger.hpp"
+#include "support/frank_rig.hpp"
 
 namespace compliant {
 namespace {
 
-using test::FrankRig;
 using test::frankPosture;
+using test::FrankRig;
 
 TEST(MockHardware, IntegratesDecoupledUnitInertiaJoints) {
   MockArmConfig a;
@@ -28,9 +28,9 @@ TEST(MockHardware, IntegratesDecoupledUnitInertiaJoints) {
   for (int k = 0; k < 1000; ++k) hw.advance(0.001);
   ASSERT_TRUE(hw.read(s));
   EXPECT_NEAR(hw.time(), 1.0, 1e-9);
-  EXPECT_NEAR(s[0].dq[0], 1.0, 1e-9);   // q̈ = τ / 1 for 1 s
+  EXPECT_NEAR(s[0].dq[0], 1.0, 1e-9);  // q̈ = τ / 1 for 1 s
   EXPECT_NEAR(s[0].dq[1], -2.0, 1e-9);
-  EXPECT_NEAR(s[0].q[0], 0.5, 2e-3);    // ½ a t²
+  EXPECT_NEAR(s[0].q[0], 0.5, 2e-3);  // ½ a t²
   EXPECT_DOUBLE_EQ(s[0].tau_J[1], -2.0);
   std::vector<Eigen::VectorXd> wrong(1, Eigen::VectorXd::Zero(3));
   EXPECT_FALSE(hw.write(wrong));
@@ -89,9 +89,9 @@ TEST(ControlLoop, TrajectoryMovesTheArmAndReportsSuccess) {
   EXPECT_EQ(fb.goal.trajectory_id, seq);
   EXPECT_EQ(fb.last_motion_status, CommandStatus::kAccepted);
   EXPECT_TRUE(rig.arms[0]->desired().q.isApprox(goal));
-  EXPECT_LT((rig.hw->position(0) - goal).cwiseAbs().maxCoeff(), 0.02);         // the arm went there
+  EXPECT_LT((rig.hw->position(0) - goal).cwiseAbs().maxCoeff(), 0.02);            // the arm went there
   EXPECT_LT((rig.hw->position(1) - frankPosture()).cwiseAbs().maxCoeff(), 1e-6);  // the other held
-  EXPECT_FALSE(rig.arms[0]->pollFeedback(fb));  // nothing new since
+  EXPECT_FALSE(rig.arms[0]->pollFeedback(fb));                                    // nothing new since
 }
 
 TEST(ControlLoop, InvalidTrajectoryIsRejectedOnTheSenderSide) {
@@ -295,11 +295,11 @@ TEST(ControlLoop, WallClockRunReportsStatistics) {
   if (!s.realtime.notice.empty()) {
     EXPECT_FALSE(s.realtime.fifo && s.realtime.memory_locked);
   }
-  std::printf("wall clock, 200 cycles: compute p50 %.1f µs p99 %.1f µs max %.1f µs; period p50 %.1f µs "
-              "p99 %.1f µs max %.1f µs; overruns %llu; fifo %d mlock %d\n",
-              s.compute.p50 * 1e6, s.compute.p99 * 1e6, s.compute.max * 1e6, s.period.p50 * 1e6,
-              s.period.p99 * 1e6, s.period.max * 1e6, static_cast<unsigned long long>(s.overruns),
-              s.realtime.fifo, s.realtime.memory_locked);
+  std::printf(
+      "wall clock, 200 cycles: compute p50 %.1f µs p99 %.1f µs max %.1f µs; period p50 %.1f µs "
+      "p99 %.1f µs max %.1f µs; overruns %llu; fifo %d mlock %d\n",
+      s.compute.p50 * 1e6, s.compute.p99 * 1e6, s.compute.max * 1e6, s.period.p50 * 1e6, s.period.p99 * 1e6,
+      s.period.max * 1e6, static_cast<unsigned long long>(s.overruns), s.realtime.fifo, s.realtime.memory_locked);
 }
 
 }  // namespace

@@ -13,8 +13,8 @@
 namespace compliant {
 namespace {
 
-using test::FrankRig;
 using test::frankPosture;
+using test::FrankRig;
 
 // q*(t) = q_start + v·(t − t_begin) on every joint (a constant velocity: the worst case for a hand-back),
 // with a smooth start over `ramp` seconds so that the take-over itself has no velocity step.
@@ -62,7 +62,8 @@ struct Trace {
   }
   double maxStep(const std::vector<Eigen::VectorXd>& v, std::size_t from, std::size_t to) const {
     double m = 0.0;
-    for (std::size_t k = from + 1; k < to && k < v.size(); ++k) m = std::max(m, (v[k] - v[k - 1]).cwiseAbs().maxCoeff());
+    for (std::size_t k = from + 1; k < to && k < v.size(); ++k)
+      m = std::max(m, (v[k] - v[k - 1]).cwiseAbs().maxCoeff());
     return m;
   }
 };
@@ -93,8 +94,8 @@ TEST(ReferenceSource, ItsOutputIsWhatTheControllerGets) {
   const std::uint64_t seq = arm.setReferenceSource(&src);  // before the first cycle
   Replica rep;
   const ArmSetup& a = rig.setup.arm("left");
-  rep.controller = std::make_unique<CompliantController>(a.model, rig.controllers[0]->options(),
-                                                         a.profile(a.initial_profile));
+  rep.controller =
+      std::make_unique<CompliantController>(a.model, rig.controllers[0]->options(), a.profile(a.initial_profile));
   rep.controller->setBlendProfiles(a.profile(a.blend_joint_profile), a.profile(a.blend_task_profile));
   rig.loop->setCycleHook(&Replica::hook, &rep);
   ASSERT_EQ(rig.loop->run(500), StopReason::kCycleLimit);
@@ -126,7 +127,7 @@ TEST(ReferenceSource, HandBackToTheFollowerHasNoStep) {
   Trace tr;
   rig.loop->setCycleHook(&Trace::hook, &tr);
   ASSERT_EQ(rig.loop->run(200), StopReason::kCycleLimit);  // follower holds
-  const double v = 0.3;                                     // [rad/s] on every joint
+  const double v = 0.3;                                    // [rad/s] on every joint
   RampSource src(v);
   arm.setReferenceSource(&src);
   ASSERT_EQ(rig.loop->run(800), StopReason::kCycleLimit);  // the source takes over, then moves at v

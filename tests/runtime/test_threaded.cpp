@@ -14,14 +14,14 @@
 #include <cmath>
 #include <thread>
 
-#include "support/frank_rig.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/frank_rig.hpp"
 
 namespace compliant {
 namespace {
 
-using test::FrankRig;
 using test::frankPosture;
+using test::FrankRig;
 
 // ---- The self-checking encodings (the same expressions on both sides: exact equality) ----
 double code(std::uint64_t seq) { return 1e-7 * static_cast<double>(seq % 100000); }
@@ -178,7 +178,8 @@ TEST(ThreadedHandOver, TenThousandCyclesWithoutAllocationTearingOrLoss) {
           p.time_from_start = 0.05 * static_cast<double>(k + 1);
           p.positions.resize(7);
           p.velocities.assign(7, 0.0);
-          for (Eigen::Index j = 0; j < 7; ++j) p.positions[static_cast<std::size_t>(j)] = trajectoryPosition(q0, j, k, next_traj_seq);
+          for (Eigen::Index j = 0; j < 7; ++j)
+            p.positions[static_cast<std::size_t>(j)] = trajectoryPosition(q0, j, k, next_traj_seq);
         }
         std::uint64_t seq = 0;
         if (arm.sendTrajectory(traj, &seq).ok) {
@@ -240,10 +241,11 @@ TEST(ThreadedHandOver, TenThousandCyclesWithoutAllocationTearingOrLoss) {
     EXPECT_EQ(arm.controller().faultCount(), 0u);
     EXPECT_TRUE(arm.controller().lastOutput().tau.allFinite());
   }
-  std::printf("producer rounds %ld / %ld, trajectories sent %ld / %ld (pool full %ld / %ld), "
-              "applied %ld / %ld\n",
-              sent[0].rounds, sent[1].rounds, sent[0].trajectories, sent[1].trajectories, sent[0].pool_full,
-              sent[1].pool_full, checker.arms[0].trajectories, checker.arms[1].trajectories);
+  std::printf(
+      "producer rounds %ld / %ld, trajectories sent %ld / %ld (pool full %ld / %ld), "
+      "applied %ld / %ld\n",
+      sent[0].rounds, sent[1].rounds, sent[0].trajectories, sent[1].trajectories, sent[0].pool_full, sent[1].pool_full,
+      checker.arms[0].trajectories, checker.arms[1].trajectories);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ namespace compliant {
 namespace {
 
 TEST(LatencyHistogram, PercentilesOfKnownSamples) {
-  LatencyHistogram h(1000, 5000);  // 1 µs bins up to 5 ms
+  LatencyHistogram h(1000, 5000);                       // 1 µs bins up to 5 ms
   for (int us = 1000; us >= 1; --us) h.add(us * 1000);  // 1..1000 µs, in reverse order
   EXPECT_EQ(h.count(), 1000u);
   EXPECT_EQ(h.percentile(50), 500'000);
@@ -48,7 +48,7 @@ TEST(LatencyHistogram, SubBinValuesAreClampedToTheObservedRange) {
   LatencyHistogram h(1000, 10);
   h.add(1'700);
   EXPECT_EQ(h.percentile(50), 1'700);  // bin edge 1000 clamped to min
-  h.add(-5);  // counts as 0
+  h.add(-5);                           // counts as 0
   EXPECT_EQ(h.min(), 0);
 }
 

@@ -100,9 +100,11 @@ std::string scenarioError(const std::string& yaml) {
 
 TEST(SimScenarioFile, BadKeyIsNamedWithItsLine) {
   const std::string bad_number = scenarioError("name: bad\nduration: 1.0\nplant:\n  friction_scale: abc\n");
-  EXPECT_NE(bad_number.find(":4: plant.friction_scale"), std::string::npos) << "expected a ScenarioError: " << bad_number;
+  EXPECT_NE(bad_number.find(":4: plant.friction_scale"), std::string::npos)
+      << "expected a ScenarioError: " << bad_number;
   const std::string bad_key = scenarioError("name: bad\nduration: 1.0\narms:\n  left: {target: hold, speed: 3}\n");
-  EXPECT_NE(bad_key.find(":4: arms.left.speed: unknown key"), std::string::npos) << "expected a ScenarioError: " << bad_key;
+  EXPECT_NE(bad_key.find(":4: arms.left.speed: unknown key"), std::string::npos)
+      << "expected a ScenarioError: " << bad_key;
 }
 
 }  // namespace

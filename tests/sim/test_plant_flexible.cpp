@@ -40,8 +40,8 @@ TEST(PlantFlexible, LoadsWithRotorsSpringsAndMotorsOnTheRotors) {
     for (std::size_t j = 0; j < 7; ++j) {
       EXPECT_EQ(m->actuator_trnid[2 * a.actuator_id[j]], a.rotor_joint_id[j]);
       EXPECT_NE(a.motor_dof_adr[j], a.dof_adr[j]);
-      EXPECT_DOUBLE_EQ(m->dof_armature[a.dof_adr[j]], 0.0);       // the link hinge carries no rotor inertia
-      EXPECT_DOUBLE_EQ(a.armature[j], j < 4 ? 0.40 : 0.22);      // the rotor does
+      EXPECT_DOUBLE_EQ(m->dof_armature[a.dof_adr[j]], 0.0);  // the link hinge carries no rotor inertia
+      EXPECT_DOUBLE_EQ(a.armature[j], j < 4 ? 0.40 : 0.22);  // the rotor does
       EXPECT_DOUBLE_EQ(a.stiffness[j], j < 4 ? 4000.0 : 3500.0);
     }
   }
@@ -101,7 +101,7 @@ TEST(PlantFlexible, SensorReadsTheSpringTorque) {
         const double spring = m->tendon_stiffness[t] * d->ten_length[t] + m->tendon_damping[t] * d->ten_velocity[t];
         const double theta_minus_q = d->qpos[a.rotor_qpos_adr[j]] - d->qpos[a.qpos_adr[j]];
         EXPECT_NEAR(d->ten_length[t], theta_minus_q, 1e-12);
-        worst = std::max(worst, std::abs(-s[i].tau_J[j] - spring));            // Kinova sign: τ_J = −τ_link
+        worst = std::max(worst, std::abs(-s[i].tau_J[j] - spring));  // Kinova sign: τ_J = −τ_link
         worst_passive = std::max(worst_passive, std::abs(d->qfrc_passive[a.dof_adr[j]] - spring));
         largest = std::max(largest, std::abs(spring));
       }
@@ -150,10 +150,10 @@ TEST(PlantFlexible, AtRestUnderGravityTheDeflectionIsGravityOverStiffness) {
 
 // Runs both arms' controllers from config/frank.yaml on the plant for `seconds`, holding the start pose.
 struct Hold {
-  double excursion = 0.0;  // largest |q − q0| over the run [rad]
-  double late_range = 0.0; // largest peak-to-peak of any joint over the last second [rad]
-  double speed = 0.0;      // largest |q̇| at the end [rad/s]
-  double predicted = 0.0;  // largest K_s⁻¹·g(q0) [rad]
+  double excursion = 0.0;   // largest |q − q0| over the run [rad]
+  double late_range = 0.0;  // largest peak-to-peak of any joint over the last second [rad]
+  double speed = 0.0;       // largest |q̇| at the end [rad/s]
+  double predicted = 0.0;   // largest K_s⁻¹·g(q0) [rad]
   int faults = 0;
 };
 
@@ -183,7 +183,8 @@ struct ControlledFrank {
 };
 
 Hold holdStill(bool flexible, bool offset, const std::string& profile, double seconds = 3.0) {
-  ControlledFrank rig(flexible, profile, [](ControllerOptions& o, bool on) { o.flexible_joint_offset = on; }, offset);
+  ControlledFrank rig(
+      flexible, profile, [](ControllerOptions& o, bool on) { o.flexible_joint_offset = on; }, offset);
   MujocoPlant& p = *rig.f.plant;
   std::vector<JointState>& s = rig.s;
   const auto& ctl = rig.ctl;
@@ -234,10 +235,11 @@ TEST(PlantFlexible, ControllerWithTheFlexibleOffsetHoldsTheArmsStill) {
     const Hold flex = holdStill(true, true, profile);
     const Hold nooff = holdStill(true, false, profile);
     const Hold rigid = holdStill(false, false, profile);
-    std::printf("[hold] %-8s max |q - q0| / last-second range [rad]: flexible + offset %.2e / %.1e, flexible %.2e / "
-                "%.1e, rigid %.2e / %.1e; max K_s^-1 g %.2e\n",
-                profile, flex.excursion, flex.late_range, nooff.excursion, nooff.late_range, rigid.excursion,
-                rigid.late_range, flex.predicted);
+    std::printf(
+        "[hold] %-8s max |q - q0| / last-second range [rad]: flexible + offset %.2e / %.1e, flexible %.2e / "
+        "%.1e, rigid %.2e / %.1e; max K_s^-1 g %.2e\n",
+        profile, flex.excursion, flex.late_range, nooff.excursion, nooff.late_range, rigid.excursion, rigid.late_range,
+        flex.predicted);
     for (const Hold* h : {&flex, &nooff}) {
       EXPECT_EQ(h->faults, 0) << profile;
       EXPECT_LT(h->late_range, rigid.late_range + 5e-4) << profile;
@@ -252,9 +254,9 @@ TEST(PlantFlexible, ControllerWithTheFlexibleOffsetHoldsTheArmsStill) {
 // (τ_J minus its 25 ms moving average, over the last 2 s, all joints of both arms) [N·m], and the joint
 // tracking RMS [rad] over the same window.
 std::pair<double, double> sweepOnFlexiblePlant(bool motor_angle_from_torque) {
-  ControlledFrank rig(true, "combined",
-                      [](ControllerOptions& o, bool on) { o.flexible_joint_offset = o.motor_angle_from_torque = on; },
-                      motor_angle_from_torque);
+  ControlledFrank rig(
+      true, "combined", [](ControllerOptions& o, bool on) { o.flexible_joint_offset = o.motor_angle_from_torque = on; },
+      motor_angle_from_torque);
   MujocoPlant& p = *rig.f.plant;
   std::vector<JointState>& s = rig.s;
   const auto& ctl = rig.ctl;
@@ -293,8 +295,10 @@ TEST(PlantFlexible, MotorAngleFromTheTorqueSensorKeepsTheObserverFromRingingTheS
   // arm moves; fed θ = q + K_s⁻¹·τ_J (what a flexible joint's motor really does), it does not.
   const auto [link_fast, link_track] = sweepOnFlexiblePlant(false);
   const auto [motor_fast, motor_track] = sweepOnFlexiblePlant(true);
-  std::printf("[sweep, flexible plant] fast torque RMS %.3f N·m (link angle) vs %.3f N·m (motor angle); "
-              "tracking RMS %.4f vs %.4f rad\n", link_fast, motor_fast, link_track, motor_track);
+  std::printf(
+      "[sweep, flexible plant] fast torque RMS %.3f N·m (link angle) vs %.3f N·m (motor angle); "
+      "tracking RMS %.4f vs %.4f rad\n",
+      link_fast, motor_fast, link_track, motor_track);
   EXPECT_LT(motor_fast, 0.25 * link_fast);
   EXPECT_LT(motor_track, 0.02);
 }

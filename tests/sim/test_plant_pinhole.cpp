@@ -26,9 +26,9 @@ std::string modelPath() {
 }
 
 struct PushResult {
-  double depth = 0.0;         // [m] hole_top z − tip z at the end (> 0: below the top face)
-  double max_depth = 0.0;     // [m]
-  double max_force = 0.0;     // [N] largest contact force on the pin
+  double depth = 0.0;            // [m] hole_top z − tip z at the end (> 0: below the top face)
+  double max_depth = 0.0;        // [m]
+  double max_force = 0.0;        // [N] largest contact force on the pin
   double max_penetration = 0.0;  // [m] deepest contact (−dist)
   std::uint64_t warnings = 0;
 };
@@ -98,10 +98,10 @@ PushResult push(double lateral, double tilt, double seconds = 6.0) {
     for (int c = 0; c < d->ncon; ++c)
       std::printf("  contact %s - %s dist %.2e\n", mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom1),
                   mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom2), d->contact[c].dist);
-  std::printf("[push] lateral %.1f mm, tilt %.1f deg: depth %.2f mm (max %.2f), max contact force %.1f N, "
-              "max penetration %.1f um\n",
-              lateral * 1e3, tilt * 180.0 / M_PI, r.depth * 1e3, r.max_depth * 1e3, r.max_force,
-              r.max_penetration * 1e6);
+  std::printf(
+      "[push] lateral %.1f mm, tilt %.1f deg: depth %.2f mm (max %.2f), max contact force %.1f N, "
+      "max penetration %.1f um\n",
+      lateral * 1e3, tilt * 180.0 / M_PI, r.depth * 1e3, r.max_depth * 1e3, r.max_force, r.max_penetration * 1e6);
   return r;
 }
 

@@ -38,7 +38,8 @@ struct FrankPlant {
     std::vector<ArmDescription> arms;
     models.reserve(2);
     for (const std::string side : {"left", "right"}) {
-      models.push_back(RobotModel::fromUrdfFile(repoPath("models/frank.urdf"), side + "_base_link", side + "_tool_frame"));
+      models.push_back(
+          RobotModel::fromUrdfFile(repoPath("models/frank.urdf"), side + "_base_link", side + "_tool_frame"));
       arms.push_back({side, models.back().jointNames()});
     }
     plant = std::make_unique<MujocoPlant>(options, arms);

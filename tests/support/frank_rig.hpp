@@ -5,9 +5,9 @@
 #include <memory>
 #include <vector>
 
-#include "compliant/setup/controller_setup.hpp"
 #include "compliant/runtime/control_loop.hpp"
 #include "compliant/runtime/mock_hardware.hpp"
+#include "compliant/setup/controller_setup.hpp"
 #include "support/planar_arm.hpp"
 
 namespace compliant::test {
@@ -26,8 +26,8 @@ struct FrankRig {
   std::unique_ptr<MockHardware> hw;
   std::unique_ptr<ControlLoop> loop;
 
-  explicit FrankRig(ClockKind clock = ClockKind::kSimulated, LoopOptions options = {},
-                    std::size_t max_points = 16, ArmRuntimeOptions arm_options = {})
+  explicit FrankRig(ClockKind clock = ClockKind::kSimulated, LoopOptions options = {}, std::size_t max_points = 16,
+                    ArmRuntimeOptions arm_options = {})
       : setup(loadControllerSetup(repoPath("config/frank.yaml"))) {
     std::vector<MockArmConfig> mock;
     std::vector<ArmRuntime*> runtimes;
@@ -39,8 +39,8 @@ struct FrankRig {
       o.nominal_period = options.period;
       controllers.push_back(std::make_unique<CompliantController>(a.model, o, a.profile(a.initial_profile)));
       controllers.back()->setBlendProfiles(a.profile(a.blend_joint_profile), a.profile(a.blend_task_profile));
-      arms.push_back(std::make_unique<ArmRuntime>(name, *controllers.back(),
-                                                  followerConfigFor(a.model, max_points), arm_options));
+      arms.push_back(
+          std::make_unique<ArmRuntime>(name, *controllers.back(), followerConfigFor(a.model, max_points), arm_options));
       runtimes.push_back(arms.back().get());
       MockArmConfig m;
       m.description = {name, a.model.jointNames()};

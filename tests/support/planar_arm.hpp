@@ -14,16 +14,24 @@ inline std::string planarTwoLinkUrdf(double l1, double l2, double m1, double m2)
   };
   return "<robot name=\"planar\">"
          "<link name=\"base\"/>"
-         "<link name=\"link1\">" + mass(m1, l1) + "</link>"
-         "<link name=\"link2\">" + mass(m2, l2) + "</link>"
+         "<link name=\"link1\">" +
+         mass(m1, l1) +
+         "</link>"
+         "<link name=\"link2\">" +
+         mass(m2, l2) +
+         "</link>"
          "<link name=\"tip\"/>"
          "<joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"link1\"/>"
          "<axis xyz=\"0 1 0\"/><limit lower=\"-3\" upper=\"3\" effort=\"50\" velocity=\"2\"/></joint>"
          "<joint name=\"j2\" type=\"revolute\"><parent link=\"link1\"/><child link=\"link2\"/>"
-         "<origin xyz=\"" + std::to_string(l1) + " 0 0\"/>"
+         "<origin xyz=\"" +
+         std::to_string(l1) +
+         " 0 0\"/>"
          "<axis xyz=\"0 1 0\"/><limit lower=\"-3\" upper=\"3\" effort=\"50\" velocity=\"2\"/></joint>"
          "<joint name=\"tip_joint\" type=\"fixed\"><parent link=\"link2\"/><child link=\"tip\"/>"
-         "<origin xyz=\"" + std::to_string(l2) + " 0 0\"/></joint>"
+         "<origin xyz=\"" +
+         std::to_string(l2) +
+         " 0 0\"/></joint>"
          "</robot>";
 }
 
@@ -38,7 +46,8 @@ inline std::string continuousAndPrismaticUrdf() {
          "<joint name=\"spin\" type=\"continuous\"><parent link=\"base\"/><child link=\"rotor\"/>"
          "<axis xyz=\"0 0 1\"/><limit effort=\"10\" velocity=\"3\"/></joint>"
          "<joint name=\"lift\" type=\"prismatic\"><parent link=\"rotor\"/><child link=\"slider\"/>"
-         "<origin xyz=\"0.2 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"0\" upper=\"0.5\" effort=\"100\" velocity=\"1\"/></joint>"
+         "<origin xyz=\"0.2 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"0\" upper=\"0.5\" effort=\"100\" "
+         "velocity=\"1\"/></joint>"
          "</robot>";
 }
 

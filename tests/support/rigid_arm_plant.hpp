@@ -20,9 +20,14 @@ class RigidArmPlant {
         B_(rotor_inertia),
         sign_(sensor_sign),
         n_(static_cast<Eigen::Index>(model.dof())),
-        q_(n_), dq_(n_), tau_J_(Eigen::VectorXd::Zero(n_)),
-        coulomb_(Eigen::VectorXd::Zero(n_)), viscous_(Eigen::VectorXd::Zero(n_)),
-        external_(Eigen::VectorXd::Zero(n_)), mass_(static_cast<unsigned>(n_)), coriolis_(static_cast<unsigned>(n_)),
+        q_(n_),
+        dq_(n_),
+        tau_J_(Eigen::VectorXd::Zero(n_)),
+        coulomb_(Eigen::VectorXd::Zero(n_)),
+        viscous_(Eigen::VectorXd::Zero(n_)),
+        external_(Eigen::VectorXd::Zero(n_)),
+        mass_(static_cast<unsigned>(n_)),
+        coriolis_(static_cast<unsigned>(n_)),
         gravity_(static_cast<unsigned>(n_)) {
     q_.data.setZero();
     dq_.data.setZero();
@@ -45,12 +50,11 @@ class RigidArmPlant {
       dyn_.JntToMass(q_, mass_);
       dyn_.JntToCoriolis(q_, dq_, coriolis_);
       dyn_.JntToGravity(q_, gravity_);
-      const Eigen::VectorXd friction =
-          coulomb_.cwiseProduct((dq_.data.array() / coulomb_velocity).tanh().matrix()) + viscous_.cwiseProduct(dq_.data);
+      const Eigen::VectorXd friction = coulomb_.cwiseProduct((dq_.data.array() / coulomb_velocity).tanh().matrix()) +
+                                       viscous_.cwiseProduct(dq_.data);
       Eigen::MatrixXd inertia = mass_.data;
       inertia.diagonal() += B_;
-      const Eigen::VectorXd ddq =
-          inertia.ldlt().solve(tau_m - friction - coriolis_.data - gravity_.data + external_);
+      const Eigen::VectorXd ddq = inertia.ldlt().solve(tau_m - friction - coriolis_.data - gravity_.data + external_);
       tau_J_ = tau_m - friction - B_.cwiseProduct(ddq);
       dq_.data += h * ddq;
       q_.data += h * dq_.data;

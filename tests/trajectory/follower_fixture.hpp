@@ -72,8 +72,8 @@ inline JointTrajectory randomTrajectory(const FollowerConfig& c, std::size_t poi
 
 // Maximum |difference| between two desired states over all joints and quantities.
 inline double maxDiff(const DesiredJointState& a, const DesiredJointState& b) {
-  return std::max({(a.q - b.q).cwiseAbs().maxCoeff(), (a.dq - b.dq).cwiseAbs().maxCoeff(),
-                   (a.ddq - b.ddq).cwiseAbs().maxCoeff()});
+  return std::max(
+      {(a.q - b.q).cwiseAbs().maxCoeff(), (a.dq - b.dq).cwiseAbs().maxCoeff(), (a.ddq - b.ddq).cwiseAbs().maxCoeff()});
 }
 
 }  // namespace compliant::test

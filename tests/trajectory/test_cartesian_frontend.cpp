@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "compliant/core/pose_error.hpp"
-#include "support/allocation_counter.hpp"
-#include "support/planar_arm.hpp"
 #include "compliant/trajectory/cartesian_frontend.hpp"
+#include "support/allocation_counter.hpp"
 #include "support/gen3.hpp"
+#include "support/planar_arm.hpp"
 
 namespace compliant {
 namespace {

@@ -91,7 +91,7 @@ TEST_F(FollowerTest, ReplacementStartInThePastDropsPastPoints) {
   EXPECT_LT(maxDiff(before, d), 1e-12);
   const Jumps j = run(f, 0.5, 0.7);
   EXPECT_LT(j.peak_velocity, 1.875 * 1.7 / 0.2);  // a short join is fast, as in the JTC
-  for (double t = 0.5; t < 0.7; t += kDt) {  // never heads to the dropped point (2, 2, 2)
+  for (double t = 0.5; t < 0.7; t += kDt) {       // never heads to the dropped point (2, 2, 2)
     f.sample(t, d);
     EXPECT_LT(d.q[0], 1.5);
   }

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "follower_fixture.hpp"
 #include "compliant/trajectory/spline.hpp"
+#include "follower_fixture.hpp"
 
 namespace compliant {
 namespace {

@@ -93,8 +93,8 @@ class CompliantController {
   // Where a cycle's configurations come from and which kinematics pass yields g. Decided once from the
   // options, so that a cycle evaluates each configuration at most once.
   struct CyclePlan {
-    bool nominal_feedback;      // q_fb = θn (observer on, Feedback::kNominal), else the measured motor angle
-    bool task_at_link_angle;    // the task term looks at θn − K_s⁻¹τ (motor_angle_from_torque)
+    bool nominal_feedback;    // q_fb = θn (observer on, Feedback::kNominal), else the measured motor angle
+    bool task_at_link_angle;  // the task term looks at θn − K_s⁻¹τ (motor_angle_from_torque)
     enum class Gravity { kNone, kFeedbackPass, kDesiredPass, kOwnPass } gravity;  // when that pass runs
   };
   static CyclePlan makePlan(const ControllerOptions& options);
@@ -128,12 +128,12 @@ class CompliantController {
   TorqueLimiter limiter_;
   GainSet joint_profile_, task_profile_, blend_scratch_;
   KinematicsData kin_fb_, kin_des_, kin_gravity_;
-  Eigen::VectorXd motor_torque_;  // u applied over the last period, without friction compensation (n)
-  Eigen::VectorXd tau_link_;      // link-side joint torque, sensor sign applied (n)
-  Eigen::VectorXd last_valid_q_;  // for the safe command when the state is unusable (n)
-  Eigen::VectorXd previous_tau_link_;     // τ_link of the last cycle, for the motor-velocity estimate (n)
-  Eigen::VectorXd motor_q_, motor_dq_;    // motor-side angle and velocity the observer sees (n)
-  Eigen::VectorXd link_fb_;               // link angle implied by q_fb, for the task term (n)
+  Eigen::VectorXd motor_torque_;        // u applied over the last period, without friction compensation (n)
+  Eigen::VectorXd tau_link_;            // link-side joint torque, sensor sign applied (n)
+  Eigen::VectorXd last_valid_q_;        // for the safe command when the state is unusable (n)
+  Eigen::VectorXd previous_tau_link_;   // τ_link of the last cycle, for the motor-velocity estimate (n)
+  Eigen::VectorXd motor_q_, motor_dq_;  // motor-side angle and velocity the observer sees (n)
+  Eigen::VectorXd link_fb_;             // link angle implied by q_fb, for the task term (n)
   ControlOutput out_;
   Phase phase_ = Phase::kStopped;
   std::uint64_t fault_count_ = 0;

@@ -24,30 +24,30 @@ enum class Feedback { kNominal, kMeasured };              // q_fb = θn (default
 
 struct ControllerOptions {
   // The robot.
-  Eigen::VectorXd rotor_inertia;     // B, reflected to the link side (n) [kg·m²]; required
-  double torque_sensor_sign = 1.0;   // τ_link = sign · τ_J as read; −1 for Kinova's convention
-  Eigen::VectorXd torque_limit;      // |τ| bound (n) [N·m]; default: the URDF effort limits
+  Eigen::VectorXd rotor_inertia;    // B, reflected to the link side (n) [kg·m²]; required
+  double torque_sensor_sign = 1.0;  // τ_link = sign · τ_J as read; −1 for Kinova's convention
+  Eigen::VectorXd torque_limit;     // |τ| bound (n) [N·m]; default: the URDF effort limits
   double torque_rate_limit = std::numeric_limits<double>::infinity();  // |dτ/dt| [N·m/s]; inf = off
 
   // The law.
   GravitySource gravity_source = GravitySource::kController;
   GravityConfiguration gravity_at = GravityConfiguration::kMeasured;
   Feedback feedback = Feedback::kNominal;
-  bool observer_enabled = true;              // false: τ̂f = 0 and q_fb = q (the "observer off" ablation)
-  double observer_window = 1.0;              // T of ∫_{t−T}^{t} [s]
-  double observer_integral_clamp = 0.005;    // bound on the window integral [rad·s]
-  bool flexible_joint_offset = false;        // τ_q uses q* + K_s⁻¹·g (motor-side equilibrium)
+  bool observer_enabled = true;            // false: τ̂f = 0 and q_fb = q (the "observer off" ablation)
+  double observer_window = 1.0;            // T of ∫_{t−T}^{t} [s]
+  double observer_integral_clamp = 0.005;  // bound on the window integral [rad·s]
+  bool flexible_joint_offset = false;      // τ_q uses q* + K_s⁻¹·g (motor-side equilibrium)
   // Flexible joints whose robot reports only the link angle: the observer and the feedback use the
   // motor-side angle estimated through the joint spring, θ = q + K_s⁻¹·τ_link (θ̇ likewise), and the task
   // term evaluates FK at the link angle this implies, θn − K_s⁻¹·τ_link.
   bool motor_angle_from_torque = false;
-  Eigen::VectorXd joint_stiffness;           // K_s (n) [N·m/rad]; required by the two options above
+  Eigen::VectorXd joint_stiffness;  // K_s (n) [N·m/rad]; required by the two options above
   OrientationError orientation_error = OrientationError::kRotationVector;
   bool velocity_feedforward = true;          // false: q̇* = ẋ* = 0 in the damping terms (passive)
   Eigen::VectorXd max_joint_damping_torque;  // |D_q (q̇_fb − q̇*)| bound (n) [N·m]; default: none
   Vector6d max_task_damping_wrench = Vector6d::Constant(std::numeric_limits<double>::infinity());
-  bool null_space_projection = false;        // project τ_q into the task null space
-  double null_space_regularization = 0.05;   // λ of the damped pseudo-inverse (JJᵀ + λ²I)⁻¹
+  bool null_space_projection = false;       // project τ_q into the task null space
+  double null_space_regularization = 0.05;  // λ of the damped pseudo-inverse (JJᵀ + λ²I)⁻¹
 
   // Timing and faults.
   double nominal_period = 0.001;  // expected dt [s]

@@ -34,8 +34,7 @@ class FrictionObserver {
 
   // The friction compensation τ̂f (n) [N·m] for measured q, dq after integrate(); pushes θn − θ into the
   // window integral over dt.
-  const Eigen::VectorXd& update(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const GainSet& gains,
-                                double dt);
+  const Eigen::VectorXd& update(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const GainSet& gains, double dt);
 
   const Eigen::VectorXd& nominalPosition() const { return theta_n_; }
   const Eigen::VectorXd& nominalVelocity() const { return dtheta_n_; }

@@ -18,9 +18,9 @@ struct GainSet {
   Matrix6d task_stiffness = Matrix6d::Zero();
   Matrix6d task_damping = Matrix6d::Zero();
   // Friction observer τ̂_f = B·L·((θ̇n − θ̇) + L_p (θn − θ) + L_i ∫(θn − θ) dt) (n each).
-  Eigen::VectorXd observer_gain;           // L [1/s]
-  Eigen::VectorXd observer_proportional;   // L_p [1/s]
-  Eigen::VectorXd observer_integral;       // L_i [1/s²]; zero gives the PD observer
+  Eigen::VectorXd observer_gain;          // L [1/s]
+  Eigen::VectorXd observer_proportional;  // L_p [1/s]
+  Eigen::VectorXd observer_integral;      // L_i [1/s²]; zero gives the PD observer
   // Fraction of g(q) the controller adds (1 = full compensation, 0 = none), ramped like every gain, so that
   // gravity compensation can be switched at runtime without a torque step. Only acts with
   // GravitySource::kController; the safe fault command always holds full gravity.
@@ -45,8 +45,7 @@ inline bool GainSet::sameShape(const GainSet& o) const {
   const Eigen::Index n = dof();
   return o.joint_stiffness.size() == n && joint_damping.size() == n && o.joint_damping.size() == n &&
          observer_gain.size() == n && o.observer_gain.size() == n && observer_proportional.size() == n &&
-         o.observer_proportional.size() == n && observer_integral.size() == n &&
-         o.observer_integral.size() == n;
+         o.observer_proportional.size() == n && observer_integral.size() == n && o.observer_integral.size() == n;
 }
 
 inline void interpolate(const GainSet& a, const GainSet& b, double s, GainSet& out) {

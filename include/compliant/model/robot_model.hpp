@@ -32,8 +32,7 @@ class RobotModel {
   // count: other branches of the tree (grippers, a second arm) are ignored. Throws ModelError.
   static RobotModel fromUrdfString(const std::string& urdf_xml, const std::string& base_link,
                                    const std::string& tip_link);
-  static RobotModel fromUrdfFile(const std::string& path, const std::string& base_link,
-                                 const std::string& tip_link);
+  static RobotModel fromUrdfFile(const std::string& path, const std::string& base_link, const std::string& tip_link);
 
   std::size_t dof() const { return joint_names_.size(); }
   const std::string& baseLink() const { return base_link_; }

@@ -73,8 +73,8 @@ struct BlendCommand {
 
 // What the loop reports about one arm, published at the end of every cycle. Plain data.
 struct ArmFeedback {
-  std::uint64_t cycle = 0;  // loop cycle this describes
-  double t = 0.0;           // [s] loop time
+  std::uint64_t cycle = 0;                  // loop cycle this describes
+  double t = 0.0;                           // [s] loop time
   FollowerMode mode = FollowerMode::kHold;  // the follower's; kStopping during a hand-back stop
   GoalResult goal;
   bool stream_stale = false;
@@ -83,8 +83,8 @@ struct ArmFeedback {
   // Last command of each kind the loop applied, by sequence number (0 = none yet).
   std::uint64_t trajectory_seq = 0, setpoint_seq = 0, gains_seq = 0, blend_seq = 0, stop_seq = 0;
   CommandStatus last_motion_status = CommandStatus::kAccepted;  // of the last trajectory / setpoint
-  std::uint64_t trajectories_superseded = 0;  // taken but replaced in the same cycle by a newer one
-  std::uint64_t commands_rejected = 0;        // by the follower (motion) or the controller (gains, blend)
+  std::uint64_t trajectories_superseded = 0;                    // taken but replaced in the same cycle by a newer one
+  std::uint64_t commands_rejected = 0;  // by the follower (motion) or the controller (gains, blend)
   // Reference source: sequence number of the last source change the loop adopted (0 = none yet), whether
   // a source is in use (false: the loop no longer calls it, its owner may destroy it), and whether the
   // hand-back stop is running (trajectories and setpoints wait until it is over).
@@ -124,8 +124,8 @@ struct ArmRuntimeOptions {
 
 // A FollowerConfig from a model: its joint names, position limits, URDF velocity limits (a non-positive
 // one becomes `default_velocity`), continuous joints, and a uniform acceleration limit [rad/s²].
-FollowerConfig followerConfigFor(const RobotModel& model, std::size_t max_points = 100,
-                                 double max_acceleration = 10.0, double default_velocity = 1.0);
+FollowerConfig followerConfigFor(const RobotModel& model, std::size_t max_points = 100, double max_acceleration = 10.0,
+                                 double default_velocity = 1.0);
 
 class ArmRuntime {
  public:
@@ -223,8 +223,8 @@ class ArmRuntime {
   ReferenceSource* source_ = nullptr;  // in use
   double source_t_ = 0.0;              // [s] loop time of the source's last output (desired_)
   bool handing_back_ = false;
-  double hand_back_t0_ = 0.0;                // [s] the stop's polynomials start here
-  std::vector<Polynomial> hand_back_;        // (n) stop to rest of each joint
+  double hand_back_t0_ = 0.0;          // [s] the stop's polynomials start here
+  std::vector<Polynomial> hand_back_;  // (n) stop to rest of each joint
   double controller_seconds_ = 0.0;
 };
 

@@ -10,9 +10,9 @@
 //
 // Pacing (run()): on ClockKind::kWall the loop thread sleeps to absolute deadlines t0 + k·period with
 // clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME), after a one-time real-time set-up (SCHED_FIFO,
-// mlockall; a notice on stderr at start-up when refused). A cycle that ends after its next deadline is an
-// overrun: the missed deadlines are counted and skipped (no burst of catch-up cycles). On
-// ClockKind::kSimulated the same cycle runs back to back, as fast as possible.
+// mlockall; what was refused reported in stats().realtime, never printed). A cycle that ends after its next deadline is
+// an overrun: the missed deadlines are counted and skipped (no burst of catch-up cycles). On ClockKind::kSimulated the
+// same cycle runs back to back, as fast as possible.
 //
 // Threads: run() in a thread of your own, or start()/requestStop()/join(). Commands go through each
 // ArmRuntime; telemetry through telemetry() (one consumer, e.g. TelemetryLogger); fault reports through
@@ -35,17 +35,16 @@
 namespace compliant {
 
 struct LoopOptions {
-  double period = 0.001;                  // [s] nominal cycle period, > 0
-  RealtimeSettings realtime;              // applied by run() on the wall clock
-  bool realtime_on_simulated = false;     // apply them on a simulated clock too
-  bool print_realtime_notice = true;      // one line on stderr at start-up when something was refused
-  std::size_t telemetry_capacity = 8192;  // samples in the ring; ≥ 1
-  std::size_t telemetry_decimation = 1;   // push every k-th cycle; 0 = no telemetry
-  std::size_t fault_log_length = 64;      // cycles kept for a fault report; ≥ 1
-  bool stop_on_fault = false;             // end run() on the first controller fault
-  int max_consecutive_read_failures = 10; // then run() ends (kHardwareRead); the last command is re-sent meanwhile
-  std::int64_t histogram_bin_ns = 1000;   // [ns] resolution of the timing statistics
-  std::size_t histogram_bins = 20000;     // range = bins · bin width (default 20 ms)
+  double period = 0.001;                   // [s] nominal cycle period, > 0
+  RealtimeSettings realtime;               // applied by run() on the wall clock
+  bool realtime_on_simulated = false;      // apply them on a simulated clock too
+  std::size_t telemetry_capacity = 8192;   // samples in the ring; ≥ 1
+  std::size_t telemetry_decimation = 1;    // push every k-th cycle; 0 = no telemetry
+  std::size_t fault_log_length = 64;       // cycles kept for a fault report; ≥ 1
+  bool stop_on_fault = false;              // end run() on the first controller fault
+  int max_consecutive_read_failures = 10;  // then run() ends (kHardwareRead); the last command is re-sent meanwhile
+  std::int64_t histogram_bin_ns = 1000;    // [ns] resolution of the timing statistics
+  std::size_t histogram_bins = 20000;      // range = bins · bin width (default 20 ms)
 };
 
 enum class StopReason { kNone, kRequested, kCycleLimit, kFault, kHardwareRead };
@@ -53,7 +52,7 @@ const char* toString(StopReason r);
 
 struct LoopStats {
   std::uint64_t cycles = 0;
-  std::uint64_t overruns = 0;         // deadlines missed (wall clock)
+  std::uint64_t overruns = 0;  // deadlines missed (wall clock)
   std::uint64_t read_failures = 0;
   std::uint64_t write_failures = 0;
   std::uint64_t controller_faults = 0;  // cycles in which some arm's controller reported a fault
@@ -86,7 +85,10 @@ class ControlLoop {
   std::vector<std::string> armNames() const;
   std::vector<std::size_t> armDofs() const;
   const LoopOptions& options() const { return options_; }
-  void setCycleHook(CycleHook hook, void* user) { hook_ = hook; hook_user_ = user; }
+  void setCycleHook(CycleHook hook, void* user) {
+    hook_ = hook;
+    hook_user_ = user;
+  }
 
   // ---- Running ----
   // Runs in the calling thread until requestStop(), `max_cycles` cycles (0 = no limit), a fault (with

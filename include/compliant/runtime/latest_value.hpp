@@ -31,8 +31,8 @@ class LatestValue {
   T& draft() { return slots_[producer_]; }
   // Makes the draft the latest value. Wait-free.
   void publish() {
-    const std::uint8_t previous = middle_.exchange(static_cast<std::uint8_t>(producer_ | kFresh),
-                                                   std::memory_order_acq_rel);
+    const std::uint8_t previous =
+        middle_.exchange(static_cast<std::uint8_t>(producer_ | kFresh), std::memory_order_acq_rel);
     producer_ = previous & kIndexMask;
     published_.fetch_add(1, std::memory_order_relaxed);
   }

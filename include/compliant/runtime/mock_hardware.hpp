@@ -55,7 +55,7 @@ class MockHardware final : public HardwareInterface {
   std::vector<ArmDescription> descriptions_;
   std::vector<Arm> arms_;
   ClockKind clock_;
-  double sim_time_ = 0.0;   // [s]
+  double sim_time_ = 0.0;     // [s]
   double wall_origin_ = 0.0;  // [s] CLOCK_MONOTONIC at construction
   std::atomic<bool> fail_reads_{false};
   std::atomic<std::uint64_t> reads_{0}, writes_{0};

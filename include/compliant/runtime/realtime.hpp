@@ -17,9 +17,9 @@ void sleepUntil(std::int64_t deadline_ns);
 
 // ---- Non-real-time: call once in the loop thread before the first cycle ----
 struct RealtimeSettings {
-  bool lock_memory = true;      // mlockall(MCL_CURRENT | MCL_FUTURE)
-  bool fifo_scheduling = true;  // SCHED_FIFO at `priority` for the calling thread
-  int priority = 80;            // 1..99
+  bool lock_memory = true;                  // mlockall(MCL_CURRENT | MCL_FUTURE)
+  bool fifo_scheduling = true;              // SCHED_FIFO at `priority` for the calling thread
+  int priority = 80;                        // 1..99
   std::size_t prefault_stack = 256 * 1024;  // [bytes] of stack touched so that the loop never page-faults on it
 };
 

@@ -25,8 +25,7 @@ class SpscQueue {
  public:
   // ---- Non-real-time ----
   // Room for `capacity` ≥ 1 elements. Throws InvalidArgument for capacity 0.
-  explicit SpscQueue(std::size_t capacity, const T& prototype = T())
-      : slots_(checked(capacity) + 1, prototype) {}
+  explicit SpscQueue(std::size_t capacity, const T& prototype = T()) : slots_(checked(capacity) + 1, prototype) {}
   SpscQueue(const SpscQueue&) = delete;
   SpscQueue& operator=(const SpscQueue&) = delete;
 
@@ -87,11 +86,11 @@ class SpscQueue {
   }
   std::size_t next(std::size_t i) const { return i + 1 == slots_.size() ? 0 : i + 1; }
 
-  std::vector<T> slots_;  // one slot more than the capacity: head == tail means empty
+  std::vector<T> slots_;                          // one slot more than the capacity: head == tail means empty
   alignas(64) std::atomic<std::size_t> head_{0};  // next to pop; written by the consumer
-  alignas(64) std::size_t tail_cache_ = 0;         // consumer's view of tail_
+  alignas(64) std::size_t tail_cache_ = 0;        // consumer's view of tail_
   alignas(64) std::atomic<std::size_t> tail_{0};  // next to fill; written by the producer
-  alignas(64) std::size_t head_cache_ = 0;         // producer's view of head_
+  alignas(64) std::size_t head_cache_ = 0;        // producer's view of head_
 };
 
 }  // namespace compliant

@@ -50,8 +50,7 @@ CycleSample makeCycleSample(const std::vector<std::size_t>& dofs);
 // CSV: one header line, one row per sample. Columns: cycle,t,dt,compute_time,hardware_ok, then per arm
 // <arm>.q_d.<j>, …dq_d, q, dq, tau, tau_q, tau_x, tau_f (j = 0..n−1), <arm>.status, .mode, .goal, .stale.
 // Statuses are written as their toString() names, in double quotes. Non-real-time.
-void writeCsvHeader(std::ostream& out, const std::vector<std::string>& arm_names,
-                    const std::vector<std::size_t>& dofs);
+void writeCsvHeader(std::ostream& out, const std::vector<std::string>& arm_names, const std::vector<std::size_t>& dofs);
 void writeCsvRow(std::ostream& out, const CycleSample& sample);
 
 }  // namespace compliant

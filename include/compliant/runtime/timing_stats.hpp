@@ -31,8 +31,8 @@ class LatencyHistogram {
 
   // ---- Queries (not concurrently with add) ----
   std::uint64_t count() const { return count_; }
-  std::int64_t max() const { return count_ ? max_ : 0; }  // [ns]
-  std::int64_t min() const { return count_ ? min_ : 0; }  // [ns]
+  std::int64_t max() const { return count_ ? max_ : 0; }                                                  // [ns]
+  std::int64_t min() const { return count_ ? min_ : 0; }                                                  // [ns]
   double mean() const { return count_ ? static_cast<double>(sum_) / static_cast<double>(count_) : 0.0; }  // [ns]
   // The p-th percentile (p in [0, 100]) [ns]: the lower edge of the bin holding the sample of rank
   // ceil(p/100 · count) (rank ≥ 1), clamped to [min, max]. Exact for samples on bin edges.

@@ -67,8 +67,8 @@ class TrajectoryPool {
   }
   std::vector<TrajectoryBuffer> buffers_;
   std::vector<std::uint64_t> sequence_;  // written before submit (released by the queue), read after take
-  SpscQueue<int> free_;   // RT → non-RT
-  SpscQueue<int> ready_;  // non-RT → RT
+  SpscQueue<int> free_;                  // RT → non-RT
+  SpscQueue<int> ready_;                 // non-RT → RT
 };
 
 }  // namespace compliant

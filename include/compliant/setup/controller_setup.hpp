@@ -12,7 +12,6 @@
 // 6 numbers (the diagonal) or 36 (row-major).
 #pragma once
 
-
 #include <map>
 #include <string>
 #include <vector>

@@ -54,35 +54,35 @@ class SimError : public Error {
 };
 
 struct PayloadOptions {
-  std::string body;                                 // MJCF body that carries it; empty = none
-  double mass = 0.0;                                // [kg] added to the body
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();    // [m] payload COM in the body frame
+  std::string body;                               // MJCF body that carries it; empty = none
+  double mass = 0.0;                              // [kg] added to the body
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  // [m] payload COM in the body frame
 };
 
 struct PlantOptions {
-  std::string model_path;          // MJCF file
-  double control_period = 0.001;   // [s] one read/write cycle
-  int substeps = 0;                // physics steps per period; 0 = period / MJCF timestep
+  std::string model_path;         // MJCF file
+  double control_period = 0.001;  // [s] one read/write cycle
+  int substeps = 0;               // physics steps per period; 0 = period / MJCF timestep
   // Semi-implicit Euler by default: its implicit dof damping is all the friction needs (see the top of this
   // file); MuJoCo's "implicit" integrator buys nothing more but costs twice the time per step in 2.2.
   bool implicit_integrator = false;
   // Motor-side friction per joint of an arm (7 values, J1..J7) [N·m], [N·m·s/rad]; scaled by friction_scale.
-  Eigen::VectorXd coulomb;         // default 3.0 (J1-4) / 1.25 (J5-7), gen3_parameters.md §3.3
-  Eigen::VectorXd viscous;         // default 2.416 / 1.1
+  Eigen::VectorXd coulomb;  // default 3.0 (J1-4) / 1.25 (J5-7), gen3_parameters.md §3.3
+  Eigen::VectorXd viscous;  // default 2.416 / 1.1
   double friction_scale = 1.0;
   double stribeck_velocity = 0.005;  // v_s [rad/s] of the tanh (steep; stable at 1 ms, semi-implicit)
-  Eigen::VectorXd rotor_inertia;   // armature override (7) [kg·m²]; empty = the MJCF's 0.40 / 0.22
-  double torque_sign = -1.0;       // Kinova reports −τ_link
-  double torque_noise_std = 0.0;   // σ of the sensor noise [N·m]
-  std::uint32_t seed = 1;          // of the noise
+  Eigen::VectorXd rotor_inertia;     // armature override (7) [kg·m²]; empty = the MJCF's 0.40 / 0.22
+  double torque_sign = -1.0;         // Kinova reports −τ_link
+  double torque_noise_std = 0.0;     // σ of the sensor noise [N·m]
+  std::uint32_t seed = 1;            // of the noise
   std::vector<PayloadOptions> payloads;
   // Flexible joints: load `flexible_model_path` (empty: model_path with ".xml" → "_flexible.xml") whose
   // joints have rotor hinges and spring tendons (see the top of this file). The plant also treats any MJCF
   // with `<joint>_rotor` hinges and `<joint>_spring` tendons as flexible, whatever this flag says.
   bool flexible_joints = false;
   std::string flexible_model_path;
-  Eigen::VectorXd joint_stiffness;        // K_s override (7) [N·m/rad]; empty = the MJCF's (4000 / 3500)
-  Eigen::VectorXd joint_spring_damping;   // D_s override (7) [N·m·s/rad]; empty = the MJCF's
+  Eigen::VectorXd joint_stiffness;       // K_s override (7) [N·m/rad]; empty = the MJCF's (4000 / 3500)
+  Eigen::VectorXd joint_spring_damping;  // D_s override (7) [N·m·s/rad]; empty = the MJCF's
 };
 
 // The MJCF a PlantOptions loads: model_path, or its flexible variant when flexible_joints is set.
@@ -95,10 +95,10 @@ struct PlantArm {
   ArmDescription description;
   std::vector<int> joint_id, qpos_adr, dof_adr, actuator_id;  // link joints (n) each
   Eigen::VectorXd coulomb, viscous, armature;                 // (n) effective values; armature = B [kg·m²]
-  Eigen::VectorXd u;          // motor torque written (n) [N·m]
-  Eigen::VectorXd tau_f;      // friction applied over the last substep (n) [N·m]
-  Eigen::VectorXd tau_link;   // link-side torque over the last period (rigid) / at its end (flexible) (n) [N·m]
-  Eigen::VectorXd dq_prev;    // scratch (n)
+  Eigen::VectorXd u;                                          // motor torque written (n) [N·m]
+  Eigen::VectorXd tau_f;                                      // friction applied over the last substep (n) [N·m]
+  Eigen::VectorXd tau_link;  // link-side torque over the last period (rigid) / at its end (flexible) (n) [N·m]
+  Eigen::VectorXd dq_prev;   // scratch (n)
   // Flexible joints only (empty when rigid):
   std::vector<int> rotor_joint_id, rotor_qpos_adr, tendon_id;  // (n) each
   Eigen::VectorXd stiffness, spring_damping;                   // K_s [N·m/rad], D_s [N·m·s/rad] (n)

@@ -39,8 +39,8 @@ enum class ObserverMode { kDefault, kOff, kPd, kPid };
 
 struct JointWaypoint {
   double t = 0.0;
-  Eigen::VectorXd q;       // absolute (n) [rad]; or
-  bool relative = false;   // q is an offset from the initial configuration
+  Eigen::VectorXd q;      // absolute (n) [rad]; or
+  bool relative = false;  // q is an offset from the initial configuration
 };
 
 struct CartesianWaypoint {
@@ -66,23 +66,23 @@ struct PinInsertionSpec {
   std::string hole_site = "hole_top";
   std::string hole_body = "hole_block";
   std::string pin_body = "right_pin";
-  double approach_time = 2.0;          // [s] home → hover
-  double settle_time = 0.5;            // [s] at the hover point
-  double hover_mm = 5.0;               // above the estimated hole
+  double approach_time = 2.0;  // [s] home → hover
+  double settle_time = 0.5;    // [s] at the hover point
+  double hover_mm = 5.0;       // above the estimated hole
   double descend_speed_mm_s = 5.0;
-  double force_threshold_n = 4.0;      // |F̂z| that counts as contact
-  double force_filter_hz = 20.0;       // first-order low-pass of the force estimate
-  double press_mm = 3.0;               // z* below the contact height while searching
-  double entry_drop_mm = 2.0;          // a drop this far below contact height ends the search
-  double success_depth_mm = 5.0;       // success: tip this far below the contact height
-  double insert_depth_mm = 20.0;       // z* goes this far below the contact height
-  double hold_time = 1.0;              // [s] after reaching the insertion depth
-  double spiral_r0_mm = 5.0;           // r = r0·e^(growth·θ)
-  double spiral_growth = 0.02;         // [1/rad]
+  double force_threshold_n = 4.0;  // |F̂z| that counts as contact
+  double force_filter_hz = 20.0;   // first-order low-pass of the force estimate
+  double press_mm = 3.0;           // z* below the contact height while searching
+  double entry_drop_mm = 2.0;      // a drop this far below contact height ends the search
+  double success_depth_mm = 5.0;   // success: tip this far below the contact height
+  double insert_depth_mm = 20.0;   // z* goes this far below the contact height
+  double hold_time = 1.0;          // [s] after reaching the insertion depth
+  double spiral_r0_mm = 5.0;       // r = r0·e^(growth·θ)
+  double spiral_growth = 0.02;     // [1/rad]
   double spiral_step_deg = 4.0;
   int spiral_steps = 120;
-  double spiral_step_time = 0.05;      // [s] per step
-  double hole_error_mm = 1.0;          // per-axis uniform error of the hole estimate, per repetition
+  double spiral_step_time = 0.05;  // [s] per step
+  double hole_error_mm = 1.0;      // per-axis uniform error of the hole estimate, per repetition
   std::uint32_t hole_seed = 7;
 };
 
@@ -138,10 +138,10 @@ struct Scenario {
   std::vector<VariantSpec> variants;
   std::vector<std::string> metrics;
 
-  double return_delay = 2.0;          // [s] after a disturbance ends, for return errors
-  double rmse_window_start = 0.0;     // [s] into each run
-  double rmse_window_length = 24.0;   // [s]
-  double settle_time = 0.0;           // [s] ignored at the start of each run for RMSE metrics
+  double return_delay = 2.0;         // [s] after a disturbance ends, for return errors
+  double rmse_window_start = 0.0;    // [s] into each run
+  double rmse_window_length = 24.0;  // [s]
+  double settle_time = 0.0;          // [s] ignored at the start of each run for RMSE metrics
 };
 
 // Throws ScenarioError. Relative paths (controller.config, plant.model) are resolved against `root`

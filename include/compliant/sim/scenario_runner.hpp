@@ -41,8 +41,8 @@ struct RunnerOptions {
 using Metrics = std::vector<std::pair<std::string, double>>;
 
 struct RunReport {
-  Metrics metrics;                 // in output order
-  std::vector<std::string> notes;  // human-readable remarks (per-run outcomes)
+  Metrics metrics;                              // in output order
+  std::vector<std::string> notes;               // human-readable remarks (per-run outcomes)
   double value(const std::string& name) const;  // throws ScenarioError if absent
   bool has(const std::string& name) const;
 };

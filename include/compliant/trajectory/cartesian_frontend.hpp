@@ -19,15 +19,15 @@
 namespace compliant {
 
 struct CartesianFrontEndOptions {
-  double pose_gain = 10.0;                // K [1/s]: error → twist
-  double max_linear_speed = 0.25;         // [m/s]
-  double max_angular_speed = 1.0;         // [rad/s]
-  double damping = 0.05;                  // λ_max of the damped pseudo-inverse
+  double pose_gain = 10.0;                  // K [1/s]: error → twist
+  double max_linear_speed = 0.25;           // [m/s]
+  double max_angular_speed = 1.0;           // [rad/s]
+  double damping = 0.05;                    // λ_max of the damped pseudo-inverse
   double manipulability_threshold = 0.005;  // below this √det(JJᵀ), λ ramps up to λ_max
-  Eigen::VectorXd posture;                // null-space posture (n) [rad]; empty: the configuration at reset()
-  double posture_gain = 1.0;              // k_p [1/s]
-  Eigen::VectorXd max_velocity;           // |q̇| bound (n) [rad/s]; empty: the URDF velocity limits
-  double limit_margin = 0.02;             // keep q_s this far inside position limits [rad]
+  Eigen::VectorXd posture;                  // null-space posture (n) [rad]; empty: the configuration at reset()
+  double posture_gain = 1.0;                // k_p [1/s]
+  Eigen::VectorXd max_velocity;             // |q̇| bound (n) [rad/s]; empty: the URDF velocity limits
+  double limit_margin = 0.02;               // keep q_s this far inside position limits [rad]
 };
 
 class CartesianFrontEnd {

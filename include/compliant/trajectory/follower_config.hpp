@@ -27,9 +27,9 @@ struct FollowerConfig {
   std::vector<bool> continuous;          // (n) or empty (= none continuous)
   std::size_t max_points = 100;          // capacity of a trajectory, ≥ 1
 
-  double stop_min_duration = 0.05;  // [s] shortest smooth stop (bounds the jerk of a stop from rest)
-  double stream_min_horizon = 0.01; // [s] shortest replan horizon of a streamed setpoint
-  double stream_timeout = 0.1;      // [s] watchdog: no setpoint for longer than this → stop, stale flag
+  double stop_min_duration = 0.05;   // [s] shortest smooth stop (bounds the jerk of a stop from rest)
+  double stream_min_horizon = 0.01;  // [s] shortest replan horizon of a streamed setpoint
+  double stream_timeout = 0.1;       // [s] watchdog: no setpoint for longer than this → stop, stale flag
 
   Tolerances default_tolerances;  // sizes (n) or empty (= 0, unchecked); goal_time [s] ≥ 0
 };

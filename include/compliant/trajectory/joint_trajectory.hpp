@@ -11,10 +11,10 @@ namespace compliant {
 
 // One waypoint. Values are in the order of JointTrajectory::joint_names.
 struct JointTrajectoryPoint {
-  double time_from_start = 0.0;        // [s] after JointTrajectory::start_time; ≥ 0, strictly increasing
-  std::vector<double> positions;       // (m) [rad or m]
-  std::vector<double> velocities;      // (m) [rad/s or m/s], or empty
-  std::vector<double> accelerations;   // (m) [rad/s² or m/s²], or empty (needs velocities)
+  double time_from_start = 0.0;       // [s] after JointTrajectory::start_time; ≥ 0, strictly increasing
+  std::vector<double> positions;      // (m) [rad or m]
+  std::vector<double> velocities;     // (m) [rad/s or m/s], or empty
+  std::vector<double> accelerations;  // (m) [rad/s² or m/s²], or empty (needs velocities)
 };
 
 // Per-joint tolerance, like control_msgs/JointTolerance: > 0 sets the bound, 0 = not checked for that joint;

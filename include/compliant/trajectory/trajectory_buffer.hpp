@@ -31,16 +31,14 @@ class TrajectoryBuffer {
   std::size_t numJoints() const { return commanded.size(); }
   std::size_t capacity() const { return static_cast<std::size_t>(time_from_start.size()); }
   std::size_t size() const { return num_points; }
-  bool sameShape(const TrajectoryBuffer& o) const {
-    return numJoints() == o.numJoints() && capacity() == o.capacity();
-  }
+  bool sameShape(const TrajectoryBuffer& o) const { return numJoints() == o.numJoints() && capacity() == o.capacity(); }
   // Marks the buffer empty and unvalidated (keeps the storage).
   void clear();
 
   // Contents, filled by TrajectoryFollower::prepare(). Columns ≥ num_points are unused.
-  std::uint64_t id = 0;         // caller's tag, reported back in GoalResult::trajectory_id
-  bool validated = false;       // set by prepare(); setTrajectory() refuses buffers without it
-  double start_time = 0.0;      // [s] loop clock; 0 = when the follower receives it
+  std::uint64_t id = 0;     // caller's tag, reported back in GoalResult::trajectory_id
+  bool validated = false;   // set by prepare(); setTrajectory() refuses buffers without it
+  double start_time = 0.0;  // [s] loop clock; 0 = when the follower receives it
   SplineKind kind = SplineKind::kLinear;
   std::size_t num_points = 0;
   Eigen::VectorXd time_from_start;  // (capacity) [s], strictly increasing

@@ -110,8 +110,7 @@ class TrajectoryFollower {
   // tolerance violation → smooth stop + kAborted; arrival within goal tolerances → kSucceeded; not
   // arrived goal_time after the last point → kAborted (checks in tolerances.hpp). Returns the
   // (possibly updated) goal state.
-  GoalState check(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq,
-                  double t);
+  GoalState check(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq, double t);
 
   // ---- Queries (real-time safe) ----
   const GoalResult& result() const { return result_; }
@@ -140,8 +139,8 @@ class TrajectoryFollower {
 
   // Plan being executed (all storage sized at construction).
   FollowerMode mode_ = FollowerMode::kHold;
-  TrajectoryBuffer active_;       // points of the running trajectory / stream
-  TrajectoryBuffer pending_;      // queued trajectory with a future start
+  TrajectoryBuffer active_;   // points of the running trajectory / stream
+  TrajectoryBuffer pending_;  // queued trajectory with a future start
   bool has_pending_ = false;
   Eigen::VectorXd abs_time_;      // (capacity) [s] loop time of each point of active_
   std::size_t first_ = 0;         // first point of active_ after t0_

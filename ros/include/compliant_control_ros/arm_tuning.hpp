@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "compliant/control/gains.hpp"
 #include "compliant_control_ros/conversions.hpp"
 #include "compliant_control_ros/reconfigure_server.hpp"
-#include "compliant/control/gains.hpp"
 
 namespace compliant::ros_bridge {
 
