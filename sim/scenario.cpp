@@ -145,21 +145,29 @@ void parsePin(const Ctx& c, const YAML::Node& p, PinInsertionSpec& s) {
               {"approach_time", "settle_time", "hover_mm", "descend_speed_mm_s", "force_threshold_n", "force_filter_hz",
                "press_mm", "entry_drop_mm", "success_depth_mm", "insert_depth_mm", "hold_time", "spiral",
                "hole_error_mm", "hole_seed"});
-  auto num = [&](const char* k, double& v, double lo, double hi) {
-    if (p[k]) v = c.number(p[k], std::string("pin_insertion.") + k, lo, hi);
+  // Each number's key, field and accepted range [lo, hi].
+  struct Field {
+    const char* key;
+    double PinInsertionSpec::*value;
+    double lo, hi;
   };
-  num("approach_time", s.approach_time, 0.1, 60);
-  num("settle_time", s.settle_time, 0.0, 60);
-  num("hover_mm", s.hover_mm, 0.0, 100);
-  num("descend_speed_mm_s", s.descend_speed_mm_s, 0.1, 100);
-  num("force_threshold_n", s.force_threshold_n, 0.1, 100);
-  num("force_filter_hz", s.force_filter_hz, 0.1, 1000);
-  num("press_mm", s.press_mm, 0.0, 50);
-  num("entry_drop_mm", s.entry_drop_mm, 0.1, 50);
-  num("success_depth_mm", s.success_depth_mm, 0.1, 50);
-  num("insert_depth_mm", s.insert_depth_mm, 0.1, 50);
-  num("hold_time", s.hold_time, 0.0, 60);
-  num("hole_error_mm", s.hole_error_mm, 0.0, 20);
+  static constexpr Field kFields[] = {
+      {"approach_time", &PinInsertionSpec::approach_time, 0.1, 60},
+      {"settle_time", &PinInsertionSpec::settle_time, 0.0, 60},
+      {"hover_mm", &PinInsertionSpec::hover_mm, 0.0, 100},
+      {"descend_speed_mm_s", &PinInsertionSpec::descend_speed_mm_s, 0.1, 100},
+      {"force_threshold_n", &PinInsertionSpec::force_threshold_n, 0.1, 100},
+      {"force_filter_hz", &PinInsertionSpec::force_filter_hz, 0.1, 1000},
+      {"press_mm", &PinInsertionSpec::press_mm, 0.0, 50},
+      {"entry_drop_mm", &PinInsertionSpec::entry_drop_mm, 0.1, 50},
+      {"success_depth_mm", &PinInsertionSpec::success_depth_mm, 0.1, 50},
+      {"insert_depth_mm", &PinInsertionSpec::insert_depth_mm, 0.1, 50},
+      {"hold_time", &PinInsertionSpec::hold_time, 0.0, 60},
+      {"hole_error_mm", &PinInsertionSpec::hole_error_mm, 0.0, 20},
+  };
+  for (const Field& f : kFields) {
+    if (p[f.key]) s.*f.value = c.number(p[f.key], std::string("pin_insertion.") + f.key, f.lo, f.hi);
+  }
   if (p["hole_seed"])
     s.hole_seed = static_cast<std::uint32_t>(c.number(p["hole_seed"], "pin_insertion.hole_seed", 0, 4e9));
   if (const YAML::Node sp = p["spiral"]) {
