@@ -17,6 +17,7 @@ namespace {
 
 using test::frankPosture;
 using test::FrankRig;
+using test::onePointTrajectory;
 
 TEST(MockHardware, IntegratesDecoupledUnitInertiaJoints) {
   MockArmConfig a;
@@ -111,13 +112,7 @@ TEST(ControlLoop, PoolExhaustionIsReportedNotBlocking) {
   ArmRuntimeOptions few;
   few.trajectory_buffers = 2;
   FrankRig rig(ClockKind::kSimulated, {}, 16, few);
-  JointTrajectory traj;
-  traj.joint_names = rig.arms[0]->jointNames();
-  JointTrajectoryPoint p;
-  p.time_from_start = 0.5;
-  const Eigen::VectorXd q = frankPosture();
-  p.positions.assign(q.data(), q.data() + 7);
-  traj.points.push_back(p);
+  const JointTrajectory traj = onePointTrajectory(*rig.arms[0], frankPosture(), 0.5);
   EXPECT_TRUE(rig.arms[0]->sendTrajectory(traj).ok);
   EXPECT_TRUE(rig.arms[0]->sendTrajectory(traj).ok);
   const Validation v = rig.arms[0]->sendTrajectory(traj);  // the loop has not run: both in flight
@@ -135,13 +130,7 @@ TEST(ControlLoop, CommandsOfOneCycleApplyInSendingOrder) {
   StreamSetpoint sp = arm.follower().makeSetpoint();
   sp.positions = frankPosture();
   sp.positions[0] += 0.2;
-  JointTrajectory traj;
-  traj.joint_names = arm.jointNames();
-  JointTrajectoryPoint p;
-  p.time_from_start = 2.0;
-  const Eigen::VectorXd q0 = frankPosture();
-  p.positions.assign(q0.data(), q0.data() + 7);
-  traj.points.push_back(p);
+  const JointTrajectory traj = onePointTrajectory(arm, frankPosture(), 2.0);
 
   arm.sendTrajectory(traj);  // older
   arm.sendSetpoint(sp);      // newer: wins

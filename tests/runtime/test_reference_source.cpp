@@ -15,6 +15,7 @@ namespace {
 
 using test::frankPosture;
 using test::FrankRig;
+using test::onePointTrajectory;
 
 // q*(t) = q_start + v·(t − t_begin) on every joint (a constant velocity: the worst case for a hand-back),
 // with a smooth start over `ramp` seconds so that the take-over itself has no velocity step.
@@ -135,13 +136,7 @@ TEST(ReferenceSource, HandBackToTheFollowerHasNoStep) {
   EXPECT_NEAR(arm.desired().dq[0], v, 1e-12);
 
   // A trajectory sent while the source drives waits in its channel.
-  JointTrajectory traj;
-  traj.joint_names = arm.jointNames();
-  JointTrajectoryPoint p;
-  p.time_from_start = 0.5;
-  const Eigen::VectorXd home = frankPosture();
-  p.positions.assign(home.data(), home.data() + 7);
-  traj.points.push_back(p);
+  const JointTrajectory traj = onePointTrajectory(arm, frankPosture(), 0.5);
   std::uint64_t traj_seq = 0;
   ASSERT_TRUE(arm.sendTrajectory(traj, &traj_seq));
   ASSERT_EQ(rig.loop->run(50), StopReason::kCycleLimit);
@@ -189,7 +184,7 @@ TEST(ReferenceSource, HandBackToTheFollowerHasNoStep) {
   ASSERT_TRUE(rig.loop->cycle());
   EXPECT_EQ(arm.status().trajectory_seq, traj_seq);
   ASSERT_EQ(rig.loop->run(1000), StopReason::kCycleLimit);
-  EXPECT_TRUE(arm.desired().q.isApprox(home, 1e-9));
+  EXPECT_TRUE(arm.desired().q.isApprox(frankPosture(), 1e-9));
   EXPECT_EQ(arm.follower().result().state, GoalState::kSucceeded);
   ArmFeedback fb;
   ASSERT_TRUE(arm.pollFeedback(fb));

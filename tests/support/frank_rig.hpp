@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "compliant/runtime/arm_runtime.hpp"
 #include "compliant/runtime/control_loop.hpp"
 #include "compliant/runtime/mock_hardware.hpp"
 #include "compliant/setup/controller_setup.hpp"
@@ -52,5 +53,16 @@ struct FrankRig {
     loop = std::make_unique<ControlLoop>(*hw, runtimes, options);
   }
 };
+
+// A one-point trajectory for `arm`: reach q (7) [rad] at time_from_start t [s].
+inline JointTrajectory onePointTrajectory(const ArmRuntime& arm, const Eigen::VectorXd& q, double t) {
+  JointTrajectory traj;
+  traj.joint_names = arm.jointNames();
+  JointTrajectoryPoint p;
+  p.time_from_start = t;
+  p.positions.assign(q.data(), q.data() + q.size());
+  traj.points.push_back(p);
+  return traj;
+}
 
 }  // namespace compliant::test
