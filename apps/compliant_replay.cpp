@@ -4,12 +4,17 @@
 //   compliant_replay --config config/gen3.yaml --input states.csv --output torques.csv [--arm arm]
 //                    [--profile combined]
 //
-// Input CSV, one row per cycle (n = joints of the arm; a header line is optional):
+// Input CSV, one row per cycle (n = joints of the arm):
 //   time, q_des_1..n, dq_des_1..n, q_1..n, dq_1..n, tau_J_1..n
+// A header line is optional: the first row is a header only if none of its cells is a number; otherwise it
+// is data, and a bad cell in it is reported like in any other row. An output that cannot be written (full
+// disk, closed pipe) is an error naming the file and the system's reason, with exit status 1.
 // Output CSV: time, tau_1..n, tau_joint_1..n, tau_task_1..n, tau_friction_1..n, gravity_1..n,
 //             theta_n_1..n, dtheta_n_1..n, status
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -36,6 +41,35 @@ void writeRow(std::ostream& out, double time, const ControlOutput& o, const comp
     for (Eigen::Index i = 0; i < v->size(); ++i) out << ',' << (*v)[i];
   }
   out << ',' << compliant::toString(o.status) << '\n';
+}
+
+// True when the whole cell (surrounding blanks aside) is a number.
+bool isNumber(const std::string& cell) {
+  try {
+    std::size_t used = 0;
+    (void)std::stod(cell, &used);
+    return cell.find_first_not_of(" \t\r", used) == std::string::npos;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// A header row: no cell of it is a number.
+bool isHeader(const std::string& line) {
+  std::stringstream cells(line);
+  std::string cell;
+  while (std::getline(cells, cell, ',')) {
+    if (isNumber(cell)) return false;
+  }
+  return true;
+}
+
+// Throws when `out` has failed: the file and the reason (errno as the failed write left it).
+void checkWritten(const std::ostream& out, const std::string& path, int error) {
+  if (out) return;
+  throw std::runtime_error("cannot write output '" + path + "': " +
+                           (error != 0 ? std::string(std::strerror(error)) + " (errno " + std::to_string(error) + ")"
+                                       : std::string("write failed")));
 }
 
 // Parses one CSV row into `values`; returns false with a reason.
@@ -78,8 +112,9 @@ int main(int argc, char** argv) {
 
     std::ifstream in(input);
     if (!in) throw std::runtime_error("cannot open input '" + input + "'");
+    errno = 0;
     std::ofstream out(output);
-    if (!out) throw std::runtime_error("cannot write output '" + output + "'");
+    checkWritten(out, output, errno);
     out.precision(10);
     writeHeader(out, static_cast<std::size_t>(n));
 
@@ -89,11 +124,14 @@ int main(int argc, char** argv) {
     std::string line, reason;
     double previous_time = 0.0;
     std::size_t line_number = 0, rows = 0;
+    bool first = true;
     while (std::getline(in, line)) {
       ++line_number;
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      const bool header = first && isHeader(line);
+      first = false;
+      if (header) continue;
       if (!parseRow(line, v, reason)) {
-        if (line_number == 1) continue;  // a header
         throw std::runtime_error(input + ":" + std::to_string(line_number) + ": " + reason);
       }
       if (v.size() != columns) {
@@ -114,10 +152,16 @@ int main(int argc, char** argv) {
         state.tau_J[i] = v[1 + 4 * n + i];
       }
       const double dt = rows == 0 ? arm.options.nominal_period : time - previous_time;
-      writeRow(out, time, controller.update(state, target, dt), controller.observer());
+      const ControlOutput& o = controller.update(state, target, dt);
+      errno = 0;  // what a failed write of this row leaves here is its reason
+      writeRow(out, time, o, controller.observer());
+      checkWritten(out, output, errno);
       previous_time = time;
       ++rows;
     }
+    errno = 0;
+    out.close();  // flushes: a full disk shows here at the latest
+    checkWritten(out, output, errno);
     std::cout << "replayed " << rows << " rows of " << input << " through arm '" << arm.name << "' → " << output << " ("
               << controller.faultCount() << " faulty rows)\n";
     return 0;

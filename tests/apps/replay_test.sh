@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # compliant_replay end to end: a synthetic 7-joint recording in, one output row per input row out, with
-# every term; a malformed row is an error naming its line.
+# every term; a malformed row is an error naming its line; a headerless file keeps its first row (a bad cell
+# in it is an error, not a "header"); an output that cannot be written is an error naming file and reason.
 set -euo pipefail
 replay=$1
 root=$2
@@ -31,4 +32,29 @@ if "$replay" --config "$root/config/gen3.yaml" --input "$work/bad.csv" --output 
   echo "a malformed row was accepted"; exit 1
 fi
 grep -q "bad.csv:4: expected 36 columns" "$work/err" || { echo "unexpected error: $(cat "$work/err")"; exit 1; }
+# Headerless input: the first row is data (100 rows out), and a bad cell in it is reported, not skipped.
+tail -n +2 "$work/states.csv" > "$work/noheader.csv"
+"$replay" --config "$root/config/gen3.yaml" --input "$work/noheader.csv" --output "$work/noheader_out.csv"
+rows=$(($(wc -l < "$work/noheader_out.csv") - 1))
+[ "$rows" -eq 100 ] || { echo "headerless input: expected 100 output rows, got $rows"; exit 1; }
+sed '1s/^\([^,]*\),[^,]*,/\1,oops,/' "$work/noheader.csv" > "$work/badfirst.csv"
+if "$replay" --config "$root/config/gen3.yaml" --input "$work/badfirst.csv" --output "$work/out.csv" 2> "$work/err"; then
+  echo "a bad first data row was taken for a header"; exit 1
+fi
+grep -q "badfirst.csv:1: column 2 is not a number: 'oops'" "$work/err" || { echo "unexpected error: $(cat "$work/err")"; exit 1; }
+# An output that cannot be written: non-zero exit, the file and errno named.
+if [ -w /dev/full ]; then
+  if "$replay" --config "$root/config/gen3.yaml" --input "$work/states.csv" --output /dev/full > "$work/stdout" 2> "$work/err"; then
+    echo "writing to /dev/full reported success: $(cat "$work/stdout")"; exit 1
+  fi
+  grep -q "cannot write output '/dev/full': No space left on device (errno 28)" "$work/err" ||
+    { echo "unexpected error for /dev/full: $(cat "$work/err")"; exit 1; }
+else
+  echo "note: no writable /dev/full here; the full-disk case was not checked"
+fi
+if "$replay" --config "$root/config/gen3.yaml" --input "$work/states.csv" --output "$work/no/such/dir/out.csv" 2> "$work/err"; then
+  echo "writing into a missing directory reported success"; exit 1
+fi
+grep -q "cannot write output '$work/no/such/dir/out.csv': No such file or directory" "$work/err" ||
+  { echo "unexpected error for a missing directory: $(cat "$work/err")"; exit 1; }
 echo "replay ok"
