@@ -16,6 +16,12 @@ set_tests_properties(format PROPERTIES LABELS unit)
 add_test(NAME replay_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/replay_test.sh
          $<TARGET_FILE:compliant_replay> ${PROJECT_SOURCE_DIR})
 set_tests_properties(replay_end_to_end PROPERTIES LABELS unit)
+# compliant_sim with a hostile scenario name and --out path: nothing executed, the run works.
+if(TARGET compliant_sim_app)
+  add_test(NAME sim_hostile_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/sim_hostile_names_test.sh
+           $<TARGET_FILE:compliant_sim_app> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(sim_hostile_names PROPERTIES LABELS unit)
+endif()
 
 # find_package(compliant_control) from an installed tree (not under sanitizers: a plain consumer build).
 if(NOT COMPLIANT_SANITIZE)
