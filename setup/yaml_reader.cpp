@@ -1,5 +1,7 @@
 #include "compliant/setup/yaml_reader.hpp"
 
+#include <yaml-cpp/depthguard.h>  // YAML::DeepRecursion (yaml-cpp >= 0.7)
+
 #include <algorithm>
 #include <sstream>
 
@@ -10,6 +12,13 @@ YamlReader::YamlReader(std::string source, Raise raise) : source_(std::move(sour
 YAML::Node YamlReader::parse(const std::string& text) const {
   try {
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {  // its own text is only "bad file"
+    const std::string message = source_ + ":" + std::to_string(e.mark.line + 1) +
+                                ": malformed YAML: nesting too deep (lists or maps nested beyond the parser's "
+                                "recursion limit of " +
+                                std::to_string(e.depth()) + ")";
+    if (raise_ != nullptr) raise_(message);
+    throw ConfigError(message);
   } catch (const YAML::Exception& e) {
     const std::string message = source_ + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg;
     if (raise_ != nullptr) raise_(message);

@@ -96,5 +96,31 @@ TEST(ConfigLoader, ErrorsNameTheKeyAndTheLine) {
   }
 }
 
+// yaml-cpp stops a deeply nested document with DeepRecursion, whose text is only "bad file".
+TEST(ConfigLoader, DeepNestingIsReportedAsSuch) {
+  for (const std::string& deep : {std::string(100000, '['), "urdf: x\narms:\n  " + std::string(100000, '{')}) {
+    const std::string error = errorOf(deep);
+    EXPECT_NE(error.find("test.yaml:"), std::string::npos) << error;
+    EXPECT_NE(error.find("nesting too deep"), std::string::npos) << error;
+    EXPECT_EQ(error.find("bad file"), std::string::npos) << error;
+  }
+  std::string nested;  // 100 000 levels of "- ": same
+  for (int i = 0; i < 100000; ++i) nested += "- ";
+  const std::string error = errorOf(nested + "1\n");
+  EXPECT_NE(error.find("test.yaml:1: malformed YAML: nesting too deep"), std::string::npos) << error;
+  // A reader raising its own error type (the scenario loader's ScenarioError) gets the same text.
+  struct Raised : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+  const YamlReader reader("deep.yaml", [](const std::string& m) { throw Raised(m); });
+  try {
+    reader.parse(std::string(100000, '['));
+    ADD_FAILURE() << "a 100000-deep document parsed";
+  } catch (const Raised& e) {
+    EXPECT_NE(std::string(e.what()).find("deep.yaml:1: malformed YAML: nesting too deep"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace compliant
