@@ -14,11 +14,20 @@ option(COMPLIANT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(COMPLIANT_BUILD_BENCH "Build the Google Benchmark executable" ON)
 option(COMPLIANT_BUILD_SIM "Build the MuJoCo simulation layer" ON)
 option(COMPLIANT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(COMPLIANT_SANITIZE_THREAD "Build with ThreadSanitizer (make tsan-test: the runtime tests)" OFF)
 option(COMPLIANT_WERROR "Treat warnings in the project's own targets as errors" OFF)
 
+if(COMPLIANT_SANITIZE AND COMPLIANT_SANITIZE_THREAD)
+  message(FATAL_ERROR "COMPLIANT_SANITIZE (ASan + UBSan) and COMPLIANT_SANITIZE_THREAD (TSan) exclude each other: "
+                      "use two build directories")
+endif()
 if(COMPLIANT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(COMPLIANT_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Warnings apply to our own targets only (set per target in compliant_add_library).

@@ -1,6 +1,7 @@
 # compliant_control — top-level entry points.
 #   make demo    set up a fresh Debian 12 machine, build, run the simulated Frank pin insertion
-#   make test    set up, build, run every test (unit, scenario, sanitizer build of the unit tests)
+#   make test    set up, build, run every test (unit, scenario, ROS; ASan+UBSan build of the unit and ROS
+#                tests; ThreadSanitizer build of the runtime tests)
 #   make bench   build and run the Google Benchmark suite
 SHELL := /bin/bash
 # ROS-era CMake modules (pulled in by kdl_parser) need Debian's python3, not a pyenv one first on PATH.
@@ -9,6 +10,7 @@ export COMPLIANT_CALLER_PATH := $(PATH)
 export PATH := /usr/bin:$(PATH)
 BUILD ?= build
 ASAN_BUILD ?= build-asan
+TSAN_BUILD ?= build-tsan
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DCOMPLIANT_BUILD_TESTS=ON -DCOMPLIANT_BUILD_BENCH=ON -DCOMPLIANT_BUILD_SIM=ON -DCOMPLIANT_WERROR=ON
@@ -19,7 +21,7 @@ DEB_PACKAGES := $(shell cat deps/*.txt $(wildcard ros/debian-packages.txt) | sed
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: deps configure build test unit-test asan-test bench demo clean
+.PHONY: deps configure build test unit-test asan-test tsan-test bench demo clean
 
 deps:
 	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
@@ -46,9 +48,23 @@ asan-test:
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j$(JOBS) -L unit --timeout 600
 
+# ThreadSanitizer build of the runtime tests only (the threaded loop, the lock-free hand-overs): the libraries
+# they link and the two test executables, no simulator, ROS, apps or benchmarks. halt_on_error: the first
+# race fails the step.
+TSAN_TESTS := tests/runtime/test_runtime tests/runtime/test_runtime_threaded
+tsan-test:
+	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOMPLIANT_SANITIZE_THREAD=ON \
+	  -DCOMPLIANT_BUILD_BENCH=OFF -DCOMPLIANT_BUILD_SIM=OFF -DCOMPLIANT_BUILD_ROS=OFF \
+	  -DPython3_EXECUTABLE=/usr/bin/python3 -DCOMPLIANT_WERROR=ON
+	cmake --build $(TSAN_BUILD) -j$(JOBS) --target $(notdir $(TSAN_TESTS))
+	cd $(TSAN_BUILD) && for t in $(TSAN_TESTS); do \
+	  echo "== TSan: $$t"; TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 $$TSAN_OPTIONS" ./$$t || exit 1; \
+	done
+
 test: deps
 	$(MAKE) unit-test
 	$(MAKE) asan-test
+	$(MAKE) tsan-test
 
 bench: build
 	./$(BUILD)/compliant_bench --benchmark_counters_tabular=true
@@ -59,4 +75,4 @@ demo: deps build
 	/usr/bin/python3 tools/demo_table.py out/pin_insertion
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)

@@ -217,6 +217,9 @@ TEST(ThreadedHandOver, TenThousandCyclesWithoutAllocationTearingOrLoss) {
   EXPECT_EQ(first_run, StopReason::kCycleLimit);
   EXPECT_EQ(rig.loop->cycles(), 10050u);
   EXPECT_EQ(checker.cycles, 10050);
+  if (!test::allocationCountingCoversMalloc()) {
+    std::printf("note: sanitizer build: only operator new/delete are counted in the loop thread, not malloc\n");
+  }
   EXPECT_EQ(loop_allocations, 0) << "heap allocations in the loop thread";
   EXPECT_EQ(loop_deallocations, 0) << "heap deallocations in the loop thread";
   for (std::size_t i = 0; i < 2; ++i) {

@@ -1,11 +1,21 @@
 // Counts every heap allocation of the calling thread: operator new (C++ containers, KDL) and, outside
 // sanitizer builds, malloc/calloc/realloc/aligned allocations too (Eigen allocates with malloc). The C
 // functions forward to glibc's __libc_* entry points, so the executable's definitions interpose for every
-// shared library as well.
+// shared library as well. Under AddressSanitizer and ThreadSanitizer malloc and free belong to the sanitizer
+// (replacing them would hide every allocation from it, and TSan would see memory it never handed out):
+// there only operator new/delete are counted, and allocationCountingCoversMalloc() says so.
 #include "support/allocation_counter.hpp"
 
 #include <cstdlib>
 #include <new>
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define COMPLIANT_SANITIZER_MALLOC 1
+#elif defined(__has_feature)  // Clang
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define COMPLIANT_SANITIZER_MALLOC 1
+#endif
+#endif
 
 namespace {
 thread_local bool counting = false;  // constant-initialised: safe to read inside malloc
@@ -22,9 +32,16 @@ namespace compliant::test {
 std::size_t allocationsOnThisThread() { return allocations; }
 std::size_t deallocationsOnThisThread() { return deallocations; }
 void setAllocationCounting(bool enabled) { counting = enabled; }
+bool allocationCountingCoversMalloc() {
+#if defined(COMPLIANT_SANITIZER_MALLOC)
+  return false;
+#else
+  return true;
+#endif
+}
 }  // namespace compliant::test
 
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(COMPLIANT_SANITIZER_MALLOC)
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -75,7 +92,7 @@ void* operator new(std::size_t size) {
 }
 #endif
 void* operator new[](std::size_t size) { return operator new(size); }
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(COMPLIANT_SANITIZER_MALLOC)
 #define COMPLIANT_NOTE_FREE(p) noteFree(p)  // malloc/free are the sanitizer's: count at delete
 #else
 #define COMPLIANT_NOTE_FREE(p) (void)(p)  // counted in free() above

@@ -9,6 +9,9 @@ namespace compliant::test {
 std::size_t allocationsOnThisThread();
 std::size_t deallocationsOnThisThread();
 void setAllocationCounting(bool enabled);
+// False in sanitizer builds (ASan, TSan): malloc/calloc/realloc (Eigen's allocations) are not counted there,
+// only operator new.
+bool allocationCountingCoversMalloc();
 
 class ScopedAllocationCount {
  public:
