@@ -105,6 +105,8 @@ void parseTarget(const Ctx& c, const YAML::Node& a, const std::string& key, ArmT
     t.kind = TargetKind::kJointWaypoints;
     t.joint_waypoints = parseWaypoints<JointWaypoint>(c, a, key, {"t", "q", "offset"},
                                                       [&](const YAML::Node& w, const std::string& k, JointWaypoint& p) {
+                                                        p.line = w.Mark().line + 1;
+                                                        p.key = k;
                                                         if (w["q"]) {
                                                           p.q = c.vector(w["q"], k + ".q", 7);
                                                         } else if (w["offset"]) {
@@ -365,6 +367,36 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
     if (n["settle_time"]) s.settle_time = c.number(n["settle_time"], "metric_options.settle_time", 0.0);
   }
   return s;
+}
+
+void checkJointWaypoints(const std::string& source, const std::string& arm, const ArmTargetSpec& spec,
+                         const RobotModel& model, const Eigen::VectorXd& q0) {
+  if (spec.kind != TargetKind::kJointWaypoints) return;
+  const auto n = static_cast<Eigen::Index>(model.dof());
+  for (std::size_t i = 0; i < spec.joint_waypoints.size(); ++i) {
+    const JointWaypoint& w = spec.joint_waypoints[i];
+    const std::string key = (w.key.empty() ? "arms." + arm + ".waypoints[" + std::to_string(i) + "]" : w.key) +
+                            (w.relative ? ".offset" : ".q");
+    std::ostringstream where;
+    where << source;
+    if (w.line > 0) where << ":" << w.line;
+    if (w.q.size() != n || (w.relative && q0.size() != n)) {
+      throw ScenarioError(where.str() + ": " + key + ": expected " + std::to_string(n) + " values, got " +
+                          std::to_string(w.q.size()));
+    }
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (model.isContinuous(static_cast<std::size_t>(j))) continue;
+      const double q = w.relative ? q0[j] + w.q[j] : w.q[j];
+      const double lo = model.lowerLimits()[j], hi = model.upperLimits()[j];
+      if (!(q >= lo && q <= hi)) {
+        std::ostringstream s;
+        s << where.str() << ": " << key << ": " << model.jointNames()[static_cast<std::size_t>(j)] << " = " << q
+          << " rad" << (w.relative ? " (initial + offset)" : "") << " outside the limits [" << lo << ", " << hi
+          << "] of the arm's model";
+        throw ScenarioError(s.str());
+      }
+    }
+  }
 }
 
 }  // namespace compliant

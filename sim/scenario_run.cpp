@@ -44,6 +44,18 @@ ScenarioRun::Impl::Impl(const Scenario& scenario, int run, const VariantSpec* v)
     if (it != s.initial.end()) q0[i] = it->second;
   }
   plant->reset(s.keyframe, q0);
+  // Joint waypoints beyond a position limit of the arm's model are refused before the first cycle
+  // (relative ones against the configuration the plant starts from).
+  {
+    std::vector<JointState> start(setup.arms.size(), JointState(kSimArmJoints));
+    plant->read(start);
+    for (std::size_t i = 0; i < setup.arms.size(); ++i) {
+      const auto it = s.targets.find(setup.arms[i].name);
+      if (it != s.targets.end())
+        checkJointWaypoints(s.source, setup.arms[i].name, it->second, setup.arms[i].model, start[i].q);
+    }
+    plant->reset(s.keyframe, q0);  // reseeds the sensor noise the read above drew from
+  }
 
   mode = (variant && variant->observer != ObserverMode::kDefault) ? variant->observer : s.observer;
   buildArms();

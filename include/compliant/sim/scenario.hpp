@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "compliant/model/robot_model.hpp"
 #include "compliant/sim/mujoco_plant.hpp"
 
 namespace compliant {
@@ -41,6 +42,8 @@ struct JointWaypoint {
   double t = 0.0;
   Eigen::VectorXd q;      // absolute (n) [rad]; or
   bool relative = false;  // q is an offset from the initial configuration
+  int line = 0;           // line of the waypoint in the scenario file (1-based; 0 = not from a file)
+  std::string key;        // its dotted key, e.g. arms.left.waypoints[2]
 };
 
 struct CartesianWaypoint {
@@ -147,6 +150,13 @@ struct Scenario {
 // Throws ScenarioError. Relative paths (controller.config, plant.model) are resolved against `root`
 // (the repository) when given, else against the scenario file's directory's parent.
 Scenario loadScenario(const std::string& path, const std::string& root = "");
+
+// Throws ScenarioError "<file>:<line>: <key>.q: <joint> = X rad outside the limits [lo, hi]" when a joint
+// waypoint of `spec` (absolute, or an offset from q0 (n) [rad], the arm's initial configuration) lies
+// beyond a position limit of `model` (continuous joints have none). The run checks every arm's waypoints
+// this way before the first cycle; call it yourself to check a scenario without running it.
+void checkJointWaypoints(const std::string& source, const std::string& arm, const ArmTargetSpec& spec,
+                         const RobotModel& model, const Eigen::VectorXd& q0);
 
 // Names of the metrics the runner knows (for validation and `list`).
 const std::vector<std::string>& knownMetrics();
