@@ -47,7 +47,8 @@ CompliantController::CompliantController(const RobotModel& model, ControllerOpti
   const auto n = static_cast<Eigen::Index>(model.dof());
   motor_torque_ = tau_link_ = previous_tau_link_ = last_valid_q_ = motor_q_ = motor_dq_ = link_fb_ =
       Eigen::VectorXd::Zero(n);
-  out_.tau = out_.tau_joint = out_.tau_task = out_.tau_friction = out_.gravity = Eigen::VectorXd::Zero(n);
+  out_.tau = out_.tau_joint = out_.tau_task = out_.tau_friction = out_.gravity = out_.tau_velocity =
+      Eigen::VectorXd::Zero(n);
 }
 
 void CompliantController::setBlendProfiles(const GainSet& joint_profile, const GainSet& task_profile) {
@@ -162,6 +163,7 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
   }
   out_.tau = out_.tau_joint + out_.tau_task + out_.tau_friction;
   if (options_.gravity_source == GravitySource::kController) out_.tau += gains.gravity_scale * out_.gravity;
+  limitVelocity(state);
 
   // 6. Safety pipeline.
   if (!out_.tau.allFinite()) {
@@ -259,6 +261,32 @@ void CompliantController::projectIntoNullSpace() {
   out_.tau_joint.noalias() -= J.transpose().lazyProduct(y);
 }
 
+void CompliantController::limitVelocity(const JointState& state) {
+  out_.velocity_limited = false;
+  out_.tau_velocity.setZero();
+  if (!options_.velocity_limiting) return;
+  const double onset = options_.velocity_limit_onset;
+  for (Eigen::Index i = 0; i < out_.tau.size(); ++i) {
+    const double v_lim = options_.velocity_limit[i];
+    if (!(v_lim > 0.0) || !std::isfinite(v_lim)) continue;
+    const double speed = std::abs(state.dq[i]);
+    if (speed <= onset * v_lim) continue;
+    out_.velocity_limited = true;
+    const double sign = state.dq[i] > 0.0 ? 1.0 : -1.0;
+    if (speed >= options_.velocity_hard_limit_ratio * v_lim) {
+      // Hard bound: brake with the whole torque (gravity still held where the controller adds it).
+      const double g = options_.gravity_source == GravitySource::kController ? out_.gravity[i] : 0.0;
+      const double brake = g - sign * options_.torque_limit[i];
+      out_.tau_velocity[i] = brake - out_.tau[i];
+      out_.tau[i] = brake;
+      continue;
+    }
+    const double s = (speed - onset * v_lim) / ((1.0 - onset) * v_lim);
+    out_.tau_velocity[i] = -options_.velocity_limit_damping[i] * s * s * state.dq[i];
+    out_.tau[i] += out_.tau_velocity[i];
+  }
+}
+
 void CompliantController::finish(double dt) {
   const LimiterReport report = limiter_.apply(out_.tau, dt);
   out_.saturated = report.saturated;
@@ -281,6 +309,8 @@ void CompliantController::safeCommand(const JointState& state, bool state_usable
   out_.tau_joint.setZero();
   out_.tau_task.setZero();
   out_.tau_friction.setZero();
+  out_.tau_velocity.setZero();
+  out_.velocity_limited = false;
   const bool dq_usable = state_usable && state.dq.size() == q.size() && state.dq.allFinite();
   if (dq_usable) {
     out_.tau = -options_.fault_damping.cwiseProduct(state.dq);

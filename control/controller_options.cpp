@@ -42,6 +42,24 @@ ControllerOptions completeOptions(ControllerOptions o, const RobotModel& model) 
   fillDefault(o.max_joint_damping_torque, n, kInf);
   requireSize(o.max_joint_damping_torque, n, "max_joint_damping_torque");
   requirePositive(o.max_joint_damping_torque, "max_joint_damping_torque");
+  if (o.velocity_limit.size() == 0) o.velocity_limit = model.velocityLimits();
+  requireSize(o.velocity_limit, n, "velocity_limit");
+  requirePositive(o.velocity_limit, "velocity_limit", true);
+  if (o.velocity_limit_damping.size() == 0) {
+    o.velocity_limit_damping = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double v = o.velocity_limit[i];
+      if (v > 0.0 && std::isfinite(v)) o.velocity_limit_damping[i] = o.torque_limit[i] / v;
+    }
+  }
+  requireSize(o.velocity_limit_damping, n, "velocity_limit_damping");
+  requirePositive(o.velocity_limit_damping, "velocity_limit_damping", true);
+  if (!(o.velocity_limit_onset > 0.0 && o.velocity_limit_onset < 1.0))
+    throw InvalidArgument("velocity_limit_onset: expected a fraction in (0, 1), got " +
+                          std::to_string(o.velocity_limit_onset));
+  if (!(o.velocity_hard_limit_ratio >= 1.0))
+    throw InvalidArgument("velocity_hard_limit_ratio: expected >= 1, got " +
+                          std::to_string(o.velocity_hard_limit_ratio));
   fillDefault(o.fault_damping, n, 2.0);
   requireSize(o.fault_damping, n, "fault_damping");
   requirePositive(o.fault_damping, "fault_damping", true);

@@ -47,9 +47,11 @@ struct ControlOutput {
   Eigen::VectorXd tau_task;      // τ_x (n) [N·m]
   Eigen::VectorXd tau_friction;  // τ̂f, the friction compensation added (n) [N·m]
   Eigen::VectorXd gravity;       // g (n) [N·m], whoever adds it (the controller adds gravity_scale · g)
+  Eigen::VectorXd tau_velocity;  // velocity-limiting torque added to τ (n) [N·m] (0 below the onset)
   ControlStatus status = ControlStatus::kOk;
-  bool saturated = false;     // a joint hit its torque limit this cycle
-  bool rate_limited = false;  // a joint hit the torque-rate limit this cycle
+  bool saturated = false;         // a joint hit its torque limit this cycle
+  bool rate_limited = false;      // a joint hit the torque-rate limit this cycle
+  bool velocity_limited = false;  // a joint was above the velocity-limiting onset this cycle
 };
 
 class CompliantController {
@@ -117,6 +119,7 @@ class CompliantController {
   void taskImpedance(const GainSet& gains, const Eigen::VectorXd& dq_fb, const JointTarget& target,
                      bool desired_jacobian);
   void projectIntoNullSpace();
+  void limitVelocity(const JointState& state);
   void finish(double dt);
   void safeCommand(const JointState& state, bool state_usable, double dt);
 

@@ -49,6 +49,21 @@ struct ControllerOptions {
   bool null_space_projection = false;       // project τ_q into the task null space
   double null_space_regularization = 0.05;  // λ of the damped pseudo-inverse (JJᵀ + λ²I)⁻¹
 
+  // Joint velocity limiting (after the law, before the safety pipeline), on by default: below
+  // velocity_limit_onset·v_lim it does nothing, so tracking within the limits is unchanged. Above, a
+  // damping torque −D_v·s²·q̇ with s = (|q̇| − onset·v_lim)/((1 − onset)·v_lim) joins the command (the
+  // observer's nominal motor sees it as part of u); with the default D_v = torque_limit / v_lim it alone
+  // brakes with the full torque at |q̇| = v_lim. At |q̇| ≥ velocity_hard_limit_ratio·v_lim the joint's
+  // command is replaced by g − sign(q̇)·torque_limit (brake with everything). The default ratio 1.2 puts
+  // the hard bound at 1.68 rad/s (J1-J4) and 1.47 rad/s (J5-J7), below the Gen3's own velocity
+  // warning (100°/s = 1.75, 180°/s = 3.14 rad/s) and error (120°/s = 2.09, 200°/s = 3.49 rad/s)
+  // thresholds (gen3_parameters.md §3.1). q̇ is the measured link velocity.
+  bool velocity_limiting = true;
+  Eigen::VectorXd velocity_limit;          // v_lim (n) [rad/s]; default: the URDF limits (0 or inf: off)
+  double velocity_limit_onset = 0.85;      // fraction of v_lim where the damping starts, in (0, 1)
+  Eigen::VectorXd velocity_limit_damping;  // D_v (n) [N·m·s/rad]; default torque_limit / v_lim
+  double velocity_hard_limit_ratio = 1.2;  // hard bound / v_lim, ≥ 1
+
   // Timing and faults.
   double nominal_period = 0.001;  // expected dt [s]
   double max_period = 0.05;       // a larger dt restarts the observer instead of integrating it [s]

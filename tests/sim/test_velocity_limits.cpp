@@ -1,0 +1,90 @@
+// Issue 9 item 7 on the MuJoCo plant: a streamed 0.3 rad, 0.5 Hz sine on every joint of the left arm
+// (desired |q̇*| ≤ 0.94 rad/s, within the URDF limits), the paper's soft "combined" profile. With the
+// controller's velocity limiting the measured speed stays within the URDF limit (without it: 104 %),
+// and the travel after the stream stops at full speed stays bounded.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "compliant/runtime/arm_runtime.hpp"
+#include "compliant/runtime/control_loop.hpp"
+#include "compliant/setup/controller_setup.hpp"
+#include "support/frank_plant.hpp"
+
+namespace compliant {
+namespace {
+
+constexpr double kRestSpeed = 0.02;  // [rad/s] "at rest": every joint slower than this
+
+struct StreamResult {
+  double peak_ratio = 0.0;   // max over joints and time of |q̇| / v_lim while streaming
+  double travel = 0.0;       // max joint travel after the last setpoint [rad]
+  double rest_after = -1.0;  // [s] after the last setpoint until every |q̇| < kRestSpeed for good (−1: never)
+  double end_speed = 0.0;    // max |q̇| at the end [rad/s]
+};
+
+StreamResult streamSineThenStop(bool velocity_limiting, double stream_until = 4.0, double total = 9.0) {
+  test::FrankPlant frank;
+  const ControllerSetup setup = loadControllerSetup(test::repoPath("config/frank.yaml"));
+  std::vector<std::unique_ptr<CompliantController>> controllers;
+  std::vector<std::unique_ptr<ArmRuntime>> arms;
+  std::vector<ArmRuntime*> runtimes;
+  for (const std::string name : {"left", "right"}) {
+    const ArmSetup& a = setup.arm(name);
+    ControllerOptions o = a.options;
+    o.velocity_limiting = velocity_limiting;
+    controllers.push_back(std::make_unique<CompliantController>(a.model, o, a.profile("combined")));
+    arms.push_back(std::make_unique<ArmRuntime>(name, *controllers.back(), followerConfigFor(a.model)));
+    runtimes.push_back(arms.back().get());
+  }
+  ControlLoop loop(*frank.plant, runtimes, LoopOptions{});
+  const Eigen::VectorXd v_lim = setup.arm("left").model.velocityLimits();
+  const std::vector<JointState> s0 = frank.read();
+  const Eigen::VectorXd q0 = s0[0].q;
+  StreamSetpoint sp = arms[0]->follower().makeSetpoint();
+  const double dt = 0.001;
+  const auto n_stream = static_cast<int>(std::lround(stream_until / dt));
+  const auto n_total = static_cast<int>(std::lround(total / dt));
+  StreamResult r;
+  Eigen::VectorXd q_stop = q0;
+  double last_moving = 0.0;
+  for (int k = 0; k < n_total; ++k) {
+    const double t = k * dt;
+    if (k < n_stream) {
+      sp.positions = q0.array() + 0.3 * std::sin(2.0 * M_PI * 0.5 * t);
+      arms[0]->sendSetpoint(sp);
+    }
+    EXPECT_TRUE(loop.cycle());
+    const JointState s = frank.read()[0];
+    if (k < n_stream) {
+      r.peak_ratio = std::max(r.peak_ratio, (s.dq.cwiseAbs().array() / v_lim.array()).maxCoeff());
+      q_stop = s.q;
+    } else {
+      r.travel = std::max(r.travel, (s.q - q_stop).cwiseAbs().maxCoeff());
+      if (s.dq.cwiseAbs().maxCoeff() >= kRestSpeed) last_moving = t;
+    }
+    r.end_speed = s.dq.cwiseAbs().maxCoeff();
+  }
+  r.rest_after = last_moving < total - 1.0 ? last_moving - stream_until : -1.0;
+  std::printf(
+      "velocity_limiting %d: peak %.0f %% of the URDF limit, travel after the stream %.3f rad, at rest "
+      "after %.2f s, end speed %.4f rad/s\n",
+      velocity_limiting, 100.0 * r.peak_ratio, r.travel, r.rest_after, r.end_speed);
+  return r;
+}
+
+TEST(VelocityLimits, StreamedSineStaysWithinTheUrdfLimit) {
+  const StreamResult off = streamSineThenStop(false);
+  const StreamResult on = streamSineThenStop(true);
+  EXPECT_GT(off.peak_ratio, 1.0);  // without the limiting the arm overshoots the URDF limit: the test has power
+  EXPECT_LE(on.peak_ratio, 1.0);   // with it, within the limit (and so below the 1.2 hard bound)
+  // After the stream stops at full speed the watchdog's stop travels within this bound; coming to rest
+  // (every |q̇| < kRestSpeed) is not yet achieved with the soft profile (see the report on issue 9).
+  EXPECT_LT(on.travel, 0.3);
+}
+
+}  // namespace
+}  // namespace compliant
