@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -50,6 +51,11 @@ FollowerConfig checkedConfig(FollowerConfig config, const CompliantController& c
 ArmRuntime::ArmRuntime(std::string name, CompliantController& controller, FollowerConfig follower_config,
                        ArmRuntimeOptions options)
     : name_(std::move(name)),
+      initial_tolerance_(options.initial_position_tolerance >= 0.0 && std::isfinite(options.initial_position_tolerance)
+                             ? options.initial_position_tolerance
+                             : throw RuntimeError("ArmRuntime '" + name_ +
+                                                  "': initial_position_tolerance: expected a finite value >= 0, got " +
+                                                  std::to_string(options.initial_position_tolerance))),
       controller_(&controller),
       follower_(checkedConfig(std::move(follower_config), controller, name_)),
       pool_(options.trajectory_buffers < 2
@@ -155,9 +161,44 @@ bool ArmRuntime::pollFeedback(ArmFeedback& out) {
   return fresh;
 }
 
+bool ArmRuntime::initialPositionAcceptable(const Eigen::Ref<const Eigen::VectorXd>& q, char* why,
+                                           std::size_t size) const {
+  const FollowerConfig& c = follower_.config();
+  const auto n = static_cast<Eigen::Index>(follower_.numJoints());
+  if (q.size() != n) {
+    std::snprintf(why, size, "arm '%s': initial position refused: expected %ld values, got %ld", name_.c_str(),
+                  static_cast<long>(n), static_cast<long>(q.size()));
+    return false;
+  }
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const char* joint = c.joint_names[static_cast<std::size_t>(j)].c_str();
+    if (!std::isfinite(q[j])) {
+      std::snprintf(why, size, "arm '%s': initial position refused: joint '%s' is %g (not finite)", name_.c_str(),
+                    joint, q[j]);
+      return false;
+    }
+    if (c.continuous[static_cast<std::size_t>(j)]) continue;
+    if (q[j] < c.lower_limits[j] - initial_tolerance_ || q[j] > c.upper_limits[j] + initial_tolerance_) {
+      std::snprintf(why, size,
+                    "arm '%s': initial position refused: joint '%s' at %.6g is outside its position limits "
+                    "[%.6g, %.6g]",
+                    name_.c_str(), joint, q[j], c.lower_limits[j], c.upper_limits[j]);
+      return false;
+    }
+  }
+  why[0] = '\0';
+  return true;
+}
+
+void ArmRuntime::checkInitialPosition(const Eigen::VectorXd& q) const {
+  char why[sizeof refusal_];  // its own buffer: the loop may be using refusal_
+  if (!initialPositionAcceptable(q, why, sizeof why)) throw RuntimeError(why);
+}
+
 // ---- Real-time side ----
 
-void ArmRuntime::begin(const JointState& state, double t) {
+bool ArmRuntime::begin(const JointState& state, double t) {
+  if (!initialPositionAcceptable(state.q, refusal_, sizeof refusal_)) return false;
   follower_.reset(state.q, t);
   follower_.sample(t, desired_);
   handing_back_ = false;
@@ -166,6 +207,7 @@ void ArmRuntime::begin(const JointState& state, double t) {
     source_t_ = t;
   }
   controller_->start(state);
+  return true;
 }
 
 void ArmRuntime::holdWithFollower(const Eigen::VectorXd& q, double t) {

@@ -12,6 +12,7 @@ const char* toString(StopReason r) {
     case StopReason::kCycleLimit: return "cycle_limit";
     case StopReason::kFault: return "fault";
     case StopReason::kHardwareRead: return "hardware_read";
+    case StopReason::kInitialStateRefused: return "initial_state_refused";
   }
   return "unknown";
 }
@@ -111,7 +112,12 @@ bool ControlLoop::cycle() {
   bool fault_now = false;
   if (read_ok) {
     if (!started_) {
-      for (std::size_t i = 0; i < arms_.size(); ++i) arms_[i]->begin(states_[i], t);
+      bool refused = false;
+      for (std::size_t i = 0; i < arms_.size(); ++i) refused = !arms_[i]->begin(states_[i], t) || refused;
+      if (refused) {  // no command: the arms never started (a later run() tries again)
+        pending_stop_ = StopReason::kInitialStateRefused;
+        return false;
+      }
       started_ = true;
     } else {
       dt = t - t_prev_;
@@ -250,6 +256,11 @@ LoopStats ControlLoop::stats() const {
   s.wake_latency = wake_latency_.summary();
   s.realtime = realtime_;
   s.stop_reason = stop_reason_;
+  if (stop_reason_ == StopReason::kInitialStateRefused) {
+    for (const ArmRuntime* a : arms_) {
+      if (a->refusal()[0] != '\0') s.refusal += (s.refusal.empty() ? "" : "; ") + std::string(a->refusal());
+    }
+  }
   return s;
 }
 

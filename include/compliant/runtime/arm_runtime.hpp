@@ -120,6 +120,9 @@ struct ReferenceSourceCommand {
 
 struct ArmRuntimeOptions {
   std::size_t trajectory_buffers = 4;  // ≥ 2: one the loop holds for a cycle, others in flight
+  // The initial desired state (the position held from the first cycle) must be finite and within the
+  // follower's position limits widened by this much [rad or m] (continuous joints: finite only). ≥ 0.
+  double initial_position_tolerance = 0.0;
 };
 
 // A FollowerConfig from a model: its joint names, position limits, URDF velocity limits (a non-positive
@@ -168,9 +171,20 @@ class ArmRuntime {
   // Single consumer.
   bool pollFeedback(ArmFeedback& out);
 
+  // Set-up check of an initial position the caller knows before the loop starts (a simulator's start
+  // configuration, a node parameter): throws RuntimeError naming the arm, the joint, the value and the
+  // limits when q has the wrong size, a non-finite entry or an entry outside the position limits (see
+  // ArmRuntimeOptions::initial_position_tolerance). The loop applies the same rule in begin().
+  void checkInitialPosition(const Eigen::VectorXd& q) const;
+
   // ---- Real-time safe: called by the loop ----
   // First cycle: hold the measured position from t, start the controller from the measured state.
-  void begin(const JointState& state, double t);
+  // Refuses (returns false, changes nothing, refusal() says why) when that position is not finite or lies
+  // outside the position limits: holding it would seed the follower with NaN or push the joint into its
+  // stop. The loop then ends without writing a command (StopReason::kInitialStateRefused).
+  bool begin(const JointState& state, double t);
+  // Why the last begin() refused ("" when it did not). Loop thread, or once the loop has ended.
+  const char* refusal() const { return refusal_; }
   // One cycle: adopt a reference-source change, apply pending commands, sample the follower at t and check
   // tolerances (or ask the reference source, or run the hand-back stop), update the controller.
   const ControlOutput& step(const JointState& state, double t, double dt);
@@ -202,8 +216,11 @@ class ArmRuntime {
   void adoptSource(const JointState& state, double t);
   void handBack(const JointState& state, double t);
   void holdWithFollower(const Eigen::VectorXd& q, double t);
+  // False, with the reason in why[size], when q may not be the initial desired position.
+  bool initialPositionAcceptable(const Eigen::Ref<const Eigen::VectorXd>& q, char* why, std::size_t size) const;
 
   std::string name_;
+  double initial_tolerance_ = 0.0;
   CompliantController* controller_;
   TrajectoryFollower follower_;
   TrajectoryPool pool_;
@@ -226,6 +243,7 @@ class ArmRuntime {
   double hand_back_t0_ = 0.0;          // [s] the stop's polynomials start here
   std::vector<Polynomial> hand_back_;  // (n) stop to rest of each joint
   double controller_seconds_ = 0.0;
+  char refusal_[256] = "";  // fixed: written in the loop without allocating
 };
 
 }  // namespace compliant

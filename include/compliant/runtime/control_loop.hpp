@@ -6,7 +6,8 @@
 //   arm_runtime.hpp) → controller.update → write
 //   all arms → fault log + telemetry push (drop and count when full) → cycle hook → feedback → advance(period)
 // The first cycle holds the measured position (follower.reset) and starts each controller from the
-// measured state. dt is the hardware clock's difference between cycles (the nominal period at first).
+// measured state; a non-finite or out-of-limit measured position ends the run instead (kInitialStateRefused). dt is the
+// hardware clock's difference between cycles (the nominal period at first).
 //
 // Pacing (run()): on ClockKind::kWall the loop thread sleeps to absolute deadlines t0 + k·period with
 // clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME), after a one-time real-time set-up (SCHED_FIFO,
@@ -21,6 +22,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -47,7 +49,10 @@ struct LoopOptions {
   std::size_t histogram_bins = 20000;      // range = bins · bin width (default 20 ms)
 };
 
-enum class StopReason { kNone, kRequested, kCycleLimit, kFault, kHardwareRead };
+// kInitialStateRefused: the first cycle found an arm's measured position non-finite or outside its position
+// limits (ArmRuntime::begin); nothing was written, stats().refusal says which arm and joint. A later run()
+// tries the first cycle again.
+enum class StopReason { kNone, kRequested, kCycleLimit, kFault, kHardwareRead, kInitialStateRefused };
 const char* toString(StopReason r);
 
 struct LoopStats {
@@ -63,6 +68,7 @@ struct LoopStats {
   TimingSummary wake_latency;  // deadline → wake-up [s] (wall clock only)
   RealtimeReport realtime;     // what run() obtained
   StopReason stop_reason = StopReason::kNone;
+  std::string refusal;  // kInitialStateRefused: why, per refused arm ("; "-separated)
 };
 
 class ControlLoop {
