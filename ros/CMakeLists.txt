@@ -6,8 +6,8 @@
 #     messages are generated here with the ROS generators (cmake/CompliantRosMessages.cmake), including the
 #     control_msgs stand-in (control_msgs/) when the system has no control_msgs; the node and the Python
 #     message modules land in a devel-like tree, ${CMAKE_BINARY_DIR}/ros_devel, with a setup.sh for running
-#     it (roslaunch compliant_control_ros frank_sim.launch). Skipped, with a message, when ROS 1 is missing
-#     or in the sanitizer build.
+#     it (roslaunch compliant_control_ros frank_sim.launch). Skipped, with a message, when ROS 1 is missing.
+#     Built in the ASan + UBSan build too (make asan-test runs its tests, label "ros").
 #  2. As a catkin package in a catkin workspace (catkin_make / catkin build): link ros/ (and ros/control_msgs/
 #     when the system has no control_msgs) into the workspace's src/. The core libraries must be installed
 #     (cmake --install build --prefix <prefix>) and findable: find_package(compliant_control).
@@ -24,6 +24,7 @@ set(_compliant_ros_sources
   src/state_publisher.cpp
   src/follow_trajectory_action.cpp
   src/arm_interface.cpp
+  src/params.cpp
   src/compliant_node.cpp)
 set(_compliant_ros_msg_deps std_msgs trajectory_msgs geometry_msgs sensor_msgs actionlib_msgs)
 set(_compliant_ros_components roscpp actionlib actionlib_msgs dynamic_reconfigure std_msgs sensor_msgs
@@ -81,10 +82,6 @@ endif()
 option(COMPLIANT_BUILD_ROS "Build the ROS 1 adapter in ros/ when ROS 1 is found" ON)
 if(NOT COMPLIANT_BUILD_ROS)
   message(STATUS "ros/: skipped (COMPLIANT_BUILD_ROS=OFF)")
-  return()
-endif()
-if(COMPLIANT_SANITIZE)
-  message(STATUS "ros/: skipped in the sanitizer build (its tests are integration tests, not unit tests)")
   return()
 endif()
 
@@ -147,6 +144,7 @@ else()
   message(STATUS "ros/: no control_msgs on the system; generating the stand-in in ros/control_msgs")
   compliant_ros_messages(control_msgs
     MSG_FILES ${CMAKE_CURRENT_SOURCE_DIR}/control_msgs/msg/JointTolerance.msg
+    SRV_FILES ${CMAKE_CURRENT_SOURCE_DIR}/control_msgs/srv/QueryTrajectoryState.srv
     ACTION_FILES ${CMAKE_CURRENT_SOURCE_DIR}/control_msgs/action/FollowJointTrajectory.action
     DEPENDS std_msgs trajectory_msgs geometry_msgs actionlib_msgs)
   list(APPEND _ros_msg_targets control_msgs_generate_messages)

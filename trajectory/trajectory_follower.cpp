@@ -69,8 +69,67 @@ StreamSetpoint TrajectoryFollower::makeSetpoint() const {
 
 DesiredJointState TrajectoryFollower::makeDesired() const { return DesiredJointState(static_cast<Eigen::Index>(n_)); }
 
+std::string asciiText(const std::string& text) {
+  static const struct {
+    const char* utf8;
+    const char* ascii;
+  } kSpelled[] = {{"\u2265", ">="},  {"\u2264", "<="}, {"\u00d7", "x"},  {"\u00b2", "^2"}, {"\u00b3", "^3"},
+                  {"\u2212", "-"},   {"\u2192", "->"}, {"\u00b7", "*"},  {"\u2014", "--"}, {"\u2013", "-"},
+                  {"\u2026", "..."}, {"\u00b5", "u"},  {"\u03c0", "pi"}, {"\u2260", "!="}, {"\u00b1", "+/-"}};
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      out += text[i++];
+      continue;
+    }
+    bool spelled = false;
+    for (const auto& s : kSpelled) {
+      const std::size_t len = std::char_traits<char>::length(s.utf8);
+      if (text.compare(i, len, s.utf8) == 0) {
+        out += s.ascii;
+        i += len;
+        spelled = true;
+        break;
+      }
+    }
+    if (spelled) continue;
+    out += '?';  // one '?' per UTF-8 sequence: skip its continuation bytes
+    ++i;
+    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;
+  }
+  return out;
+}
+
 Validation TrajectoryFollower::prepare(const JointTrajectory& in, TrajectoryBuffer& out) const {
-  return prepareTrajectory(cfg_, in, out);
+  Validation v = prepareTrajectory(cfg_, in, out);
+  if (!v) v.reason = asciiText(v.reason);
+  return v;
+}
+
+bool TrajectoryFollower::copyPlanFrom(const TrajectoryFollower& o) {
+  if (o.n_ != n_ || !o.active_.sameShape(active_)) return false;
+  // Same shapes: element-wise copies into the storage sized at construction (no allocation).
+  mode_ = o.mode_;
+  active_.copyFrom(o.active_);
+  pending_.copyFrom(o.pending_);
+  has_pending_ = o.has_pending_;
+  abs_time_ = o.abs_time_;
+  first_ = o.first_;
+  t0_ = o.t0_;
+  t_first_ = o.t_first_;
+  t_end_ = o.t_end_;
+  stop_end_ = o.stop_end_;
+  std::copy(o.follow_.begin(), o.follow_.end(), follow_.begin());
+  std::copy(o.join_.begin(), o.join_.end(), join_.begin());
+  std::copy(o.stop_.begin(), o.stop_.end(), stop_.begin());
+  std::copy(o.tail_.begin(), o.tail_.end(), tail_.begin());
+  stale_ = o.stale_;
+  last_setpoint_t_ = o.last_setpoint_t_;
+  result_ = o.result_;
+  std::copy(std::begin(o.rejection_), std::end(o.rejection_), std::begin(rejection_));
+  return true;
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -413,6 +472,8 @@ GoalState TrajectoryFollower::check(const Eigen::Ref<const Eigen::VectorXd>& q,
     if (findPathViolation(tol, q, dq, scratch_.q, scratch_.dq, follow_, continuous_, v)) {
       abortGoal(result_, v.velocity ? GoalFault::kPathVelocity : GoalFault::kPathPosition, v,
                 cfg_.joint_names[v.joint].c_str());
+      // The stop discards a queued trajectory: report it, so that its goal ends too (the JTC aborts it).
+      result_.discarded_trajectory_id = has_pending_ ? pending_.id : 0;
       planStop(t, scratch_);  // decelerate from the current desired state
     }
     return result_.state;

@@ -40,7 +40,7 @@ trajectory:
 #   constraints/<joint>/trajectory (path) [rad], constraints/<joint>/goal [rad]; 0 = not checked.
 constraints:
   goal_time: 1.0
-  stopped_velocity_tolerance: 0.0
+  stopped_velocity_tolerance: 0.01  # [rad/s] |q_dot| for a goal to count as reached (the JTC default)
 
 cartesian:                   # target_pose -> CartesianFrontEnd in the loop (damped least squares, null-space posture)
   timeout: 0.5               # [s] without a pose: hand back to the follower, stop smoothly and hold

@@ -38,6 +38,7 @@ ArmInterface::ArmInterface(const ros::NodeHandle& node, ArmContext context, cons
   state_ = std::make_unique<ArmStatePublisher>(nh_, *ctx_.model, joints_, ctx_.setup->options.torque_sensor_sign,
                                                initial, ctx_.initial_profile, blend);
   profile_srv_ = nh_.advertiseService("switch_profile", &ArmInterface::onSwitchProfile, this);
+  if (ctx_.plan_query != nullptr) query_srv_ = nh_.advertiseService("query_state", &ArmInterface::onQueryState, this);
   FollowTrajectoryHooks hooks;
   hooks.prepare = [this](const trajectory_msgs::JointTrajectory& msg, JointTrajectory& out) {
     return prepareTrajectory(msg, out);
@@ -89,6 +90,14 @@ Check ArmInterface::prepareTrajectory(const trajectory_msgs::JointTrajectory& ms
   if (!c) return c;
   c = checkLimits(out, joints_, limits_);
   if (!c) return c;
+  // Nothing left to execute: refused here, before anything is preempted (the follower would refuse it in
+  // the loop, after the active goal had been canceled). As the JTC: INVALID_GOAL when the trajectory starts
+  // now (header.stamp 0) and its last point is at time_from_start 0; OLD_HEADER_TIMESTAMP for an old stamp.
+  if (!out.points.empty() && out.start_time == 0.0 && !(out.points.back().time_from_start > 1e-9)) {
+    return Check::fail(Check::kInvalidGoal, "every point lies in the past: the last point's time_from_start is " +
+                                                std::to_string(out.points.back().time_from_start) +
+                                                " s with header.stamp 0 (= now); nothing left to execute");
+  }
   if (!out.points.empty() && !msg.header.stamp.isZero() && clock_->valid()) {
     const double end = clock_->toLoop(msg.header.stamp) + out.points.back().time_from_start;
     const double now = clock_->latestLoopTime();
@@ -105,17 +114,18 @@ void ArmInterface::onCommand(const trajectory_msgs::JointTrajectory::ConstPtr& m
   JointTrajectory traj;
   const Check c = prepareTrajectory(*msg, traj);
   if (!c) {
-    ROS_ERROR("[%s] command rejected: %s; the arm keeps its current motion", ctx_.name.c_str(), c.reason.c_str());
+    reportRefused("command", c.reason);
     return;
   }
   stopCartesian(false, "a trajectory on command");  // the trajectory runs once the hand-back is over
   std::uint64_t seq = 0;
   const Validation v = ctx_.runtime->sendTrajectory(traj, &seq);
   if (!v) {
-    ROS_ERROR("[%s] command rejected: %s; the arm keeps its current motion", ctx_.name.c_str(), v.reason.c_str());
+    reportRefused("command", v.reason);
     return;
   }
-  action_->preempt("preempted by a trajectory on the command topic");
+  // The active goal ends once the loop accepted this trajectory (FollowTrajectoryAction::onFeedback).
+  action_->onCommandSent(seq);
   ROS_DEBUG("[%s] trajectory %llu accepted (%zu points)", ctx_.name.c_str(), static_cast<unsigned long long>(seq),
             traj.points.size());
 }
@@ -153,12 +163,13 @@ void ArmInterface::onTargetPose(const geometry_msgs::PoseStamped::ConstPtr& msg)
 }
 
 void ArmInterface::reportRefused(const char* input, const std::string& reason) {
-  const std::string key = std::string(input) + ": " + reason;
-  const ros::WallTime now = ros::WallTime::now();
-  if (key == last_refusal_ && (now - last_refusal_time_).toSec() < 1.0) return;
-  last_refusal_ = key;
-  last_refusal_time_ = now;
-  ROS_ERROR("[%s] %s rejected: %s; the arm keeps its current motion", ctx_.name.c_str(), input, reason.c_str());
+  std::uint64_t suppressed = 0;
+  if (!refusals_.admit(input, reason, ros::WallTime::now().toSec(), suppressed)) return;
+  const std::string more = suppressed == 0 ? ""
+                                           : " (" + std::to_string(suppressed) +
+                                                 " more refusals of this kind since the last report, not logged)";
+  ROS_ERROR("[%s] %s rejected: %s; the arm keeps its current motion%s", ctx_.name.c_str(), input,
+            asciiText(reason).c_str(), more.c_str());
 }
 
 void ArmInterface::stopCartesian(bool timed_out, const char* why) {
@@ -192,8 +203,8 @@ void ArmInterface::onMonitor(const ros::WallTimerEvent&) {
   }
   reported_stale_ = fb.stream_stale;
   if (fb.commands_rejected > reported_rejections_) {
-    ROS_ERROR("[%s] the loop refused a command (%s%s%s); the arm keeps its current motion", ctx_.name.c_str(),
-              toString(fb.last_motion_status), rejection.empty() ? "" : ": ", rejection.c_str());
+    reportRefused("loop-side command", std::string("the loop refused it (") + toString(fb.last_motion_status) + ")" +
+                                           (rejection.empty() ? "" : ": " + rejection));
     reported_rejections_ = fb.commands_rejected;
   }
   if (fb.controller_faults > reported_faults_) {
@@ -207,6 +218,36 @@ void ArmInterface::onMonitor(const ros::WallTimerEvent&) {
 
 void ArmInterface::onSnapshot(const ArmSnapshot& snapshot, const ros::Time& stamp, bool publish_state) {
   state_->onSnapshot(snapshot, stamp, publish_state);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// query_state (the JTC's service): the desired state the loop commands at req.time
+
+bool ArmInterface::onQueryState(control_msgs::QueryTrajectoryState::Request& req,
+                                control_msgs::QueryTrajectoryState::Response& res) {
+  PlanQuery& query = *ctx_.plan_query;
+  if (!query.fetch(0.1)) {
+    ROS_ERROR("[%s] query_state: the control loop did not answer within 0.1 s (not running)", ctx_.name.c_str());
+    return false;
+  }
+  // Times before the serving cycle (the follower keeps no history; a "now" stamped by the caller is a few
+  // ms old when the loop answers) are answered with the state of that cycle. Time 0 = now.
+  double t = query.loopTime();
+  if (!req.time.isZero() && clock_->valid()) t = std::max(t, clock_->toLoop(req.time));
+  DesiredJointState d = query.desired();
+  if (!query.sourceActive()) query.plan().sample(t, d);  // a queued trajectory, the watchdog: as the loop will
+  const std::size_t n = joints_.size();
+  res.name = joints_;
+  res.position.resize(n);
+  res.velocity.resize(n);
+  res.acceleration.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto jj = static_cast<Eigen::Index>(j);
+    res.position[j] = d.q[jj];
+    res.velocity[j] = d.dq[jj];
+    res.acceleration[j] = d.ddq[jj];
+  }
+  return true;
 }
 
 // ---------------------------------------------------------------------------------------------------------

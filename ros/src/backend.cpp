@@ -1,5 +1,7 @@
 #include "compliant_control_ros/backend.hpp"
 
+#include "compliant_control_ros/params.hpp"
+
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -42,23 +44,24 @@ class SimBackend final : public HardwareInterface {
 
 std::unique_ptr<HardwareInterface> makeSim(const ros::NodeHandle& p, const std::vector<ArmDescription>& arms) {
   PlantOptions o;
-  if (!p.getParam("model", o.model_path) || o.model_path.empty())
+  // Typed reads (params.hpp): a parameter of the wrong type stops the node naming it.
+  o.model_path = param<std::string>(p, "model", "");
+  if (o.model_path.empty())
     throw BackendError("sim backend: parameter " + p.resolveName("model") + " (the MJCF file) is not set");
-  p.param("control_period", o.control_period, 0.001);
-  p.param("substeps", o.substeps, 0);
-  p.param("friction_scale", o.friction_scale, 1.0);
-  p.param("torque_noise_std", o.torque_noise_std, 0.0);
-  p.param("torque_sign", o.torque_sign, -1.0);
-  int seed = 1;
-  p.param("seed", seed, 1);
+  o.control_period = param(p, "control_period", 0.001);
+  o.substeps = param(p, "substeps", 0);
+  o.friction_scale = param(p, "friction_scale", 1.0);
+  o.torque_noise_std = param(p, "torque_noise_std", 0.0);
+  o.torque_sign = param(p, "torque_sign", -1.0);
+  const int seed = param(p, "seed", 1);
+  if (seed < 0) throw BackendError("sim backend: " + p.resolveName("seed") + ": expected an integer >= 0");
   o.seed = static_cast<std::uint32_t>(seed);
-  std::string keyframe;
-  p.param<std::string>("keyframe", keyframe, "home");
+  const std::string keyframe = param<std::string>(p, "keyframe", "home");
   // Optional start configuration per arm: ~sim/initial_positions/<arm>: [q_1, ..., q_n] [rad].
   std::vector<Eigen::VectorXd> q0(arms.size());
   for (std::size_t i = 0; i < arms.size(); ++i) {
-    std::vector<double> q;
-    if (p.getParam("initial_positions/" + arms[i].name, q)) {
+    std::vector<double> q;  // finite and within the joint limits: checked by the node, which has the model
+    if (numberListParam(p, "initial_positions/" + arms[i].name, q)) {
       if (q.size() != arms[i].joint_names.size()) {
         std::ostringstream s;
         s << "sim backend: " << p.resolveName("initial_positions/" + arms[i].name) << ": expected "

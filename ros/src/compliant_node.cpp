@@ -67,10 +67,29 @@ std::vector<ArmParams> readArms(const ros::NodeHandle& pnh) {
   return arms;
 }
 
-template <typename T>
-T param(const ros::NodeHandle& nh, const std::string& name, const T& fallback) {
-  T v;
-  return nh.getParam(name, v) ? v : fallback;
+// ~<backend>/initial_positions/<arm> (the sim backend's start configuration, [rad]): n finite values within
+// the joint limits, or the node does not start (beyond a limit the plant would fling the joint into its
+// stop; NaN would seed the follower with NaN).
+void checkInitialPositions(const ros::NodeHandle& backend_nh, const std::string& arm, const RobotModel& model) {
+  const std::string name = "initial_positions/" + arm;
+  std::vector<double> q;
+  if (!numberListParam(backend_nh, name, q)) return;
+  const std::string key = backend_nh.resolveName(name);
+  if (q.size() != model.dof())
+    throw NodeSetupError(key + ": expected " + std::to_string(model.dof()) + " values (" +
+                         joinNames(model.jointNames()) + "), got " + std::to_string(q.size()));
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    const std::string who = key + "[" + std::to_string(j) + "] (" + model.jointNames()[j] + ")";
+    if (!std::isfinite(q[j])) throw NodeSetupError(who + ": not finite");
+    if (model.isContinuous(j)) continue;
+    const double lo = model.lowerLimits()[static_cast<Eigen::Index>(j)];
+    const double hi = model.upperLimits()[static_cast<Eigen::Index>(j)];
+    if (q[j] < lo || q[j] > hi) {
+      std::ostringstream s;
+      s << who << ": " << q[j] << " rad outside the joint limits [" << lo << ", " << hi << "]";
+      throw NodeSetupError(s.str());
+    }
+  }
 }
 
 double positiveParam(const ros::NodeHandle& nh, const std::string& name, double fallback) {
@@ -94,7 +113,7 @@ Tolerances readTolerances(const ros::NodeHandle& pnh, const std::vector<std::str
   Tolerances t(n);
   const ros::NodeHandle c(pnh, "constraints");
   t.goal_time = nonNegativeParam(c, "goal_time", 1.0);
-  const double stopped = nonNegativeParam(c, "stopped_velocity_tolerance", 0.0);
+  const double stopped = nonNegativeParam(c, "stopped_velocity_tolerance", 0.01);  // [rad/s] the JTC's default
   for (std::size_t j = 0; j < n; ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
     t.path_position[jj] = nonNegativeParam(c, joints[j] + "/trajectory", 0.0);
@@ -108,15 +127,14 @@ Tolerances readTolerances(const ros::NodeHandle& pnh, const std::vector<std::str
 
 CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
   // 1. Robot description and controller configuration.
-  std::string urdf_xml;
-  if (!nh_.getParam("robot_description", urdf_xml) || urdf_xml.empty())
-    throw NodeSetupError(nh_.resolveName("robot_description") + ": not set (the robot's URDF)");
+  const std::string urdf_xml = param<std::string>(nh_, "robot_description", "");
+  if (urdf_xml.empty()) throw NodeSetupError(nh_.resolveName("robot_description") + ": not set (the robot's URDF)");
   const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(urdf_xml);
   if (!urdf_model || !urdf_model->getRoot())
     throw NodeSetupError(nh_.resolveName("robot_description") + ": not a valid URDF");
   const std::string root_frame = urdf_model->getRoot()->name;
-  std::string config_path;
-  if (!pnh_.getParam("controller_config", config_path) || config_path.empty())
+  const std::string config_path = param<std::string>(pnh_, "controller_config", "");
+  if (config_path.empty())
     throw NodeSetupError(pnh_.resolveName("controller_config") +
                          ": not set (a compliant_control YAML file, e.g. config/frank.yaml)");
   setup_ = loadControllerSetup(config_path);
@@ -196,6 +214,8 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
 
   // 4. Backend and loop.
   backend_name_ = param<std::string>(pnh_, "backend", "sim");
+  for (std::size_t i = 0; i < arm_params.size(); ++i)
+    checkInitialPositions(ros::NodeHandle(pnh_, backend_name_), arm_params[i].name, *models_[i]);
   hardware_ = makeBackend(backend_name_, ros::NodeHandle(pnh_, backend_name_), descriptions);
   LoopOptions lo;
   lo.period = period;
@@ -218,10 +238,17 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
     throw NodeSetupError(pnh_.resolveName("joint_states_decimation") + " / state_decimation: expected >= 0 (0 = off)");
   recorder_ = std::make_unique<SnapshotRecorder>(*loop_, static_cast<std::size_t>(js_decimation),
                                                  static_cast<std::size_t>(state_decimation));
+  std::vector<PlanQuery*> queries;
+  for (auto& r : runtimes_) {
+    plan_queries_.push_back(std::make_unique<PlanQuery>(r->follower()));
+    queries.push_back(plan_queries_.back().get());
+  }
+  recorder_->setPlanQueries(queries);
   recorder_->attach(*loop_);
 
   // 5. ROS interfaces.
   joint_states_ = std::make_unique<JointStatesPublisher>(nh_, descriptions, std::move(torque_sign));
+  for (std::size_t i = 0; i < contexts.size(); ++i) contexts[i].plan_query = plan_queries_[i].get();
   for (auto& ctx : contexts) arms_.push_back(std::make_unique<ArmInterface>(nh_, ctx, clock_, iface));
 
   std::ostringstream s;

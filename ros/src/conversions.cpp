@@ -87,6 +87,11 @@ Check toTolerances(const std::vector<control_msgs::JointTolerance>& in, const st
   return {};
 }
 
+double toGoalTimeTolerance(const ros::Duration& d) {
+  const double s = d.toSec();
+  return s > 0.0 ? s : s < 0.0 ? 0.0 : -1.0;
+}
+
 Check checkLimits(const JointTrajectory& t, const std::vector<std::string>& arm_joints, const InputLimits& lim) {
   std::vector<int> index(t.joint_names.size());
   for (std::size_t i = 0; i < t.joint_names.size(); ++i) index[i] = indexOf(arm_joints, t.joint_names[i]);

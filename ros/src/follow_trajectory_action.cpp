@@ -29,16 +29,21 @@ FollowTrajectoryAction::FollowTrajectoryAction(const ros::NodeHandle& nh, std::s
 void FollowTrajectoryAction::start() { server_->start(); }
 
 void FollowTrajectoryAction::shutdown() {
-  if (!goal_.active) return;
   Result r;
   r.error_code = Result::INVALID_GOAL;
   r.error_string = "the controller shut down";
-  goal_.handle.setAborted(r, r.error_string);
-  goal_.active = false;
+  if (goals_.pending.open) goals_.pending.handle.setRejected(r, r.error_string);
+  if (goals_.active.open) goals_.active.handle.setAborted(r, r.error_string);
+  goals_.pending.open = goals_.active.open = false;
 }
 
 Check FollowTrajectoryAction::prepareGoal(const control_msgs::FollowJointTrajectoryGoal& goal,
                                           JointTrajectory& out) const {
+  if (goal.trajectory.joint_names.empty()) {  // as the JTC: a goal must name the joints it is for
+    return Check::fail(Check::kInvalidJoints, "trajectory.joint_names is empty; this arm's joints are " +
+                                                  joinNames(joints_) +
+                                                  " (to stop the arm, send a goal with the joint names and no points)");
+  }
   Check c = hooks_.prepare(goal.trajectory, out);
   if (!c) return c;
   const Eigen::VectorXd none;
@@ -48,8 +53,7 @@ Check FollowTrajectoryAction::prepareGoal(const control_msgs::FollowJointTraject
   if (c)
     c = toTolerances(goal.goal_tolerance, joints_, d.goal_position.size() ? d.goal_position : none,
                      d.goal_velocity.size() ? d.goal_velocity : none, "goal_tolerance", out.goal_tolerance);
-  const double gtt = goal.goal_time_tolerance.toSec();
-  out.goal_time_tolerance = gtt > 0.0 ? gtt : -1.0;
+  out.goal_time_tolerance = toGoalTimeTolerance(goal.goal_time_tolerance);
   return c;
 }
 
@@ -58,7 +62,7 @@ void FollowTrajectoryAction::onGoal(GoalHandle gh) {
   auto reject = [&](int code, const std::string& why) {
     r.error_code = code;
     r.error_string = why;
-    ROS_ERROR("[%s] follow_joint_trajectory goal rejected: %s", name_.c_str(), why.c_str());
+    ROS_ERROR("[%s] follow_joint_trajectory goal rejected: %s", name_.c_str(), asciiText(why).c_str());
     gh.setRejected(r, why);
   };
   JointTrajectory traj;
@@ -87,57 +91,113 @@ void FollowTrajectoryAction::onGoal(GoalHandle gh) {
     reject(Result::INVALID_GOAL, v.reason);
     return;
   }
-  preempt("preempted by a newer goal");
-  gh.setAccepted();
-  goal_.handle = gh;
-  goal_.seq = seq;
-  goal_.active = true;
-  ROS_INFO("[%s] follow_joint_trajectory goal accepted: %zu points over %.3f s (trajectory %llu)", name_.c_str(),
-           traj.points.size(), traj.points.back().time_from_start, static_cast<unsigned long long>(seq));
+  promotePending();  // the earlier goal's trajectory runs (at least until this one starts): it is accepted
+  // Pending until the loop's verdict (onFeedback): the active goal is preempted only once this one is accepted.
+  goals_.pending = GoalSlot{true, gh, seq, traj.points.size(), traj.points.back().time_from_start};
+}
+
+void FollowTrajectoryAction::onCommandSent(std::uint64_t seq) {
+  goals_.last_command_seq = seq;
+  promotePending();  // its trajectory runs until the command's starts; the command preempts it once accepted
 }
 
 void FollowTrajectoryAction::onCancel(GoalHandle gh) {
-  if (goal_.active && gh == goal_.handle) {
+  if (goals_.active.open && gh == goals_.active.handle) {
     runtime_->requestStop();
     Result r;
     r.error_code = Result::SUCCESSFUL;
     r.error_string = "canceled: stopping where the arm is";
-    goal_.handle.setCanceled(r, r.error_string);
-    goal_.active = false;
+    goals_.active.handle.setCanceled(r, r.error_string);
+    goals_.active.open = false;
     ROS_INFO("[%s] follow_joint_trajectory goal canceled; stopping smoothly", name_.c_str());
+  } else if (goals_.pending.open && gh == goals_.pending.handle) {
+    runtime_->requestStop();  // after the pending trajectory: it is stopped once the loop took it
+    recallPending("canceled before the loop took it: stopping where the arm is");
   } else {
     gh.setCanceled();
   }
 }
 
-void FollowTrajectoryAction::preempt(const std::string& text) {
-  if (!goal_.active) return;
+void FollowTrajectoryAction::recallPending(const std::string& text) {
+  if (!goals_.pending.open) return;
   Result r;
   r.error_code = Result::SUCCESSFUL;
   r.error_string = text;
-  goal_.handle.setCanceled(r, text);
-  goal_.active = false;
+  goals_.pending.handle.setCanceled(r, text);  // a pending goal ends RECALLED
+  goals_.pending.open = false;
+  ROS_INFO("[%s] follow_joint_trajectory goal (trajectory %llu) %s", name_.c_str(),
+           static_cast<unsigned long long>(goals_.pending.seq), text.c_str());
+}
+
+void FollowTrajectoryAction::preempt(const std::string& text) {
+  recallPending(text);
+  if (!goals_.active.open) return;
+  Result r;
+  r.error_code = Result::SUCCESSFUL;
+  r.error_string = text;
+  goals_.active.handle.setCanceled(r, text);
+  goals_.active.open = false;
   ROS_INFO("[%s] follow_joint_trajectory goal %s", name_.c_str(), text.c_str());
 }
 
 void FollowTrajectoryAction::endGoal(int error_code, const std::string& text, bool succeeded) {
-  if (!goal_.active) return;
+  if (!goals_.active.open) return;
   Result r;
   r.error_code = error_code;
   r.error_string = text;
   if (succeeded) {
-    goal_.handle.setSucceeded(r, text);
+    goals_.active.handle.setSucceeded(r, text);
     ROS_INFO("[%s] follow_joint_trajectory goal succeeded", name_.c_str());
   } else {
-    goal_.handle.setAborted(r, text);
-    ROS_WARN("[%s] follow_joint_trajectory goal aborted (error_code %d): %s", name_.c_str(), error_code, text.c_str());
+    goals_.active.handle.setAborted(r, text);
+    ROS_WARN("[%s] follow_joint_trajectory goal aborted (error_code %d): %s", name_.c_str(), error_code,
+             asciiText(text).c_str());
   }
-  goal_.active = false;
+  goals_.active.open = false;
+}
+
+void FollowTrajectoryAction::promotePending() {
+  if (!goals_.pending.open) return;
+  GoalSlot accepted = goals_.pending;
+  goals_.pending.open = false;
+  preempt("preempted by a newer goal");
+  accepted.handle.setAccepted();
+  goals_.active = accepted;
+  ROS_INFO("[%s] follow_joint_trajectory goal accepted: %zu points over %.3f s (trajectory %llu)", name_.c_str(),
+           accepted.points, accepted.duration, static_cast<unsigned long long>(accepted.seq));
+}
+
+void FollowTrajectoryAction::resolvePending(const ArmFeedback& fb, const std::string& rejection) {
+  GoalSlot& p = goals_.pending;
+  if (!p.open || fb.trajectory_seq < p.seq) return;  // the loop has not taken it yet
+  // While a goal is pending no other trajectory is sent (a newer one recalls it first), so the loop's last
+  // trajectory is this one and last_motion_status its verdict.
+  if (fb.trajectory_seq == p.seq && isRejection(fb.last_motion_status)) {
+    Result r;
+    r.error_code = fb.last_motion_status == CommandStatus::kRejectedAllInPast ? Result::OLD_HEADER_TIMESTAMP
+                                                                              : Result::INVALID_GOAL;
+    r.error_string = std::string("refused by the follower (") + toString(fb.last_motion_status) + ")" +
+                     (rejection.empty() ? "" : ": " + rejection);
+    ROS_ERROR("[%s] follow_joint_trajectory goal rejected: %s", name_.c_str(), asciiText(r.error_string).c_str());
+    p.handle.setRejected(r, r.error_string);
+    p.open = false;
+    return;
+  }
+  GoalSlot accepted = p;
+  p.open = false;
+  preempt("preempted by a newer goal");
+  accepted.handle.setAccepted();
+  goals_.active = accepted;
+  ROS_INFO("[%s] follow_joint_trajectory goal accepted: %zu points over %.3f s (trajectory %llu%s)", name_.c_str(),
+           accepted.points, accepted.duration, static_cast<unsigned long long>(accepted.seq),
+           fb.last_motion_status == CommandStatus::kQueued ? ", queued: starts at its header.stamp" : "");
 }
 
 void FollowTrajectoryAction::onFeedback(const ArmFeedback& fb, const std::string& rejection) {
-  if (!goal_.active) return;
-  if (fb.goal.trajectory_id == goal_.seq) {
+  resolvePending(fb, rejection);
+  GoalSlot& a = goals_.active;
+  if (!a.open) return;
+  if (fb.goal.trajectory_id == a.seq) {
     switch (fb.goal.state) {
       case GoalState::kSucceeded: endGoal(Result::SUCCESSFUL, "", true); return;
       case GoalState::kAborted: {
@@ -154,21 +214,29 @@ void FollowTrajectoryAction::onFeedback(const ArmFeedback& fb, const std::string
         return;
       default: break;
     }
-  } else if (fb.trajectory_seq == goal_.seq && isRejection(fb.last_motion_status)) {
-    endGoal(fb.last_motion_status == CommandStatus::kRejectedAllInPast ? Result::OLD_HEADER_TIMESTAMP
-                                                                       : Result::INVALID_GOAL,
-            std::string("refused by the follower (") + toString(fb.last_motion_status) + ")" +
-                (rejection.empty() ? "" : ": " + rejection),
+  } else if (fb.goal.state == GoalState::kAborted && fb.goal.discarded_trajectory_id == a.seq) {
+    // The trajectory running before this goal's (queued) one aborted: the arm stops and this one never runs.
+    endGoal(Result::PATH_TOLERANCE_VIOLATED,
+            std::string("the trajectory running before this goal's start was aborted, which discarded this "
+                        "goal's queued trajectory: ") +
+                fb.goal.reason,
             false);
     return;
-  } else if (fb.trajectory_seq > goal_.seq || fb.stop_seq > goal_.seq) {
-    preempt("replaced by a newer command");
+  } else if (fb.goal.trajectory_id > a.seq) {
+    preempt("replaced by a newer trajectory");
+    return;
+  } else if (fb.trajectory_seq > a.seq && fb.trajectory_seq == goals_.last_command_seq &&
+             fb.setpoint_seq < fb.trajectory_seq && !isRejection(fb.last_motion_status)) {
+    preempt("preempted by a trajectory on the command topic");
+    return;
+  } else if (fb.stop_seq > a.seq) {
+    preempt("preempted by a stop");
     return;
   }
 
   control_msgs::FollowJointTrajectoryFeedback f;
   if (!hooks_.fill_feedback(f)) return;
-  goal_.handle.publishFeedback(f);
+  a.handle.publishFeedback(f);
 }
 
 }  // namespace compliant::ros_bridge

@@ -1,6 +1,8 @@
 #include "compliant_control_ros/snapshot.hpp"
 
+#include <chrono>
 #include <cstring>
+#include <thread>
 
 namespace compliant::ros_bridge {
 
@@ -28,6 +30,31 @@ LoopSnapshot prototype(const ControlLoop& loop) {
 
 }  // namespace
 
+PlanQuery::PlanQuery(const TrajectoryFollower& prototype) : shadow_(prototype), desired_(prototype.makeDesired()) {}
+
+bool PlanQuery::fetch(double timeout) {
+  const std::uint64_t r = requested_.load(std::memory_order_relaxed) + 1;
+  requested_.store(r, std::memory_order_release);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  while (served_.load(std::memory_order_acquire) != r) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  return true;
+}
+
+void PlanQuery::serve(const ArmRuntime& arm, double t) {
+  const std::uint64_t r = requested_.load(std::memory_order_acquire);
+  if (r == served_.load(std::memory_order_relaxed)) return;
+  shadow_.copyPlanFrom(arm.follower());
+  t_ = t;
+  source_ = arm.referenceSource() != nullptr || arm.handingBack();
+  desired_.q = arm.desired().q;  // same sizes: no allocation
+  desired_.dq = arm.desired().dq;
+  desired_.ddq = arm.desired().ddq;
+  served_.store(r, std::memory_order_release);
+}
+
 SnapshotRecorder::SnapshotRecorder(const ControlLoop& loop, std::size_t joint_states_decimation,
                                    std::size_t state_decimation, std::size_t capacity)
     : js_decimation_(joint_states_decimation), state_decimation_(state_decimation), queue_(capacity, prototype(loop)) {}
@@ -39,6 +66,8 @@ void SnapshotRecorder::hook(void* self, const ControlLoop& loop, std::uint64_t c
 }
 
 void SnapshotRecorder::record(const ControlLoop& loop, std::uint64_t cycle) {
+  for (std::size_t i = 0; i < queries_.size() && i < loop.numArms(); ++i)
+    if (queries_[i] != nullptr) queries_[i]->serve(loop.arm(i), loop.lastSample().t);
   const bool js = js_decimation_ > 0 && cycle % js_decimation_ == 0;
   const bool st = state_decimation_ > 0 && cycle % state_decimation_ == 0;
   if (!js && !st) return;

@@ -16,6 +16,13 @@ Run by tests/ros/run_integration.sh, which owns the master and the launch. Every
   8. target_pose: the tool moves 3 cm and holds
   9. bad input (NaN, wrong size, wrong / missing joint names, times not increasing, beyond limits, bad frame,
      stream stop): refused with a logged reason, the arm holds still
+ 10. goal lifecycle as a MoveIt client sees it (issue 9): every accepted goal ends (a queued goal behind a
+     path-tolerance abort is aborted too); a goal with nothing to execute is rejected without preempting the
+     active goal (action and command topic); an empty goal without joint names is INVALID_JOINTS;
+     goal_time_tolerance < 0 means no grace time; query_state answers the desired state at a time
+ 11. a flood of alternating bad setpoints is logged a few times a second, with a count of the rest
+ 12. bad node parameters (a string for loop_rate, sim/initial_positions beyond the limits or NaN) stop a node
+     with a message naming the parameter
 """
 import argparse
 import math
@@ -34,6 +41,7 @@ from compliant_control_ros.msg import ControllerState
 from compliant_control_ros.srv import SwitchProfile
 from control_msgs.msg import FollowJointTrajectoryAction, FollowJointTrajectoryGoal, FollowJointTrajectoryResult
 from control_msgs.msg import JointTolerance
+from control_msgs.srv import QueryTrajectoryState
 from geometry_msgs.msg import PoseStamped
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import JointState
@@ -506,6 +514,193 @@ def test_bad_input(mon):
         p.unregister()
 
 
+def goal_client(arm):
+    c = actionlib.SimpleActionClient(ns(arm) + "/follow_joint_trajectory", FollowJointTrajectoryAction)
+    c.wait_for_server(rospy.Duration(10.0))
+    return c
+
+
+TERMINAL = (GoalStatus.PREEMPTED, GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.REJECTED,
+            GoalStatus.RECALLED, GoalStatus.LOST)
+
+
+def wait_terminal(client, timeout):
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        if client.get_state() in TERMINAL:
+            return True
+        time.sleep(0.01)
+    return False
+
+
+def result_text(client):
+    r = client.get_result()
+    return "state %d, error_code %s: %s" % (client.get_state(), r.error_code if r else None,
+                                            (r.error_string if r else "")[:160])
+
+
+def test_goal_lifecycle(mon):
+    arm = "right"
+    first, second = goal_client(arm), goal_client(arm)
+    _, st = mon.wait_state(arm, lambda m: m.mode == "hold", timeout=5.0)
+    names = list(st.joint_names)
+    q0 = list(st.desired.positions)
+    loose = [JointTolerance(name=n, position=0.1) for n in names]
+
+    # Item 2: a goal with nothing left to execute (one point at time_from_start 0, stamp 0) is rejected at
+    # once (INVALID_GOAL); the active goal is not preempted and goes on to SUCCEEDED. Same on `command`.
+    cmd = rospy.Publisher(ns(arm) + "/command", JointTrajectory, queue_size=1)
+    time.sleep(0.5)
+    goal = make_goal(names, q0, [q + 0.1 for q in q0], 2.0)
+    goal.goal_tolerance = loose
+    goal.goal_time_tolerance = rospy.Duration(2.0)
+    first.send_goal(goal)
+    time.sleep(0.3)
+    past = FollowJointTrajectoryGoal()
+    past.trajectory.joint_names = names
+    past.trajectory.points = [point(q0, 0.0)]
+    second.send_goal(past)
+    wait_terminal(second, 3.0)
+    r = second.get_result()
+    check("goal with every point in the past REJECTED (INVALID_GOAL)",
+          second.get_state() == GoalStatus.REJECTED and r and r.error_code == FollowJointTrajectoryResult.INVALID_GOAL,
+          result_text(second))
+    mark = mon.log_mark()
+    t = JointTrajectory()
+    t.joint_names = names
+    t.points = [point(q0, 0.0)]
+    cmd.publish(t)
+    msg = mon.wait_log(mark, "every point lies in the past", timeout=2.0)
+    check("command with every point in the past refused with a reason", msg is not None, repr(msg))
+    first.wait_for_result(rospy.Duration(8.0))
+    check("the active goal is not preempted by either and SUCCEEDED", first.get_state() == GoalStatus.SUCCEEDED,
+          result_text(first))
+    cmd.unregister()
+
+    # Item 3: an empty goal without joint names: REJECTED, INVALID_JOINTS (the JTC's answer).
+    second.send_goal(FollowJointTrajectoryGoal())
+    wait_terminal(second, 3.0)
+    r = second.get_result()
+    check("empty goal without joint names REJECTED (INVALID_JOINTS)",
+          second.get_state() == GoalStatus.REJECTED and r and r.error_code == FollowJointTrajectoryResult.INVALID_JOINTS,
+          result_text(second))
+
+    # Item 4: goal_time_tolerance < 0 = no grace time: an unreachable goal tolerance aborts at the last point's
+    # time, not after the node's 1 s default.
+    time.sleep(0.5)
+    q1 = list(mon.latest(arm).desired.positions)
+    goal = make_goal(names, q1, [q - 0.1 for q in q1], 1.0)
+    goal.goal_tolerance = [JointTolerance(name=n, position=1e-7) for n in names]
+    goal.goal_time_tolerance = rospy.Duration(-1.0)
+    t_sent = time.time()
+    first.send_goal(goal)
+    first.wait_for_result(rospy.Duration(5.0))
+    late = time.time() - t_sent - 1.0
+    r = first.get_result()
+    check("goal_time_tolerance -1: GOAL_TOLERANCE_VIOLATED without grace time",
+          first.get_state() == GoalStatus.ABORTED and r and r.error_code == FollowJointTrajectoryResult.GOAL_TOLERANCE_VIOLATED
+          and late < 0.5, "%.3f s after the last point; %s" % (late, result_text(first)))
+
+    # Item 5: query_state: the desired state now, and at a time after a queued trajectory's end.
+    time.sleep(0.5)
+    rospy.wait_for_service(ns(arm) + "/query_state", timeout=5.0)
+    query = rospy.ServiceProxy(ns(arm) + "/query_state", QueryTrajectoryState)
+    st = mon.latest(arm)
+    q2 = list(st.desired.positions)
+    r = query(rospy.Time(0))
+    check("query_state now: the desired positions", list(r.name) == names and max_abs(
+        [a - b for a, b in zip(r.position, q2)]) < 1e-3, "max |q_query - q*| = %.2e" %
+          max_abs([a - b for a, b in zip(r.position, q2)]))
+    target = [q + 0.05 for q in q2]
+    goal = make_goal(names, q2, target, 1.0)
+    goal.trajectory.header.stamp = rospy.Time.now() + rospy.Duration(1.0)
+    goal.goal_tolerance = loose
+    first.send_goal(goal)
+    time.sleep(0.3)
+    r_mid = query(goal.trajectory.header.stamp + rospy.Duration(0.5))
+    r_end = query(goal.trajectory.header.stamp + rospy.Duration(1.5))
+    err_end = max_abs([a - b for a, b in zip(r_end.position, target)])
+    err_mid = max_abs([a - (b + c) / 2 for a, b, c in zip(r_mid.position, q2, target)])
+    check("query_state of a queued trajectory: its middle and its end",
+          err_end < 1e-6 and err_mid < 1e-3 and max_abs(r_end.velocity) < 1e-9,
+          "|q(end) - goal| = %.2e, |q(mid) - midpoint| = %.2e" % (err_end, err_mid))
+    first.wait_for_result(rospy.Duration(6.0))
+
+    # Item 1: the running goal's trajectory aborts on its path tolerance while a newer goal waits (future
+    # start): the running goal was preempted when the newer one was accepted, and the newer one -- discarded
+    # with the stop -- is ABORTED (PATH_TOLERANCE_VIOLATED), as the JTC does. Every accepted goal ends.
+    _, st = mon.wait_state(arm, lambda m: m.mode == "hold", timeout=5.0)
+    q3 = list(st.desired.positions)
+    running = make_goal(names, q3, [q - math.copysign(0.2, q) for q in q3], 2.0)  # towards the middle
+    running.path_tolerance = [JointTolerance(name=n, position=0.0005) for n in names]  # above the holding error, below the moving one
+    queued = make_goal(names, q3, q3, 1.0)
+    queued.trajectory.header.stamp = rospy.Time.now() + rospy.Duration(3.0)
+    first.send_goal(running)
+    # The loop applies only the newest of the trajectories that reach it in one cycle: let it take the
+    # running one first.
+    mon.wait_state(arm, lambda m: m.mode == "trajectory", timeout=2.0)
+    second.send_goal(queued)
+    ended = wait_terminal(first, 6.0) and wait_terminal(second, 6.0)
+    check("path abort with a queued goal: every accepted goal ends", ended,
+          "running: %s; queued: %s" % (result_text(first), result_text(second)))
+    r = second.get_result()
+    check("the queued goal is ABORTED with PATH_TOLERANCE_VIOLATED",
+          second.get_state() == GoalStatus.ABORTED and r and r.error_code == FollowJointTrajectoryResult.PATH_TOLERANCE_VIOLATED,
+          result_text(second))
+    time.sleep(3.5)
+    m = mon.latest(arm)
+    check("the queued trajectory never runs (the arm holds)", m.mode == "hold", "mode %s" % m.mode)
+
+
+def test_refusal_flood(mon):
+    arm = "left"
+    sp = rospy.Publisher(ns(arm) + "/setpoint", JointTrajectoryPoint, queue_size=100, tcp_nodelay=True)
+    time.sleep(1.0)
+    q = list(mon.latest(arm).desired.positions)
+    nan = float("nan")
+    mark = mon.log_mark()
+    t0 = time.time()
+    k = 0
+    while time.time() - t0 < 3.0:
+        sp.publish(point(q[:1] + [nan] + q[2:], 0.0) if k % 2 else point(q[:6], 0.0))
+        k += 1
+        time.sleep(0.001)
+    time.sleep(1.5)
+    with mon.lock:
+        lines = [m.msg for m in mon.logs[mark:] if m.level >= Log.ERROR and "setpoint rejected" in m.msg]
+    counted = [m for m in lines if "more refusals of this kind" in m]
+    check("alternating bad setpoints: a few log lines, the rest counted", 2 <= len(lines) <= 12 and counted,
+          "%d setpoints sent, %d ERROR lines, %d with a count" % (k, len(lines), len(counted)))
+    sp.unregister()
+
+
+def test_bad_node_parameters(_mon):
+    base = rospy.get_param("/compliant_control_node")
+    cases = [("loop_rate", lambda p: p.update(loop_rate="fast"), "loop_rate: expected a number, got a string"),
+             ("sim/initial_positions beyond the limits",
+              lambda p: p["sim"].update(initial_positions={"left": [0.0, 10.0, 0.0, 0.0, 0.0, 0.0, 0.0]}),
+              "sim/initial_positions/left[1] (left_joint_2): 10 rad outside the joint limits"),
+             ("sim/initial_positions NaN",
+              lambda p: p["sim"].update(initial_positions={"left": [0.0, float("nan"), 0.0, 0.0, 0.0, 0.0, 0.0]}),
+              "sim/initial_positions/left[1] (left_joint_2): not finite")]
+    for i, (what, change, text) in enumerate(cases):
+        name = "bad_param_node_%d" % i
+        params = dict(base)
+        params["sim"] = dict(base.get("sim", {}))
+        change(params)
+        rospy.set_param("/" + name, params)
+        try:
+            out = subprocess.run(["rosrun", "compliant_control_ros", "compliant_control_node", "__name:=" + name],
+                                 capture_output=True, text=True, timeout=30)
+            rc, text_out = out.returncode, out.stdout + out.stderr
+        except subprocess.TimeoutExpired as e:
+            rc, text_out = None, "still running after 30 s (killed): %s" % e
+        rospy.delete_param("/" + name)
+        check("bad node parameter stops the node naming it: " + what,
+              rc not in (None, 0) and ("/%s/%s" % (name, text)) in text_out,
+              "rc %s: %s" % (rc, text_out.strip()[-240:]))
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--pid-file", required=True)
@@ -526,7 +721,8 @@ def main():
     write_node_pids(args.pid_file)
     started = time.time()
     for test in (test_message_definitions, test_joint_states, test_slow_subscriber, test_dynparam, test_profiles, test_streaming, test_command,
-                 test_action, test_target_pose, test_bad_input):
+                 test_action, test_goal_lifecycle, test_target_pose, test_bad_input, test_refusal_flood,
+                 test_bad_node_parameters):
         try:
             test(mon)
         except Exception as e:  # a crash in one check must not hide the others

@@ -2,6 +2,7 @@
 // dynamic_reconfigure layout built at runtime from an arm's joints.
 #include <control_msgs/FollowJointTrajectoryAction.h>
 #include <control_msgs/JointTolerance.h>
+#include <control_msgs/QueryTrajectoryState.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "compliant_control_ros/arm_tuning.hpp"
 #include "compliant_control_ros/cartesian_source.hpp"
 #include "compliant_control_ros/conversions.hpp"
+#include "compliant_control_ros/log_throttle.hpp"
 #include "compliant_control_ros/snapshot.hpp"
 #include "support/allocation_counter.hpp"
 
@@ -39,6 +41,11 @@ TEST(RosMessages, ControlMsgsMd5MatchesPublishedDefinition) {
   EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryAction>(), "bc4f9b743838566551c0390c65f1a248");
   EXPECT_EQ(std::string(ros::message_traits::DataType<control_msgs::FollowJointTrajectoryActionGoal>::value()),
             "control_msgs/FollowJointTrajectoryActionGoal");
+  // query_state (issue 9 item 5): the JTC's service type, as rqt_joint_trajectory_controller calls it.
+  EXPECT_EQ(std::string(ros::service_traits::MD5Sum<control_msgs::QueryTrajectoryState>::value()),
+            "ec93cdecbd8062d761aa52b7c90cd44b");
+  EXPECT_EQ(std::string(ros::service_traits::DataType<control_msgs::QueryTrajectoryState>::value()),
+            "control_msgs/QueryTrajectoryState");
   EXPECT_EQ(control_msgs::FollowJointTrajectoryResult::PATH_TOLERANCE_VIOLATED, -4);
   EXPECT_EQ(control_msgs::FollowJointTrajectoryResult::GOAL_TOLERANCE_VIOLATED, -5);
 }
@@ -62,6 +69,49 @@ trajectory_msgs::JointTrajectory trajectory(std::vector<std::string> names, std:
   p.time_from_start = ros::Duration(t);
   m.points.push_back(p);
   return m;
+}
+
+// Issue 9 item 4: goal_time_tolerance as the JTC's updateSegmentTolerances: > 0 sets it, 0 keeps the
+// default, < 0 means no grace time (0 s; before, any value <= 0 became the node's default of 1 s).
+TEST(RosConversions, GoalTimeToleranceFollowsTheJtc) {
+  EXPECT_DOUBLE_EQ(toGoalTimeTolerance(ros::Duration(2.5)), 2.5);
+  EXPECT_DOUBLE_EQ(toGoalTimeTolerance(ros::Duration(0.0)), -1.0);  // JointTrajectory: < 0 = the default
+  EXPECT_DOUBLE_EQ(toGoalTimeTolerance(ros::Duration(-1.0)), 0.0);
+  EXPECT_DOUBLE_EQ(toGoalTimeTolerance(ros::Duration(-0.001)), 0.0);
+}
+
+// Issue 9 item 10: two publishers alternating NaN and wrong-size setpoints at 1 kHz made 8 844 ERROR lines
+// in 5 s (the old throttle was keyed on the exact text, so alternating reasons defeated it).
+TEST(RefusalThrottle, AlternatingReasonsAreThrottledPerClassWithACount) {
+  RefusalThrottle throttle(1.0, 5);
+  const std::string nan = "positions of joint 'left_joint_2': not finite";
+  const std::string size = "positions: expected 7 values (a, b), got 6";
+  int lines = 0;
+  std::uint64_t suppressed = 0, reported = 0;
+  for (int k = 0; k < 5000; ++k) {  // 5 s at 1 kHz, alternating
+    const std::string& r = k % 2 ? nan : size;
+    if (throttle.admit("setpoint", r, k * 1e-3, suppressed)) {
+      ++lines;
+      reported += suppressed;
+    }
+  }
+  EXPECT_LE(lines, 2 * 5 + 2) << "one line per class and second";
+  EXPECT_GE(lines, 2);
+  // Those of the last second are reported with the next line of their class.
+  EXPECT_GT(reported, 3900u) << "the suppressed refusals are counted in the lines that are logged";
+  // One class whatever the joint or number; different inputs are throttled separately.
+  EXPECT_EQ(RefusalThrottle::classOf("positions of joint 'a': 3 rad beyond the limits [-1, 1]"),
+            RefusalThrottle::classOf("positions of joint 'b': 7.5 rad beyond the limits [-2.24, 2.24]"));
+  EXPECT_NE(RefusalThrottle::classOf(nan), RefusalThrottle::classOf(size));
+  EXPECT_TRUE(throttle.admit("command", nan, 5.0, suppressed));
+  // A flood of distinct classes on one input: at most max_lines per second.
+  RefusalThrottle many(1.0, 5);
+  int flood = 0;
+  for (int k = 0; k < 1000; ++k)
+    if (many.admit("setpoint", "unknown joint name(s) x" + std::string(static_cast<std::size_t>(k % 50), 'y'), k * 1e-4,
+                   suppressed))
+      ++flood;
+  EXPECT_LE(flood, 5);
 }
 
 TEST(RosConversions, TrajectoryNamesChecked) {

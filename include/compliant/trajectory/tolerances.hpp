@@ -34,6 +34,9 @@ struct GoalResult {
   GoalState state = GoalState::kIdle;
   GoalFault fault = GoalFault::kNone;
   std::uint64_t trajectory_id = 0;
+  // A path-tolerance abort also discards the trajectory queued behind this one (future start): its id
+  // (TrajectoryBuffer::id), so whoever waits for that trajectory learns that it will never run; 0 = none.
+  std::uint64_t discarded_trajectory_id = 0;
   int joint = -1;          // joint index of the fault, or −1
   double error = 0.0;      // |error| that caused the fault [rad, m, rad/s or m/s]
   double tolerance = 0.0;  // the bound it exceeded

@@ -10,7 +10,9 @@
 //    segment from the current desired state (q*, q̇*, q̈* at t_eff, so no step in any of them) to the
 //    first remaining point, then the given points with the spline their fields select. With a start in
 //    the future, the current plan (hold, trajectory or stream) continues until start_time, as the JTC's
-//    "splice at traj start". A newer command discards a queued (not yet started) trajectory.
+//    "splice at traj start". A newer command discards a queued (not yet started) trajectory. A path
+//    tolerance abort of the running trajectory discards the queued one too (the arm stops), and says so
+//    in GoalResult::discarded_trajectory_id: the queued trajectory's goal ends with the same abort.
 //  * After the last point: hold its position. If the last point carries a non-zero velocity or
 //    acceleration (cubic/quintic), the follower first stops smoothly from that state, then holds.
 //  * Partial trajectories: joints the trajectory does not name stop smoothly from their current desired
@@ -76,6 +78,10 @@ const char* toString(CommandStatus s);
 enum class FollowerMode { kHold, kTrajectory, kStreaming, kStopping };
 const char* toString(FollowerMode m);
 
+// `text` with the non-ASCII symbols of the library's messages spelled in ASCII (≥ → ">=", ≤ → "<=",
+// × → "x", ² → "^2", ...; anything else non-ASCII → '?'), for logs that show only ASCII (/rosout).
+std::string asciiText(const std::string& text);
+
 class TrajectoryFollower {
  public:
   // ---- Non-real-time ----
@@ -87,8 +93,9 @@ class TrajectoryFollower {
   StreamSetpoint makeSetpoint() const;
   DesiredJointState makeDesired() const;
 
-  // prepareTrajectory(config(), in, out): validates `in` and fills `out`, or returns the reason and
-  // clears `out`. Does not look at the current motion; may run beside the RT functions (reads config only).
+  // prepareTrajectory(config(), in, out): validates `in` and fills `out`, or returns the reason (ASCII, for
+  // logs) and clears `out`. Does not look at the current motion; may run beside the RT functions (reads
+  // config only).
   Validation prepare(const JointTrajectory& in, TrajectoryBuffer& out) const;
 
   // ---- Real-time safe (no allocation, no exceptions, no I/O) ----
@@ -101,6 +108,11 @@ class TrajectoryFollower {
   CommandStatus setSetpoint(const StreamSetpoint& setpoint, double t);
   // Smooth stop from the current desired state at t; an active goal becomes kPreempted.
   void stop(double t);
+  // Makes this follower's plan (mode, trajectories running and queued, stop and join segments, stream
+  // watchdog, result) a copy of `other`'s, without allocating; false (nothing copied) when the two differ in
+  // joints or capacity. A copy sampled at t ≥ the time `other` last ran answers what `other` will command
+  // then, queued trajectories and the stream watchdog included (what query_state reports).
+  bool copyPlanFrom(const TrajectoryFollower& other);
 
   // Desired state at loop time t (non-decreasing). Also runs time-driven transitions: a queued
   // trajectory starting, the stream watchdog.

@@ -7,6 +7,7 @@
 //   follow_joint_trajectory  control_msgs/FollowJointTrajectory action (FollowTrajectoryAction)
 //   state                    compliant_control_ros/ControllerState  (ArmStatePublisher)
 //   switch_profile           compliant_control_ros/SwitchProfile service → sendGains(profile, ramp)
+//   query_state              control_msgs/QueryTrajectoryState service: the desired q*, q̇*, q̈* at a time
 //   set_parameters, parameter_descriptions, parameter_updates     dynamic_reconfigure (ReconfigureServer)
 //
 // Threads. Every callback of the arm (subscribers, action server, services, timers) runs on the arm's own
@@ -17,9 +18,11 @@
 //
 // Bad input (NaN, wrong or missing joint names, times not increasing, beyond limits, a bad frame) is refused
 // with a ROS error naming the reason, and the arm carries on with what it was doing; a setpoint stream that
-// stops is caught by the follower's watchdog (smooth stop, then hold) and reported as a warning.
+// stops is caught by the follower's watchdog (smooth stop, then hold) and reported as a warning. Refusal
+// logs are throttled per input (RefusalThrottle: one line a second, with the count suppressed).
 #pragma once
 
+#include <control_msgs/QueryTrajectoryState.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -38,6 +41,7 @@
 #include "compliant_control_ros/cartesian_source.hpp"
 #include "compliant_control_ros/conversions.hpp"
 #include "compliant_control_ros/follow_trajectory_action.hpp"
+#include "compliant_control_ros/log_throttle.hpp"
 #include "compliant_control_ros/loop_clock.hpp"
 #include "compliant_control_ros/reconfigure_server.hpp"
 #include "compliant_control_ros/snapshot.hpp"
@@ -56,7 +60,8 @@ struct ArmContext {
   ArmRuntime* runtime = nullptr;
   FollowerConfig follower_config;  // as given to the runtime (limits, default tolerances)
   std::string initial_profile;
-  std::string root_frame;  // the URDF's root link (accepted as a target_pose frame)
+  std::string root_frame;           // the URDF's root link (accepted as a target_pose frame)
+  PlanQuery* plan_query = nullptr;  // served by the loop's cycle hook (query_state); null: no service
 };
 
 struct ArmInterfaceOptions {
@@ -94,6 +99,8 @@ class ArmInterface {
   void onSetpoint(const trajectory_msgs::JointTrajectoryPoint::ConstPtr& msg);
   void onTargetPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
   bool onSwitchProfile(SwitchProfile::Request& req, SwitchProfile::Response& res);
+  bool onQueryState(control_msgs::QueryTrajectoryState::Request& req,
+                    control_msgs::QueryTrajectoryState::Response& res);
   bool applyTuning(const std::vector<std::string>& changed, ParamValues& values, std::string& why);
   void onMonitor(const ros::WallTimerEvent&);
 
@@ -101,7 +108,7 @@ class ArmInterface {
   Check prepareTrajectory(const trajectory_msgs::JointTrajectory& msg, JointTrajectory& out) const;
   double loopStartTime(const ros::Time& stamp) const;
   void stopCartesian(bool timed_out, const char* why);
-  // ROS_ERROR for a refused input; a stream of the same refusal is logged once a second.
+  // ROS_ERROR for a refused input, throttled per input (RefusalThrottle).
   void reportRefused(const char* input, const std::string& reason);
 
   ArmContext ctx_;
@@ -113,7 +120,7 @@ class ArmInterface {
   std::unique_ptr<ros::AsyncSpinner> spinner_;
 
   ros::Subscriber command_sub_, setpoint_sub_, pose_sub_;
-  ros::ServiceServer profile_srv_;
+  ros::ServiceServer profile_srv_, query_srv_;
   std::unique_ptr<ArmStatePublisher> state_;  // shared with the publisher thread (its own lock)
   std::unique_ptr<FollowTrajectoryAction> action_;
   std::unique_ptr<ReconfigureServer> reconfigure_;
@@ -130,8 +137,7 @@ class ArmInterface {
   std::unique_ptr<CartesianPoseSource> cartesian_;  // lives as long as the loop may call it
   bool cartesian_active_ = false;
   ros::WallTime cartesian_last_msg_;
-  std::string last_refusal_;
-  ros::WallTime last_refusal_time_;
+  RefusalThrottle refusals_;
 };
 
 }  // namespace compliant::ros_bridge

@@ -26,16 +26,14 @@
 #include "compliant_control_ros/arm_interface.hpp"
 #include "compliant_control_ros/backend.hpp"
 #include "compliant_control_ros/loop_clock.hpp"
+#include "compliant_control_ros/params.hpp"
 #include "compliant_control_ros/snapshot.hpp"
 #include "compliant_control_ros/state_publisher.hpp"
 
 namespace compliant::ros_bridge {
 
-// Thrown for any set-up problem (a parameter missing or wrong), with the parameter's name.
-class NodeSetupError : public Error {
- public:
-  using Error::Error;
-};
+// NodeSetupError (params.hpp) is thrown for any set-up problem (a parameter missing or wrong), with the
+// parameter's name.
 
 class CompliantNode {
  public:
@@ -63,6 +61,7 @@ class CompliantNode {
   std::unique_ptr<HardwareInterface> hardware_;
   std::unique_ptr<ControlLoop> loop_;
   std::unique_ptr<SnapshotRecorder> recorder_;
+  std::vector<std::unique_ptr<PlanQuery>> plan_queries_;  // query_state, one per arm
   std::unique_ptr<TelemetryLogger> telemetry_;
   std::vector<std::unique_ptr<ArmInterface>> arms_;
   std::unique_ptr<JointStatesPublisher> joint_states_;

@@ -49,6 +49,11 @@ Check toTolerances(const std::vector<control_msgs::JointTolerance>& in, const st
                    const Eigen::VectorXd& default_position, const Eigen::VectorXd& default_velocity, const char* field,
                    std::vector<JointTolerance>& out);
 
+// FollowJointTrajectoryGoal::goal_time_tolerance -> JointTrajectory::goal_time_tolerance [s], as the JTC's
+// updateSegmentTolerances: > 0 sets it, 0 keeps the node's default (-1: "use the follower's"), < 0 means
+// no grace time at all (0: a joint not within its goal tolerance at the last point's time aborts the goal).
+double toGoalTimeTolerance(const ros::Duration& goal_time_tolerance);
+
 // Checks a converted trajectory against the ROS-side limits (margin inside the position limits, tuned
 // velocity limits). Unnamed joints are not checked.
 Check checkLimits(const JointTrajectory& t, const std::vector<std::string>& arm_joints, const InputLimits& limits);

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "compliant/control/gains.hpp"
@@ -40,6 +41,34 @@ struct LoopSnapshot {
   std::vector<ArmSnapshot> arms;
 };
 
+// query_state: a non-real-time thread asks the loop for a copy of one arm's follower plan, which it then
+// samples at the time it was asked about (TrajectoryFollower::copyPlanFrom). One requester thread; the
+// loop serves a request in its cycle hook (real-time safe: a copy into storage sized at construction).
+class PlanQuery {
+ public:
+  // ---- Non-real-time ----
+  explicit PlanQuery(const TrajectoryFollower& prototype);  // same shape as the arm's follower (allocates)
+  // Requester: asks for a copy and waits up to `timeout` [s] for the loop to make it; false on timeout
+  // (the loop is not running). After true, the accessors below describe the cycle that served it.
+  bool fetch(double timeout);
+  TrajectoryFollower& plan() { return shadow_; }
+  double loopTime() const { return t_; }  // [s] loop time of the serving cycle
+  // A reference source or its hand-back stop drove the arm then (the follower's plan does not apply);
+  // desired() is the arm's desired state of that cycle.
+  bool sourceActive() const { return source_; }
+  const DesiredJointState& desired() const { return desired_; }
+
+  // ---- Real-time safe (the loop's cycle hook) ----
+  void serve(const ArmRuntime& arm, double t);
+
+ private:
+  std::atomic<std::uint64_t> requested_{0}, served_{0};
+  TrajectoryFollower shadow_;
+  double t_ = 0.0;
+  bool source_ = false;
+  DesiredJointState desired_;
+};
+
 class SnapshotRecorder {
  public:
   // ---- Non-real-time ----
@@ -48,6 +77,8 @@ class SnapshotRecorder {
                    std::size_t capacity = 256);
   // Installs hook() on the loop (before it starts).
   void attach(ControlLoop& loop);
+  // The hook serves `queries[i]` (may be null) for arm i every cycle. Before the loop starts.
+  void setPlanQueries(std::vector<PlanQuery*> queries) { queries_ = std::move(queries); }
 
   // ---- Real-time safe (the loop's cycle hook) ----
   static void hook(void* self, const ControlLoop& loop, std::uint64_t cycle);
@@ -60,6 +91,7 @@ class SnapshotRecorder {
   void record(const ControlLoop& loop, std::uint64_t cycle);
 
   std::size_t js_decimation_, state_decimation_;
+  std::vector<PlanQuery*> queries_;
   SpscQueue<LoopSnapshot> queue_;
   std::atomic<std::uint64_t> dropped_{0};
 };
