@@ -40,13 +40,14 @@ build: configure
 unit-test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 600
 
-# ASan + UBSan build of the unit tests (label "unit"); no benchmarks, no simulator scenarios.
+# ASan + UBSan build of the unit tests (label "unit") and of the ROS adapter's tests (label "ros": the
+# adapter tests and the integration test, whose node runs instrumented); no benchmarks, no simulator scenarios.
 asan-test:
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOMPLIANT_SANITIZE=ON \
 	  -DCOMPLIANT_BUILD_BENCH=OFF -DPython3_EXECUTABLE=/usr/bin/python3 -DCOMPLIANT_WERROR=ON
 	cmake --build $(ASAN_BUILD) -j$(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j$(JOBS) -L unit --timeout 600
+	  ctest --output-on-failure -j$(JOBS) -L '^(unit|ros)$$' --timeout 600
 
 # ThreadSanitizer build of the runtime tests only (the threaded loop, the lock-free hand-overs): the libraries
 # they link and the two test executables, no simulator, ROS, apps or benchmarks. halt_on_error: the first
