@@ -34,11 +34,6 @@ endif()
 set(COMPLIANT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(COMPLIANT_WERROR)
   list(APPEND COMPLIANT_WARNINGS -Werror)
-  # GCC's string-length analysis sees the sanitizers' instrumentation: in those builds only, a
-  # -Wstringop-truncation that the plain build does not give stays a warning.
-  if(COMPLIANT_SANITIZE OR COMPLIANT_SANITIZE_THREAD)
-    list(APPEND COMPLIANT_WARNINGS -Wno-error=stringop-truncation)
-  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

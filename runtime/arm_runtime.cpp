@@ -31,6 +31,9 @@ FollowerConfig followerConfigFor(const RobotModel& model, std::size_t max_points
     }
   }
   c.max_points = max_points;
+  // A robot's trajectories are checked against its limits (the JTC rejects; kTimeScale is the MoveIt-like
+  // alternative a caller may choose).
+  c.segment_limits = SegmentLimitPolicy::kReject;
   return c;
 }
 

@@ -1,6 +1,7 @@
 #include "compliant_control_ros/snapshot.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <thread>
 
@@ -109,8 +110,7 @@ void SnapshotRecorder::record(const ControlLoop& loop, std::uint64_t cycle) {
     a.gains_target = schedule.target();
     a.gains_active = schedule.active();
     a.gains_ramping = schedule.ramping();
-    std::strncpy(a.last_rejection, arm.follower().lastRejection(), sizeof(a.last_rejection) - 1);
-    a.last_rejection[sizeof(a.last_rejection) - 1] = '\0';
+    std::snprintf(a.last_rejection, sizeof(a.last_rejection), "%s", arm.follower().lastRejection());
   }
   queue_.commitPush();
 }
