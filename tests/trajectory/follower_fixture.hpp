@@ -1,6 +1,8 @@
 // Shared helpers for the trajectory tests: a small follower configuration and trajectory builders.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Core>
 #include <cmath>
 #include <random>
@@ -75,5 +77,27 @@ inline double maxDiff(const DesiredJointState& a, const DesiredJointState& b) {
   return std::max(
       {(a.q - b.q).cwiseAbs().maxCoeff(), (a.dq - b.dq).cwiseAbs().maxCoeff(), (a.ddq - b.ddq).cwiseAbs().maxCoeff()});
 }
+
+// A three-joint follower (20 points at most) with its buffer and desired state, as the follower tests use it.
+class FollowerFixture : public ::testing::Test {
+ protected:
+  FollowerConfig cfg = makeConfig(3, 20);
+  TrajectoryFollower f{cfg};
+  TrajectoryBuffer buf = f.makeBuffer();
+  DesiredJointState d = f.makeDesired();
+
+  // Validates and hands `jt` to the follower at time t [s], expecting `expect`; id 0 keeps the buffer's.
+  void send(const JointTrajectory& jt, double t, CommandStatus expect = CommandStatus::kAccepted,
+            std::uint64_t id = 0) {
+    const Validation v = f.prepare(jt, buf);
+    ASSERT_TRUE(v.ok) << v.reason;
+    if (id != 0) buf.id = id;
+    ASSERT_EQ(f.setTrajectory(buf, t), expect) << f.lastRejection();
+  }
+  // A moving trajectory A: all joints from 0 to (1, −1, 0.5) and back, quintic.
+  JointTrajectory trajectoryA() const {
+    return makeTrajectory(cfg, {1.0, 2.0}, {{1.0, -1.0, 0.5}, {0.0, 0.0, 0.0}}, true, true);
+  }
+};
 
 }  // namespace compliant::test

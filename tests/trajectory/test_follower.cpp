@@ -40,22 +40,10 @@ Jumps run(TrajectoryFollower& f, double t0, double t1, DesiredJointState* last =
   return j;
 }
 
-class FollowerTest : public ::testing::Test {
+class FollowerTest : public test::FollowerFixture {
  protected:
-  FollowerConfig cfg = makeConfig(3, 20);
-  TrajectoryFollower f{cfg};
-  TrajectoryBuffer buf = f.makeBuffer();
-  DesiredJointState d = f.makeDesired(), before = f.makeDesired();
+  DesiredJointState before = f.makeDesired();
 
-  void send(const JointTrajectory& jt, double t, CommandStatus expect = CommandStatus::kAccepted) {
-    const Validation v = f.prepare(jt, buf);
-    ASSERT_TRUE(v.ok) << v.reason;
-    ASSERT_EQ(f.setTrajectory(buf, t), expect) << f.lastRejection();
-  }
-  // A moving trajectory A: all joints from 0 to (1, −1, 0.5) and back, quintic.
-  JointTrajectory trajectoryA() const {
-    return makeTrajectory(cfg, {1.0, 2.0}, {{1.0, -1.0, 0.5}, {0.0, 0.0, 0.0}}, true, true);
-  }
   // Starts `ref` (a follower of cfg) on A at t = 0: the reference f is compared with.
   void followA(TrajectoryFollower& ref) const {
     TrajectoryBuffer ref_buf = ref.makeBuffer();

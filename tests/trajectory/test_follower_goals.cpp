@@ -21,22 +21,9 @@ bool isAscii(const std::string& s) {
   return true;
 }
 
-class FollowerGoals : public ::testing::Test {
+class FollowerGoals : public test::FollowerFixture {
  protected:
-  FollowerConfig cfg = makeConfig(3, 20);
-  TrajectoryFollower f{cfg};
-  TrajectoryBuffer buf = f.makeBuffer();
-  DesiredJointState d = f.makeDesired();
-
-  void send(const JointTrajectory& jt, double t, std::uint64_t id, CommandStatus expect) {
-    const Validation v = f.prepare(jt, buf);
-    ASSERT_TRUE(v.ok) << v.reason;
-    buf.id = id;
-    ASSERT_EQ(f.setTrajectory(buf, t), expect) << f.lastRejection();
-  }
-  JointTrajectory moving() const {
-    return makeTrajectory(cfg, {1.0, 2.0}, {{1.0, -1.0, 0.5}, {0.0, 0.0, 0.0}}, true, true);
-  }
+  JointTrajectory moving() const { return trajectoryA(); }
 };
 
 // Issue 9 item 1: a path abort of the running trajectory discards the queued one; the result names it, so
@@ -44,8 +31,8 @@ class FollowerGoals : public ::testing::Test {
 TEST_F(FollowerGoals, PathAbortReportsTheQueuedTrajectoryItDiscards) {
   JointTrajectory a = moving();
   a.path_tolerance = {{"j0", 0.05, 0.0}};
-  send(a, 0.0, 7, CommandStatus::kAccepted);
-  send(makeTrajectory(cfg, {0.5}, {{0.2, 0.2, 0.2}}, true, true, 3.0), 0.1, 8, CommandStatus::kQueued);
+  send(a, 0.0, CommandStatus::kAccepted, 7);
+  send(makeTrajectory(cfg, {0.5}, {{0.2, 0.2, 0.2}}, true, true, 3.0), 0.1, CommandStatus::kQueued, 8);
   ASSERT_TRUE(f.hasQueuedTrajectory());
   f.sample(0.5, d);
   Eigen::VectorXd q = d.q;
@@ -62,7 +49,7 @@ TEST_F(FollowerGoals, PathAbortReportsTheQueuedTrajectoryItDiscards) {
 TEST_F(FollowerGoals, PathAbortWithoutQueuedTrajectoryDiscardsNothing) {
   JointTrajectory a = moving();
   a.path_tolerance = {{"j0", 0.05, 0.0}};
-  send(a, 0.0, 7, CommandStatus::kAccepted);
+  send(a, 0.0, CommandStatus::kAccepted, 7);
   f.sample(0.5, d);
   Eigen::VectorXd q = d.q;
   q[0] += 0.1;
@@ -100,8 +87,8 @@ TEST(AsciiText, SpellsTheLibrarySymbolsAndMarksTheRest) {
 // query_state: a copy of the plan sampled at a later time answers what the follower itself will command
 // then, a queued trajectory included; the copy allocates nothing (it runs in the loop's cycle hook).
 TEST_F(FollowerGoals, PlanCopyPredictsTheFollowerIncludingQueuedTrajectories) {
-  send(moving(), 0.0, 1, CommandStatus::kAccepted);
-  send(makeTrajectory(cfg, {0.5}, {{-1, -1, -1}}, true, true, 1.2), 0.3, 2, CommandStatus::kQueued);
+  send(moving(), 0.0, CommandStatus::kAccepted, 1);
+  send(makeTrajectory(cfg, {0.5}, {{-1, -1, -1}}, true, true, 1.2), 0.3, CommandStatus::kQueued, 2);
   f.sample(0.4, d);
   TrajectoryFollower copy(makeConfig(3, 20));
   bool copied = false;
