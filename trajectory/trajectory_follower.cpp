@@ -103,9 +103,7 @@ std::string asciiText(const std::string& text) {
 }
 
 Validation TrajectoryFollower::prepare(const JointTrajectory& in, TrajectoryBuffer& out) const {
-  Validation v = prepareTrajectory(cfg_, in, out);
-  if (!v) v.reason = asciiText(v.reason);
-  return v;
+  return prepareTrajectory(cfg_, in, out);  // its reasons are ASCII at the source (they reach /rosout)
 }
 
 bool TrajectoryFollower::copyPlanFrom(const TrajectoryFollower& o) {

@@ -149,13 +149,13 @@ FollowerConfig checkedConfig(FollowerConfig c) {
     const auto i = static_cast<Eigen::Index>(j);
     const std::string who = " of joint '" + c.joint_names[j] + "'";
     if (!c.continuous[j] && !(c.lower_limits[i] <= c.upper_limits[i]))
-      throw TrajectoryError("FollowerConfig.lower_limits/upper_limits" + who + ": expected lower ≤ upper");
+      throw TrajectoryError("FollowerConfig.lower_limits/upper_limits" + who + ": expected lower <= upper");
     if (!(c.max_velocity[i] > 0.0) || !finite(c.max_velocity[i]))
       throw TrajectoryError("FollowerConfig.max_velocity" + who + ": expected finite > 0");
     if (!(c.max_acceleration[i] > 0.0) || !finite(c.max_acceleration[i]))
       throw TrajectoryError("FollowerConfig.max_acceleration" + who + ": expected finite > 0");
   }
-  if (c.max_points < 1) throw TrajectoryError("FollowerConfig.max_points: expected ≥ 1, got 0");
+  if (c.max_points < 1) throw TrajectoryError("FollowerConfig.max_points: expected >= 1, got 0");
   if (!(c.stop_min_duration > 0.0) || !finite(c.stop_min_duration))
     throw TrajectoryError("FollowerConfig.stop_min_duration: expected finite > 0");
   if (!(c.stream_min_horizon > 0.0) || !finite(c.stream_min_horizon))
@@ -169,13 +169,14 @@ FollowerConfig checkedConfig(FollowerConfig c) {
       throw TrajectoryError(std::string("FollowerConfig.default_tolerances.") + field + ": expected size " +
                             std::to_string(n) + " or 0, got " + std::to_string(v.size()));
     if (!((v.array() >= 0.0).all()) || !v.allFinite())
-      throw TrajectoryError(std::string("FollowerConfig.default_tolerances.") + field + ": expected finite values ≥ 0");
+      throw TrajectoryError(std::string("FollowerConfig.default_tolerances.") + field +
+                            ": expected finite values >= 0");
   };
   tol(t.path_position, "path_position");
   tol(t.path_velocity, "path_velocity");
   tol(t.goal_position, "goal_position");
   tol(t.goal_velocity, "goal_velocity");
-  if (!(t.goal_time >= 0.0)) throw TrajectoryError("FollowerConfig.default_tolerances.goal_time: expected ≥ 0");
+  if (!(t.goal_time >= 0.0)) throw TrajectoryError("FollowerConfig.default_tolerances.goal_time: expected >= 0");
   return c;
 }
 
@@ -189,14 +190,14 @@ Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& i
   };
   if (out.numJoints() != n || out.capacity() != cfg.max_points) {
     std::ostringstream s;
-    s << "buffer shape: expected " << n << " joints × " << cfg.max_points << " points, got " << out.numJoints() << " × "
+    s << "buffer shape: expected " << n << " joints x " << cfg.max_points << " points, got " << out.numJoints() << " x "
       << out.capacity() << " (use makeBuffer())";
     return fail(s.str());
   }
   const std::size_t m = in.joint_names.size();
   const std::size_t np = in.points.size();
   if (!finite(in.start_time) || in.start_time < 0.0)
-    return fail("start_time: expected finite ≥ 0 (0 = now), got " + std::to_string(in.start_time));
+    return fail("start_time: expected finite >= 0 (0 = now), got " + std::to_string(in.start_time));
 
   // Joint names → follower index.
   std::vector<std::size_t> index(m);
@@ -234,7 +235,7 @@ Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& i
       return fail(at + ".accelerations: expected " + std::to_string(m) + " values, got " +
                   std::to_string(p.accelerations.size()));
     if (!finite(p.time_from_start) || p.time_from_start < 0.0)
-      return fail(at + ".time_from_start: expected finite ≥ 0, got " + std::to_string(p.time_from_start));
+      return fail(at + ".time_from_start: expected finite >= 0, got " + std::to_string(p.time_from_start));
     if (!(p.time_from_start > prev_t))
       return fail(at + ".time_from_start: " + std::to_string(p.time_from_start) +
                   " s does not increase (previous point at " + std::to_string(prev_t) + " s)");
@@ -272,7 +273,7 @@ Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& i
       const auto it = std::find(cfg.joint_names.begin(), cfg.joint_names.end(), t.name);
       if (it == cfg.joint_names.end()) return std::string(field) + ": unknown joint '" + t.name + "'";
       if (!finite(t.position) || !finite(t.velocity) || t.position < 0.0 || t.velocity < 0.0)
-        return std::string(field) + " of joint '" + t.name + "': expected finite values ≥ 0";
+        return std::string(field) + " of joint '" + t.name + "': expected finite values >= 0";
       const auto j = it - cfg.joint_names.begin();
       pos[j] = t.position;
       vel[j] = t.velocity;
