@@ -16,6 +16,7 @@ option(COMPLIANT_BUILD_SIM "Build the MuJoCo simulation layer" ON)
 option(COMPLIANT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COMPLIANT_SANITIZE_THREAD "Build with ThreadSanitizer (make tsan-test: the runtime tests)" OFF)
 option(COMPLIANT_WERROR "Treat warnings in the project's own targets as errors" OFF)
+option(COMPLIANT_BUILD_PYTHON "Build the Python package compliant_control (python/; skipped when pybind11 is missing)" ON)
 
 if(COMPLIANT_SANITIZE AND COMPLIANT_SANITIZE_THREAD)
   message(FATAL_ERROR "COMPLIANT_SANITIZE (ASan + UBSan) and COMPLIANT_SANITIZE_THREAD (TSan) exclude each other: "
@@ -55,6 +56,9 @@ if(COMPLIANT_BUILD_SIM)
 endif()
 add_subdirectory(apps)
 add_subdirectory(examples)
+if(COMPLIANT_BUILD_PYTHON)
+  add_subdirectory(python)  # after apps/: it links the renderer when there is one
+endif()
 
 if(COMPLIANT_BUILD_TESTS)
   enable_testing()

@@ -22,8 +22,8 @@ int ScenarioRun::Impl::armIndex(const std::string& name) const {
   return -1;
 }
 
-ScenarioRun::Impl::Impl(const Scenario& scenario, int run, const VariantSpec* v)
-    : s(scenario), index(run), variant(v), setup(loadControllerSetup(scenario.controller_config)) {
+ScenarioRun::Impl::Impl(const Scenario& scenario, int run, const VariantSpec* v, const ScenarioRunOptions& o)
+    : s(scenario), index(run), variant(v), options(o), setup(loadControllerSetup(scenario.controller_config)) {
   for (const auto& a : setup.arms) {
     if (a.model.dof() != kSimArmJoints) throw ScenarioError("arm '" + a.name + "': the simulator expects 7 joints");
     setup.arm(a.name).profile(s.profile);  // validates the profile name
@@ -51,7 +51,7 @@ ScenarioRun::Impl::Impl(const Scenario& scenario, int run, const VariantSpec* v)
     plant->read(start);
     for (std::size_t i = 0; i < setup.arms.size(); ++i) {
       const auto it = s.targets.find(setup.arms[i].name);
-      if (it != s.targets.end())
+      if (options.targets && it != s.targets.end())
         checkJointWaypoints(s.source, setup.arms[i].name, it->second, setup.arms[i].model, start[i].q);
     }
     plant->reset(s.keyframe, q0);  // reseeds the sensor noise the read above drew from
@@ -76,9 +76,11 @@ ScenarioRun::Impl::Impl(const Scenario& scenario, int run, const VariantSpec* v)
   if (!s.disturbances.empty()) predictStaticResponse();
 
   total = static_cast<std::size_t>(std::llround(s.duration / s.plant.control_period));
-  samples.reserve(total + 2);
-  controller_us.reserve(total + 2);
-  cycle_us.reserve(total + 2);
+  if (options.record) {
+    samples.reserve(total + 2);
+    controller_us.reserve(total + 2);
+    cycle_us.reserve(total + 2);
+  }
   for (auto& p : prev_tau) p.setZero();
 }
 
@@ -115,7 +117,7 @@ void ScenarioRun::Impl::buildArms() {
     a.kin_des = std::make_unique<KinematicsData>(a.setup->model);
     a.base = a.setup->model.basePoseInRoot();
     auto it = s.targets.find(a.name);
-    if (it != s.targets.end()) a.spec = it->second;
+    if (options.targets && it != s.targets.end()) a.spec = it->second;  // else kHold: the follower holds
   }
 }
 
@@ -250,6 +252,16 @@ void ScenarioRun::Impl::sendDue(double t) {
   }
 }
 
+namespace {
+// World position [m] of the point at `offset` [m] in the frame of body b.
+Eigen::Vector3d pointOnBody(const mjData* d, int b, const Eigen::Vector3d& offset) {
+  Eigen::Matrix3d R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R(r, c) = d->xmat[9 * b + 3 * r + c];
+  return Eigen::Vector3d(d->xpos + 3 * b) + R * offset;
+}
+}  // namespace
+
 // The cycle hook: after the torques are written, before the physics advances. Real-time safe.
 void ScenarioRun::Impl::record(const ControlLoop& l) {
   const auto h0 = std::chrono::steady_clock::now();
@@ -257,23 +269,26 @@ void ScenarioRun::Impl::record(const ControlLoop& l) {
   const double t = cs.t;
   sendDue(t + s.plant.control_period + 1e-9);  // applied in the next cycle's step, at its time
 
-  Sample& rec = samples.emplace_back();  // reserved: no allocation
+  Sample scratch;                                                   // the record's stand-in when not recording
+  Sample& rec = options.record ? samples.emplace_back() : scratch;  // reserved: no allocation
   rec.t = t;
-  // Disturbances over the coming physics step.
+  // Disturbances and external forces over the coming physics step.
   plant->clearForces();
   const mjData* d = plant->data();
   for (std::size_t k = 0; k < s.disturbances.size(); ++k) {
     const DisturbanceSpec& ds = s.disturbances[k];
     const int b = dist_body[k];
-    Eigen::Matrix3d R;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) R(r, c) = d->xmat[9 * b + 3 * r + c];
-    const Eigen::Vector3d point = Eigen::Vector3d(d->xpos + 3 * b) + R * ds.offset;
+    const Eigen::Vector3d point = pointOnBody(d, b, ds.offset);
     if (k == 0) rec.dist_point = point;
     if (t + 1e-9 >= ds.start && t < ds.end) {
       plant->applyForce(b, ds.force, point);
       rec.applied += ds.force;
     }
+  }
+  for (const ExternalForce& e : external) plant->applyForce(e.body, e.force, pointOnBody(d, e.body, e.offset));
+  if (!options.record) {
+    hook_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
+    return;
   }
   // Both arms: measured and commanded tool positions, joints, torques.
   double us = 0.0;
@@ -307,17 +322,36 @@ void ScenarioRun::Impl::record(const ControlLoop& l) {
   hook_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
 }
 
-ScenarioRun::ScenarioRun(const Scenario& scenario, int run, const VariantSpec* variant)
-    : impl_(std::make_unique<Impl>(scenario, run, variant)) {}
+ScenarioRun::ScenarioRun(const Scenario& scenario, int run, const VariantSpec* variant,
+                         const ScenarioRunOptions& options)
+    : impl_(std::make_unique<Impl>(scenario, run, variant, options)) {}
 ScenarioRun::~ScenarioRun() = default;
 std::size_t ScenarioRun::totalCycles() const { return impl_->total; }
 std::size_t ScenarioRun::cyclesDone() const { return impl_->done; }
 const ControlLoop& ScenarioRun::loop() const { return *impl_->loop; }
+ControlLoop& ScenarioRun::loop() { return *impl_->loop; }
+MujocoPlant& ScenarioRun::plant() { return *impl_->plant; }
+const MujocoPlant& ScenarioRun::plant() const { return *impl_->plant; }
+
+void ScenarioRun::setExternalForce(const std::string& body, const Eigen::Vector3d& force,
+                                   const Eigen::Vector3d& offset) {
+  const int b = impl_->plant->bodyId(body);  // throws SimError naming the body
+  for (Impl::ExternalForce& e : impl_->external) {
+    if (e.body == b) {
+      e.force = force;
+      e.offset = offset;
+      return;
+    }
+  }
+  impl_->external.push_back({b, force, offset});
+}
+
+void ScenarioRun::clearExternalForces() { impl_->external.clear(); }
 int ScenarioRun::pinPhase() const { return impl_->pin != nullptr ? impl_->pin->phase() : -1; }
 
 std::size_t ScenarioRun::advance(std::size_t n) {
   Impl& r = *impl_;
-  n = std::min(n, r.total - r.done);
+  if (r.options.record) n = std::min(n, r.total - r.done);  // the record is sized for the duration
   if (n == 0) return 0;
   const std::uint64_t before = r.loop->cycles();
   const auto w0 = std::chrono::steady_clock::now();

@@ -67,13 +67,21 @@ struct ScenarioRun::Impl {
     double blend = 0.0, ramp = -1.0;  // ramp [s], < 0: the controller's default
   };
 
-  Impl(const Scenario& scenario, int run, const VariantSpec* variant);
+  // A force from outside the scenario (ScenarioRun::setExternalForce), applied in the hook every cycle.
+  struct ExternalForce {
+    int body = -1;
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();   // world [N]
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // application point in the body frame [m]
+  };
+
+  Impl(const Scenario& scenario, int run, const VariantSpec* variant, const ScenarioRunOptions& options);
   int armIndex(const std::string& name) const;
   std::size_t recordedArms() const { return arms.size() < 2 ? arms.size() : 2; }
 
   const Scenario& s;
   const int index;             // repetition / variant number: noise seed, hole perturbation
   const VariantSpec* variant;  // nullptr: the scenario as written
+  const ScenarioRunOptions options;
   ControllerSetup setup;
   ObserverMode mode = ObserverMode::kDefault;
   std::unique_ptr<MujocoPlant> plant;
@@ -82,6 +90,7 @@ struct ScenarioRun::Impl {
   std::vector<Event> events;
   std::size_t next_event = 0;
   std::vector<int> dist_body;  // MuJoCo body id per disturbance
+  std::vector<ExternalForce> external;
   // Pin insertion: the source (owned by its arm) and the plant's truth for the metrics.
   PinInsertionSource* pin = nullptr;
   int pin_arm = -1, tip_site = -1, pin_body = -1;

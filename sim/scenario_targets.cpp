@@ -311,4 +311,23 @@ void PinInsertionSource::reference(double t_loop, const JointState& measured, De
   tracker_.track(goal_, out);
 }
 
+// ---- PoseTargetSource ----
+
+PoseTargetSource::PoseTargetSource(const RobotModel& model, double period)
+    : tracker_(model, period, WorldPoseTracker::defaultOptions()),
+      kin_(model),
+      target_(Eigen::Isometry3d::Identity()) {}
+
+void PoseTargetSource::begin(double, const JointState&, const DesiredJointState& current) {
+  tracker_.reset(current.q);
+  kin_.compute(current.q, KinematicsData::kPose);
+  goal_ = tracker_.base() * kin_.tipPose();  // hold until a target arrives (one usually waits already)
+  if (target_.fetch()) goal_ = target_.current();
+}
+
+void PoseTargetSource::reference(double, const JointState&, DesiredJointState& out) {
+  if (target_.fetch()) goal_ = target_.current();
+  tracker_.track(goal_, out);
+}
+
 }  // namespace compliant

@@ -9,6 +9,7 @@
 //   MirrorSource             another arm's measured tool motion mirrored through the platform's mid-plane y = 0
 //   PinInsertionSource       the paper's pin insertion: approach, settle, descend until the force estimated
 //                            from the joint torques exceeds a threshold, spiral search, insert, hold
+//   PoseTargetSource         the latest tool pose (world) sent from outside the loop (a policy, Python)
 //
 // Cartesian targets go through trajectory/'s CartesianFrontEnd (damped least squares + null-space posture +
 // joint velocity and position limits), wrapped by WorldPoseTracker for the world frame. Everything is sized
@@ -22,6 +23,7 @@
 #include "compliant/core/joint_state.hpp"
 #include "compliant/model/kinematics.hpp"
 #include "compliant/runtime/arm_runtime.hpp"
+#include "compliant/runtime/latest_value.hpp"
 #include "compliant/sim/scenario.hpp"
 #include "compliant/trajectory/cartesian_frontend.hpp"
 
@@ -150,6 +152,30 @@ class PinInsertionSource final : public ReferenceSource {
   Eigen::Matrix<double, 6, 6> A_ = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> w6_ = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::VectorXd w_;
+};
+
+// A tool pose target from outside the loop (a learned policy, a teleoperation thread, the Python binding):
+// setTarget() publishes the latest world-frame pose through a LatestValue, and every cycle the source tracks
+// the latest one it fetched with a WorldPoseTracker (so with the scenarios' speed limits). Until a first
+// target arrives it holds the tool pose FK(q*) of the desired state it took over from.
+class PoseTargetSource final : public ReferenceSource {
+ public:
+  // ---- Non-real-time ----
+  PoseTargetSource(const RobotModel& model, double period);
+  // Producer (one thread). An invalid pose (not finite, rotation not orthonormal) is kept by the tracker's
+  // front-end as "no new goal" (it keeps the previous one): check before sending.
+  void setTarget(const Eigen::Isometry3d& world_T_tool) { target_.publish(world_T_tool); }
+
+  // ---- Real-time safe (loop thread) ----
+  void begin(double t, const JointState& measured, const DesiredJointState& current) override;
+  void reference(double t, const JointState& measured, DesiredJointState& out) override;
+  const Eigen::Isometry3d& goal() const { return goal_; }  // world, the pose being tracked
+
+ private:
+  WorldPoseTracker tracker_;
+  KinematicsData kin_;
+  LatestValue<Eigen::Isometry3d> target_;
+  Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace compliant

@@ -1,0 +1,253 @@
+// RobotModel, the controller set-up and CompliantController for Python (python/compliant_control).
+// The objects are the C++ ones; only the arguments are converted (arrays.hpp).
+#include <pybind11/stl.h>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "compliant/control/compliant_controller.hpp"
+#include "compliant/model/kinematics.hpp"
+#include "compliant/setup/controller_setup.hpp"
+
+namespace compliant::python {
+
+namespace {
+
+Eigen::Index dofOf(const RobotModel& m) { return static_cast<Eigen::Index>(m.dof()); }
+
+// One controller with its state and target storage, sized once: update() copies the arguments into them
+// (same sizes, no allocation) and calls the C++ update().
+class PyController {
+ public:
+  PyController(const RobotModel& model, const ControllerOptions& options, const GainSet& gains)
+      : controller_(model, options, gains), state_(dofOf(model)), target_(dofOf(model)) {}
+
+  CompliantController& get() { return controller_; }
+  const CompliantController& get() const { return controller_; }
+
+  void start(const py::handle& q, const py::handle& dq, const py::handle& tau_J) {
+    fillState(q, dq, tau_J);
+    controller_.start(state_);
+  }
+
+  ControlOutput update(const py::handle& q, const py::handle& dq, const py::handle& tau_J, const py::handle& q_d,
+                       const py::handle& dq_d, const py::handle& ddq_d, double dt) {
+    fillState(q, dq, tau_J);
+    const Eigen::Index n = state_.q.size();
+    target_.q = VectorArg(q_d, "q_d", n).map();
+    if (dq_d.is_none()) {
+      target_.dq.setZero();
+    } else {
+      target_.dq = VectorArg(dq_d, "dq_d", n).map();
+    }
+    if (ddq_d.is_none()) {
+      target_.ddq.setZero();
+    } else {
+      target_.ddq = VectorArg(ddq_d, "ddq_d", n).map();
+    }
+    return controller_.update(state_, target_, dt);  // NaN in: a status and the safe command, as in C++
+  }
+
+ private:
+  void fillState(const py::handle& q, const py::handle& dq, const py::handle& tau_J) {
+    const Eigen::Index n = state_.q.size();
+    state_.q = VectorArg(q, "q", n).map();
+    state_.dq = VectorArg(dq, "dq", n).map();
+    state_.tau_J = VectorArg(tau_J, "tau_J", n).map();
+  }
+
+  CompliantController controller_;
+  JointState state_;
+  JointTarget target_;
+};
+
+// A KinematicsData per call: fk/jacobian/gravity are conveniences off the real-time path.
+KinematicsData computed(const RobotModel& m, const py::handle& q, unsigned outputs) {
+  KinematicsData kin(m);
+  kin.compute(VectorArg(q, "q", dofOf(m)).requireFinite().map(), outputs);
+  return kin;
+}
+
+void setVector(Eigen::VectorXd& field, const py::handle& v, const char* name) {
+  field = VectorArg(v, name, -1).requireFinite().map();
+}
+
+}  // namespace
+
+void bindControl(py::module_& m) {
+  py::enum_<JointKind>(m, "JointKind")
+      .value("revolute", JointKind::kRevolute)
+      .value("continuous", JointKind::kContinuous)
+      .value("prismatic", JointKind::kPrismatic);
+
+  py::class_<RobotModel>(m, "RobotModel",
+                         "A serial chain from base_link to tip_link of a URDF (immutable). Poses in the base "
+                         "frame [m]; Jacobian base-aligned at the tip, linear rows first.")
+      .def_static("from_urdf_file", &RobotModel::fromUrdfFile, py::arg("path"), py::arg("base_link"),
+                  py::arg("tip_link"))
+      .def_static("from_urdf_string", &RobotModel::fromUrdfString, py::arg("urdf_xml"), py::arg("base_link"),
+                  py::arg("tip_link"))
+      .def_property_readonly("dof", &RobotModel::dof)
+      .def_property_readonly("base_link", &RobotModel::baseLink)
+      .def_property_readonly("tip_link", &RobotModel::tipLink)
+      .def_property_readonly("joint_names", &RobotModel::jointNames)
+      .def_property_readonly("joint_kinds", &RobotModel::jointKinds)
+      .def_property_readonly("lower_limits", [](const RobotModel& r) { return toNumpy(r.lowerLimits()); })
+      .def_property_readonly("upper_limits", [](const RobotModel& r) { return toNumpy(r.upperLimits()); })
+      .def_property_readonly("velocity_limits", [](const RobotModel& r) { return toNumpy(r.velocityLimits()); })
+      .def_property_readonly("effort_limits", [](const RobotModel& r) { return toNumpy(r.effortLimits()); })
+      .def_property_readonly("gravity_acceleration",
+                             [](const RobotModel& r) { return toNumpy(Eigen::VectorXd(r.gravity())); })
+      .def_property_readonly(
+          "base_pose_in_root",
+          [](const RobotModel& r) { return matrixToNumpy(Eigen::MatrixXd(r.basePoseInRoot().matrix())); })
+      .def_property_readonly("moving_mass", &RobotModel::movingMass)
+      .def(
+          "fk",
+          [](const RobotModel& r, const py::handle& q) {
+            return matrixToNumpy(Eigen::MatrixXd(computed(r, q, KinematicsData::kPose).tipPose().matrix()));
+          },
+          py::arg("q"), "Tip pose in the base frame at q (n,) [rad]: a (4, 4) homogeneous transform.")
+      .def(
+          "jacobian",
+          [](const RobotModel& r, const py::handle& q) {
+            return matrixToNumpy(Eigen::MatrixXd(computed(r, q, KinematicsData::kJacobian).jacobian()));
+          },
+          py::arg("q"), "Geometric Jacobian (6, n) at q: base-aligned, tip reference point, linear rows first.")
+      .def(
+          "gravity",
+          [](const RobotModel& r, const py::handle& q) {
+            return toNumpy(computed(r, q, KinematicsData::kGravity).gravityTorque());
+          },
+          py::arg("q"), "Gravity torques g(q) (n,) [N·m].")
+      .def("__repr__", [](const RobotModel& r) {
+        return "<RobotModel " + r.baseLink() + " -> " + r.tipLink() + ", " + std::to_string(r.dof()) + " joints>";
+      });
+
+  py::class_<GainSet>(m, "GainSet", "Gains of the compliant law (one profile). Per-joint vectors (n,), 6x6 task gains.")
+      .def(py::init<Eigen::Index>(), py::arg("n"))
+      .def_property_readonly("dof", &GainSet::dof)
+      .def_property(
+          "joint_stiffness", [](const GainSet& g) { return toNumpy(g.joint_stiffness); },
+          [](GainSet& g, const py::handle& v) { setVector(g.joint_stiffness, v, "joint_stiffness"); })
+      .def_property(
+          "joint_damping", [](const GainSet& g) { return toNumpy(g.joint_damping); },
+          [](GainSet& g, const py::handle& v) { setVector(g.joint_damping, v, "joint_damping"); })
+      .def_property(
+          "task_stiffness", [](const GainSet& g) { return matrixToNumpy(Eigen::MatrixXd(g.task_stiffness)); },
+          [](GainSet& g, const py::handle& v) { g.task_stiffness = matrixArg(v, "task_stiffness", 6, 6); })
+      .def_property(
+          "task_damping", [](const GainSet& g) { return matrixToNumpy(Eigen::MatrixXd(g.task_damping)); },
+          [](GainSet& g, const py::handle& v) { g.task_damping = matrixArg(v, "task_damping", 6, 6); })
+      .def_property(
+          "observer_gain", [](const GainSet& g) { return toNumpy(g.observer_gain); },
+          [](GainSet& g, const py::handle& v) { setVector(g.observer_gain, v, "observer_gain"); })
+      .def_property(
+          "observer_proportional", [](const GainSet& g) { return toNumpy(g.observer_proportional); },
+          [](GainSet& g, const py::handle& v) { setVector(g.observer_proportional, v, "observer_proportional"); })
+      .def_property(
+          "observer_integral", [](const GainSet& g) { return toNumpy(g.observer_integral); },
+          [](GainSet& g, const py::handle& v) { setVector(g.observer_integral, v, "observer_integral"); })
+      .def_readwrite("gravity_scale", &GainSet::gravity_scale)
+      .def("copy", [](const GainSet& g) { return GainSet(g); });
+
+  py::class_<ControllerOptions>(m, "ControllerOptions",
+                                "The controller's options (config/*.yaml 'options'); the common ones are exposed.")
+      .def_readwrite("torque_sensor_sign", &ControllerOptions::torque_sensor_sign)
+      .def_readwrite("torque_rate_limit", &ControllerOptions::torque_rate_limit)
+      .def_readwrite("observer_enabled", &ControllerOptions::observer_enabled)
+      .def_readwrite("null_space_projection", &ControllerOptions::null_space_projection)
+      .def_readwrite("velocity_feedforward", &ControllerOptions::velocity_feedforward)
+      .def_readwrite("velocity_limiting", &ControllerOptions::velocity_limiting)
+      .def_readwrite("nominal_period", &ControllerOptions::nominal_period)
+      .def_readwrite("max_period", &ControllerOptions::max_period)
+      .def_readwrite("ramp_time", &ControllerOptions::ramp_time)
+      .def_property_readonly("rotor_inertia", [](const ControllerOptions& o) { return toNumpy(o.rotor_inertia); })
+      .def("copy", [](const ControllerOptions& o) { return ControllerOptions(o); });
+
+  py::class_<ArmSetup>(m, "ArmSetup", "One arm of a controller configuration: model, options, gain profiles.")
+      .def_readonly("name", &ArmSetup::name)
+      .def_readonly("model", &ArmSetup::model)
+      .def_readonly("options", &ArmSetup::options)
+      .def_readonly("profiles", &ArmSetup::profiles)
+      .def_readonly("initial_profile", &ArmSetup::initial_profile)
+      .def_readonly("blend_joint_profile", &ArmSetup::blend_joint_profile)
+      .def_readonly("blend_task_profile", &ArmSetup::blend_task_profile)
+      .def("profile", &ArmSetup::profile, py::arg("name"), py::return_value_policy::reference_internal);
+
+  py::class_<ControllerSetup>(m, "ControllerSetup", "Every arm of a controller configuration file.")
+      .def_readonly("source", &ControllerSetup::source)
+      .def_readonly("urdf_path", &ControllerSetup::urdf_path)
+      .def_readonly("arms", &ControllerSetup::arms)
+      .def("arm", &ControllerSetup::arm, py::arg("name"), py::return_value_policy::reference_internal);
+
+  m.def("_load_setup", &loadControllerSetup, py::arg("yaml_path"));
+  m.def("_load_setup_from_string", &loadControllerSetupFromString, py::arg("yaml_text"), py::arg("base_dir"),
+        py::arg("source_name") = "<string>");
+
+  py::enum_<ControlStatus>(m, "ControlStatus")
+      .value("ok", ControlStatus::kOk)
+      .value("restarted", ControlStatus::kRestarted)
+      .value("bad_size", ControlStatus::kBadSize)
+      .value("non_finite_input", ControlStatus::kNonFiniteInput)
+      .value("bad_period", ControlStatus::kBadPeriod)
+      .value("non_finite_output", ControlStatus::kNonFiniteOutput)
+      .def_property_readonly("description", [](ControlStatus s) { return std::string(toString(s)); })
+      .def_property_readonly("is_fault", [](ControlStatus s) { return isFault(s); });
+
+  // Outputs are copies owned by the Python object; their arrays are read-only views into it.
+  py::class_<ControlOutput>(m, "ControlOutput", "One cycle's command and its terms (n,) [N·m].")
+      .def_readonly("tau", &ControlOutput::tau)
+      .def_readonly("tau_joint", &ControlOutput::tau_joint)
+      .def_readonly("tau_task", &ControlOutput::tau_task)
+      .def_readonly("tau_friction", &ControlOutput::tau_friction)
+      .def_readonly("gravity", &ControlOutput::gravity)
+      .def_readonly("tau_velocity", &ControlOutput::tau_velocity)
+      .def_readonly("status", &ControlOutput::status)
+      .def_readonly("saturated", &ControlOutput::saturated)
+      .def_readonly("rate_limited", &ControlOutput::rate_limited)
+      .def_readonly("velocity_limited", &ControlOutput::velocity_limited);
+
+  py::class_<PyController>(m, "CompliantController",
+                           "The compliant law for one arm (control/compliant_controller.hpp). update() runs one "
+                           "cycle; a NaN input yields ControlStatus.non_finite_input and the safe command, as "
+                           "in C++.")
+      .def(py::init<const RobotModel&, const ControllerOptions&, const GainSet&>(), py::arg("model"),
+           py::arg("options"), py::arg("gains"), py::keep_alive<1, 2>())
+      .def(py::init([](const ArmSetup& arm, const std::string& profile) {
+             auto c = std::make_unique<PyController>(arm.model, arm.options,
+                                                     arm.profile(profile.empty() ? arm.initial_profile : profile));
+             c->get().setBlendProfiles(arm.profile(arm.blend_joint_profile), arm.profile(arm.blend_task_profile));
+             return c;
+           }),
+           py::arg("arm"), py::arg("profile") = "", py::keep_alive<1, 2>(),
+           "From an ArmSetup of load_setup(): its model and options, `profile` (default: the initial one) and "
+           "its blend profiles.")
+      .def("start", &PyController::start, py::arg("q"), py::arg("dq"), py::arg("tau_J"))
+      .def("update", &PyController::update, py::arg("q"), py::arg("dq"), py::arg("tau_J"), py::arg("q_d"),
+           py::arg("dq_d") = py::none(), py::arg("ddq_d") = py::none(), py::arg("dt") = 0.001,
+           "One cycle: measured q, dq, tau_J and desired q_d (dq_d, ddq_d default zero), dt [s].")
+      .def(
+          "set_gains",
+          [](PyController& c, const GainSet& g, double ramp) {
+            if (!c.get().setGains(g, ramp))
+              throw py::value_error("set_gains: the gain set does not have the controller's shape (" +
+                                    std::to_string(c.get().model().dof()) + " joints) or holds a non-finite value");
+          },
+          py::arg("gains"), py::arg("ramp_time") = -1.0)
+      .def(
+          "set_blend",
+          [](PyController& c, double beta, double ramp) {
+            if (!c.get().setBlend(beta, ramp)) throw py::value_error("set_blend: blend and ramp must be finite");
+          },
+          py::arg("blend"), py::arg("ramp_time") = -1.0)
+      .def("stop", [](PyController& c) { c.get().stop(); })
+      .def_property_readonly(
+          "model", [](const PyController& c) -> const RobotModel& { return c.get().model(); },
+          py::return_value_policy::reference_internal)
+      .def_property_readonly("active_gains", [](const PyController& c) { return GainSet(c.get().activeGains()); })
+      .def_property_readonly("last_output", [](const PyController& c) { return ControlOutput(c.get().lastOutput()); })
+      .def_property_readonly("fault_count", [](const PyController& c) { return c.get().faultCount(); })
+      .def_property_readonly("started", [](const PyController& c) { return c.get().started(); });
+}
+
+}  // namespace compliant::python

@@ -1,0 +1,11 @@
+// The parts of the _core extension module (python/src/*.cpp), registered by module.cpp.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace compliant::python {
+
+void bindControl(pybind11::module_& m);  // RobotModel, GainSet, options, load_setup, CompliantController
+void bindSim(pybind11::module_& m);      // FrankSim, run_scenario (when sim/ is built)
+
+}  // namespace compliant::python
