@@ -14,6 +14,7 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
                  "-DCOMPLIANT_BUILD_PYTHON=OFF")
   return()
 endif()
+set(COMPLIANT_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "The interpreter the package is built for")
 message(STATUS "python/: compliant_control for Python ${Python3_VERSION} (${Python3_EXECUTABLE}), pybind11 ${pybind11_VERSION}")
 
 # <prefix>-relative site directory, from the interpreter's own (lib/python3.11/dist-packages on Debian,

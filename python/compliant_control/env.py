@@ -63,13 +63,14 @@ class _FrankEnv(_Env):
         self.render_mode = render_mode
         self._rng = np.random.default_rng()
         self._steps = 0
-        self._episode = -1
+        self._episode = -1  # the run index of the episode (FrankSim's seed)
 
     def _reset_sim(self, seed):
         if seed is not None:
             self._rng = np.random.default_rng(seed)
         self._episode = int(seed) if seed is not None else self._episode + 1
-        self.sim.reset(seed=self._episode)
+        if not (self.sim.cycles == 0 and self.sim.seed == self._episode):  # else: already fresh (~2 s saved)
+            self.sim.reset(seed=self._episode)
         self._steps = 0
         obs = self.sim.observe()["arms"][self.arm]
         self._orientation = obs["tool_pose"]["quaternion"].copy()
@@ -90,7 +91,8 @@ class _FrankEnv(_Env):
 
 class FrankReachEnv(_FrankEnv):
     """Reach a goal with the left tool. Action: (3,) change of the tool target [m], clipped to
-    +-max_step per env step. Observation (20,): q (7), dq (7), tool position (3), goal (3), world frame.
+    +-max_step per env step. Observation (23,): q (7), dq (7), tool position (3), tool target (3), goal (3),
+    world frame.
     Reward: -|tool - goal| [m]; terminated within `tolerance`; truncated after max_episode_steps."""
 
     def __init__(self, scenario="tracking", arm="left", control_steps=20, max_episode_steps=200, max_step=0.01,
@@ -100,7 +102,7 @@ class FrankReachEnv(_FrankEnv):
         self.goal_range = float(goal_range)
         self.tolerance = float(tolerance)
         self.action_space = Box(-self.max_step, self.max_step, shape=(3,))
-        self.observation_space = Box(-np.inf, np.inf, shape=(20,))
+        self.observation_space = Box(-np.inf, np.inf, shape=(23,))
 
     def reset(self, *, seed=None, options=None):
         obs = self._reset_sim(seed)
@@ -121,7 +123,7 @@ class FrankReachEnv(_FrankEnv):
         return self._obs(obs), -info["distance"], terminated, truncated, info
 
     def _obs(self, obs):
-        return np.concatenate([obs["q"], obs["dq"], obs["tool_pose"]["position"], self.goal])
+        return np.concatenate([obs["q"], obs["dq"], obs["tool_pose"]["position"], self._target, self.goal])
 
     def _info(self, obs):
         return {"distance": float(np.linalg.norm(obs["tool_pose"]["position"] - self.goal)),

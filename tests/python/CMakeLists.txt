@@ -1,0 +1,18 @@
+# The Python package's pytest suite, one CTest test per file, label "python" (ctest -L python; ~1 min).
+# Run by hand: PYTHONPATH=build/python COMPLIANT_BUILD_DIR=build /usr/bin/python3 -m pytest tests/python
+if(NOT TARGET compliant_python_core)
+  return()
+endif()
+execute_process(COMMAND ${COMPLIANT_PYTHON_EXECUTABLE} -c "import pytest" RESULT_VARIABLE no_pytest OUTPUT_QUIET ERROR_QUIET)
+if(no_pytest)
+  message(STATUS "tests/python: skipped: no pytest for ${COMPLIANT_PYTHON_EXECUTABLE} (apt-get install python3-pytest)")
+  return()
+endif()
+foreach(name control sim parity env examples install)
+  add_test(NAME python_${name}
+           COMMAND ${COMPLIANT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 300
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;COMPLIANT_BUILD_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+endforeach()

@@ -1,0 +1,223 @@
+# FrankSim: shapes and dtypes of observe(), the C++ errors for bad commands, that commands reach the
+# runtime (setpoint, trajectory, target pose, blend, force), determinism of reset(seed), the GIL released
+# during step(), memory flat over many steps. Building a FrankSim (or reset()) costs ~2 s here (MuJoCo
+# zeroes the ~190 MB arena models/frank.xml asks for), so most tests continue the module's sim where the
+# previous one left it, and send their own commands.
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import compliant_control as cc
+
+
+def test_observe_shapes_and_dtypes(sim):
+    sim.reset(seed=0)
+    o = sim.observe()
+    assert o["cycles"] == 0 and o["time"] == 0.0
+    sim.step(5)
+    o = sim.observe()
+    assert o["cycles"] == 5 and o["time"] == pytest.approx(4 * sim.period)  # the last cycle's time
+    assert sorted(o["arms"]) == ["left", "right"] == sorted(sim.arm_names)
+    for arm in o["arms"].values():
+        for k in ("q", "dq", "tau_J", "q_d", "dq_d", "tau", "tau_joint", "tau_task", "tau_friction"):
+            assert arm[k].shape == (7,) and arm[k].dtype == np.float64, k
+        pose = arm["tool_pose"]
+        assert pose["position"].shape == (3,) and pose["quaternion"].shape == (4,) and pose["matrix"].shape == (4, 4)
+        assert arm["contact_force"].shape == (3,)
+        assert arm["status"]["control_status"] == cc.ControlStatus.ok and arm["status"]["mode"] == "hold"
+
+
+def test_tool_pose_is_the_plant_site(sim):
+    sim.step(1)  # observe() reports the last cycle's state; the physics has advanced one period since
+    o = sim.observe()["arms"]["right"]
+    np.testing.assert_allclose(o["tool_pose"]["position"], sim.site_position("right_tool"), atol=2e-4)
+
+
+def test_unknown_names_raise_with_the_cpp_message(sim):
+    with pytest.raises(cc.InvalidArgument, match=r"no arm 'middle' \(the arms are: left, right\)"):
+        sim.send_setpoint("middle", np.zeros(7))
+    with pytest.raises(ValueError):  # InvalidArgument is a ValueError
+        sim.set_blend("middle", 0.5)
+    with pytest.raises(cc.SimError, match="MJCF has no body 'elbow'"):
+        sim.apply_force("elbow", [0, 0, 1])
+    with pytest.raises(cc.SimError, match="MJCF has no body 'nothing'"):
+        sim.contact_force("nothing")
+    with pytest.raises(cc.ScenarioError, match="no_such_scenario"):
+        cc.FrankSim("no_such_scenario")
+
+
+def test_bad_command_arrays(sim):
+    with pytest.raises(ValueError, match=r"q: expected shape \(7,\), got \(6,\)"):
+        sim.send_setpoint("left", np.zeros(6))
+    q = np.zeros(7)
+    q[3] = np.nan
+    with pytest.raises(ValueError, match=r"q\[3\] is not finite"):
+        sim.send_setpoint("left", q)
+    with pytest.raises(TypeError, match="force: expected real numbers, got complex128"):
+        sim.apply_force("left_forearm_link", np.zeros(3, dtype=complex))
+    with pytest.raises(ValueError, match="quaternion: expected a unit quaternion"):
+        sim.send_target_pose("left", [0.3, 0.3, 1.0], [0, 0, 0, 0])
+    with pytest.raises(ValueError, match=r"positions: expected shape \(2, 7\), got \(2, 6\)"):
+        sim.send_trajectory("left", [1.0, 2.0], np.zeros((2, 6)))
+    with pytest.raises(ValueError, match=r"blend .*expected a number in \[0, 1\]"):
+        sim.set_blend("left", 1.5)
+
+
+def test_trajectory_rejected_by_the_cpp_validation(sim):
+    q0 = sim.observe()["arms"]["left"]["q"]
+    with pytest.raises(cc.TrajectoryError, match=r"send_trajectory\(left\): .*time"):
+        sim.send_trajectory("left", [1.0, 0.5], np.vstack([q0, q0]))  # times not increasing
+
+
+def test_setpoint_out_of_limits_is_refused_in_the_loop(sim):
+    q = sim.observe()["arms"]["left"]["q"].copy()
+    lim = sim.model("left").upper_limits
+    j = int(np.flatnonzero(np.isfinite(lim))[0])
+    q[j] = lim[j] + 0.5
+    rejected = sim.observe()["arms"]["left"]["status"]["commands_rejected"]
+    seq = sim.send_setpoint("left", q)
+    sim.step(2)
+    st = sim.observe()["arms"]["left"]["status"]
+    assert st["setpoint_seq"] == seq and st["last_motion_status"] == "rejected: invalid values"
+    assert "outside the limits" in st["rejection"] and st["commands_rejected"] == rejected + 1
+
+
+def test_streamed_setpoints_move_the_joint(sim):
+    q0 = sim.observe()["arms"]["left"]["q"].copy()
+    target = q0.copy()
+    target[3] += 0.2
+    for _ in range(100):  # stream at 1 kHz for 0.1 s, then keep sending the end point for 1.5 s
+        sim.send_setpoint("left", target)
+        sim.step(1)
+    for _ in range(150):
+        sim.send_setpoint("left", target)
+        sim.step(10)
+    o = sim.observe()["arms"]["left"]
+    assert o["status"]["mode"] == "streaming"
+    assert abs(o["q"][3] - target[3]) < 0.01
+    assert abs(o["q"][0] - q0[0]) < 0.01  # the other joints stay
+
+
+def test_stream_watchdog_stops_a_stale_stream(sim):
+    q = sim.observe()["arms"]["left"]["q"].copy()
+    q[0] += 0.05
+    sim.send_setpoint("left", q)
+    sim.step(2000)  # no new setpoint for 2 s: the runtime's watchdog (not Python) reports it stale
+    assert sim.observe()["arms"]["left"]["status"]["stream_stale"]
+
+
+def test_trajectory_is_followed(sim):
+    q0 = sim.observe()["arms"]["right"]["q"].copy()
+    q1 = q0 + np.array([0.1, -0.1, 0.0, 0.1, 0.0, 0.1, 0.0])
+    sim.send_trajectory("right", [1.0], q1[None, :])
+    sim.step(2500)
+    o = sim.observe()["arms"]["right"]
+    assert o["status"]["goal"] == "succeeded"
+    np.testing.assert_allclose(o["q_d"], q1, atol=1e-9)
+    np.testing.assert_allclose(o["q"], q1, atol=0.02)
+
+
+def test_target_pose_moves_the_tool(sim):
+    p0 = sim.observe()["arms"]["left"]["tool_pose"]
+    goal = p0["position"] + np.array([0.0, 0.0, 0.05])
+    sim.send_target_pose("left", goal, p0["quaternion"])
+    sim.step(1500)
+    o = sim.observe()["arms"]["left"]
+    assert o["status"]["reference_source_active"]
+    assert np.linalg.norm(o["tool_pose"]["position"] - goal) < 0.005
+    # A setpoint afterwards hands back to the follower (smooth stop, then the setpoint applies).
+    q = o["q"].copy()
+    sim.send_setpoint("left", q)
+    sim.step(1000)
+    assert not sim.observe()["arms"]["left"]["status"]["reference_source_active"]
+
+
+def test_apply_force_pushes_and_clear_releases(sim):
+    sim.step(200)
+    p0 = sim.observe()["arms"]["left"]["tool_pose"]["position"].copy()
+    sim.apply_force("left_bracelet_link", [0.0, 0.0, -30.0])
+    sim.step(1500)
+    pushed = sim.observe()["arms"]["left"]["tool_pose"]["position"]
+    assert p0[2] - pushed[2] > 0.005  # compliant: the tool gives way downwards
+    sim.clear_forces()
+    sim.step(3000)
+    back = sim.observe()["arms"]["left"]["tool_pose"]["position"]
+    assert np.linalg.norm(back - p0) < 0.3 * np.linalg.norm(pushed - p0)
+
+
+def test_set_blend_reaches_the_controller(sim):
+    seq = sim.set_blend("right", 1.0, 0.1)
+    sim.step(3)
+    assert sim.observe()["arms"]["right"]["status"]["blend_seq"] == seq
+
+
+def test_reset_seed_is_deterministic(sim):
+    def torques(seed):
+        sim.reset(seed=seed)
+        sim.step(300)
+        return sim.observe()["arms"]["left"]["tau"]
+
+    a, b, c = torques(4), torques(4), torques(5)
+    np.testing.assert_array_equal(a, b)
+    assert np.max(np.abs(a - c)) > 1e-6  # another noise seed
+    assert sim.seed == 5
+    sim.reset()
+    assert sim.seed == 6  # None: the next run index
+
+
+def test_gil_is_released_during_step(sim):
+    done = threading.Event()
+    ran = []
+
+    def stepper():
+        t0 = time.perf_counter()
+        ran.append(sim.step(10000))
+        ran.append(time.perf_counter() - t0)
+        done.set()
+
+    count = 0
+    th = threading.Thread(target=stepper)
+    th.start()
+    while not done.is_set():  # this thread needs the GIL for every iteration
+        count += 1
+    th.join()
+    assert ran[0] == 10000
+    # Held GIL: ~0 iterations while step() runs; released: millions per second.
+    assert count > 20000, f"only {count} iterations of the main thread during step(10000) ({ran[1]:.2f} s)"
+
+
+def test_commands_while_step_runs_in_another_thread(sim):
+    q = sim.observe()["arms"]["left"]["q"].copy()
+    q[0] += 0.1
+    th = threading.Thread(target=sim.step, args=(3000,))
+    th.start()
+    seq = sim.send_setpoint("left", q)  # wait-free channel: does not wait for step()
+    th.join()
+    o = sim.observe()["arms"]["left"]
+    assert o["status"]["setpoint_seq"] == seq and o["q"][0] - (q[0] - 0.1) > 0.05
+
+
+def _rss_kib():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * 4  # pages of 4 KiB
+
+
+def test_memory_flat_over_many_steps(sim):
+    q = sim.observe()["arms"]["left"]["q"].copy()
+    for _ in range(2000):  # warm up: Python's and the allocator's pools
+        sim.send_setpoint("left", q)
+        sim.step(1)
+    sim.observe()
+    before = _rss_kib()
+    for k in range(20000):
+        sim.send_setpoint("left", q)
+        sim.step(1)
+        if k % 100 == 0:
+            sim.observe()
+    cycles = sim.cycles
+    sim.step(60000)  # one long call: a per-cycle record would grow by ~40 MB here
+    grown = _rss_kib() - before
+    assert sim.cycles == cycles + 60000
+    assert grown < 2048, f"RSS grew by {grown} KiB over 80 000 steps"
