@@ -1,6 +1,12 @@
 // compliant_sim: runs the simulated Frank scenarios.
 //   compliant_sim list [--dir DIR] [--data-dir DIR]
-//   compliant_sim run SCENARIO.yaml --out DIR [--render] [--no-plots] [--quiet] [--data-dir DIR]
+//   compliant_sim run SCENARIO.yaml --out DIR [--seeds N] [--preset ideal|realistic] [--render] [--no-plots]
+//                 [--quiet] [--data-dir DIR]
+//
+// --seeds N: N plant draws (seed 1..N), DIR/seed_<k>/ each one run's files, DIR/metrics.json the mean,
+// NAME_p95 and NAME_worst of every metric over the seeds (scenario_runner.hpp: runSeeds). Plots and
+// snapshots are of seed 1. --preset: the plant preset for this run, replacing the file's (every
+// realistic-effect key of the file is reset to the preset's value; sim/README.md).
 //
 // Data (models/, config/, scenarios/, tools/plot_run.py): --data-dir, else $COMPLIANT_DATA_DIR, else
 // <dir of this executable>/../share/compliant_control (installed), else <dir of this executable>/share/
@@ -204,6 +210,7 @@ class ProgressBar {
     const int width = 40, fill = static_cast<int>(p.fraction * width);
     std::fprintf(stderr, "\r%s [%s%s] %3d%%  run %zu/%zu", p.scenario->name.c_str(), std::string(fill, '#').c_str(),
                  std::string(width - fill, '.').c_str(), static_cast<int>(p.fraction * 100), p.run + 1, p.runs);
+    if (p.seeds > 0) std::fprintf(stderr, "  seed %zu/%zu", p.seed, p.seeds);
     std::fflush(stderr);
     drawn_ = true;
   }
@@ -234,7 +241,8 @@ std::string plot(const fs::path& data, const std::string& dir, const std::string
 
 int usage() {
   std::cerr << "usage: compliant_sim list [--dir DIR] [--data-dir DIR]\n"
-               "       compliant_sim run SCENARIO.yaml --out DIR [--render] [--no-plots] [--quiet] [--data-dir DIR]\n";
+               "       compliant_sim run SCENARIO.yaml --out DIR [--seeds N] [--preset ideal|realistic] [--render]\n"
+               "                         [--no-plots] [--quiet] [--data-dir DIR]\n";
   return 2;
 }
 
@@ -270,6 +278,8 @@ int main(int argc, char** argv) {
   compliant::RunnerOptions opt;
   std::string data_option, list_dir, path;
   bool quiet = false, render = false, plots = true;
+  int seeds = 0;
+  std::string preset;
   for (int i = cmd == "run" ? 3 : 2; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -279,6 +289,14 @@ int main(int argc, char** argv) {
       list_dir = argv[++i];
     } else if (cmd == "run" && a == "--out" && has_value) {
       opt.out_dir = argv[++i];
+    } else if (cmd == "run" && a == "--seeds" && has_value) {
+      seeds = std::atoi(argv[++i]);
+      if (seeds < 1) {
+        std::cerr << "compliant_sim: --seeds: expected a whole number >= 1, got '" << argv[i] << "'\n";
+        return usage();
+      }
+    } else if (cmd == "run" && a == "--preset" && has_value) {
+      preset = argv[++i];
     } else if (cmd == "run" && a == "--render") {
       render = true;  // done here, after the run (see the top of this file), not by the runner
     } else if (cmd == "run" && a == "--no-plots") {
@@ -297,24 +315,37 @@ int main(int argc, char** argv) {
       std::cerr << "compliant_sim: run needs --out DIR\n";
       return usage();
     }
-    const compliant::Scenario s = compliant::loadScenario(findScenario(argv[2], data), data.string());
+    compliant::Scenario s = compliant::loadScenario(findScenario(argv[2], data), data.string());
+    if (!preset.empty()) {
+      compliant::applyPlantPreset(s.plant, compliant::plantPresetFromString(preset));
+      s.plant.preset = preset;
+    }
     ProgressBar bar;
     if (!quiet && isatty(STDERR_FILENO)) opt.progress = [&bar](const compliant::RunProgress& p) { bar(p); };
-    compliant::RunReport rep = compliant::runScenario(s, opt);
+    compliant::RunReport rep = seeds > 0 ? compliant::runSeeds(s, seeds, opt) : compliant::runScenario(s, opt);
     bar.clear();
+    // Plots and snapshots from the one run's files, or seed 1's.
+    const std::string run_dir = seeds > 0 ? opt.out_dir + "/seed_1" : opt.out_dir;
+    if (seeds > 0 && render) s.plant.draw_seed = 1;  // the robot of seed 1
     if (plots) {
-      const std::string note = plot(data, opt.out_dir, s.name);
+      const std::string note = plot(data, run_dir, s.name);
       if (!note.empty()) rep.notes.push_back(note);
     }
     if (!quiet) {
       for (const auto& n : rep.notes) std::cout << "  " << n << "\n";
       std::cout << s.name << ":\n";
       for (const auto& m : rep.metrics) std::printf("  %-32s %12.5g\n", m.first.c_str(), m.second);
-      std::cout << "wrote " << opt.out_dir << "/metrics.json, " << opt.out_dir << "/log.csv\n";
+      std::cout << "wrote " << opt.out_dir << "/metrics.json, " << run_dir << "/log.csv\n";
     }
     if (render) {
-      const int n = renderSnapshots(s, rep, opt.out_dir);
-      if (n > 0 && !quiet) std::cout << "wrote " << n << " snapshots " << opt.out_dir << "/snapshot_*.png\n";
+      compliant::RunReport first = rep;  // seed 1's notes without their "seed 1: " prefix
+      if (seeds > 0) {
+        first.notes.clear();
+        for (const auto& n : rep.notes)
+          if (n.rfind("seed 1: ", 0) == 0) first.notes.push_back(n.substr(8));
+      }
+      const int n = renderSnapshots(s, first, run_dir);
+      if (n > 0 && !quiet) std::cout << "wrote " << n << " snapshots " << run_dir << "/snapshot_*.png\n";
     }
     return 0;
   } catch (const std::exception& e) {

@@ -8,7 +8,7 @@ endif()
 compliant_add_library(sim
   SOURCES mujoco_plant.cpp scenario.cpp scenario_targets.cpp scenario_run.cpp scenario_runner.cpp
           run_output.cpp metrics/metric_set.cpp metrics/tracking.cpp metrics/pin_insertion.cpp
-          metrics/pushes.cpp metrics/blending.cpp metrics/timing.cpp
+          metrics/pushes.cpp metrics/blending.cpp metrics/timing.cpp metrics/vibration.cpp
   DEPS compliant::setup compliant::runtime mujoco::mujoco)
 # The private headers (scenario_run_state.hpp, run_output.hpp, metrics/*.hpp) are found from here only.
 target_include_directories(compliant_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

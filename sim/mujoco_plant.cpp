@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace compliant {
@@ -92,6 +93,60 @@ int springTendon(const mjModel* m, const std::string& joint, int rotor, int link
 
 }  // namespace
 
+PlantPreset plantPresetFromString(const std::string& name) {
+  if (name == "ideal") return PlantPreset::kIdeal;
+  if (name == "realistic") return PlantPreset::kRealistic;
+  throw SimError("plant.preset: expected ideal or realistic, got '" + name + "'");
+}
+
+void applyPlantPreset(PlantOptions& o, PlantPreset preset) {
+  const PlantOptions ideal;
+  o.flexible_joints = false;
+  o.mass_variation = ideal.mass_variation;
+  o.com_offset = ideal.com_offset;
+  o.inertia_variation = ideal.inertia_variation;
+  o.cable_mass = ideal.cable_mass;
+  o.distributed_gripper = ideal.distributed_gripper;
+  o.joint_stiffness_variation = ideal.joint_stiffness_variation;
+  o.latency_cycles = ideal.latency_cycles;
+  o.period_jitter = ideal.period_jitter;
+  o.lost_cycle_rate = ideal.lost_cycle_rate;
+  o.torque_offset_std = ideal.torque_offset_std;
+  o.torque_drift_std = ideal.torque_drift_std;
+  o.encoder_resolution = ideal.encoder_resolution;
+  o.velocity_filter_hz = ideal.velocity_filter_hz;
+  o.stiction = ideal.stiction;
+  o.breakaway_ratio = ideal.breakaway_ratio;
+  o.stribeck_decay_velocity = ideal.stribeck_decay_velocity;
+  o.presliding = ideal.presliding;
+  o.stick_velocity = ideal.stick_velocity;
+  o.load_friction = ideal.load_friction;
+  o.friction_variation = ideal.friction_variation;
+  if (preset == PlantPreset::kIdeal) return;
+  // The realistic defaults; the source or the reasoning of each is in sim/README.md ("The realistic plant").
+  o.flexible_joints = true;
+  o.mass_variation = 0.10;
+  o.com_offset = 0.010;
+  o.inertia_variation = 0.20;
+  o.cable_mass = 0.03;
+  o.distributed_gripper = true;
+  o.joint_stiffness_variation = 0.25;
+  o.latency_cycles = 1;
+  o.period_jitter = 50e-6;
+  o.lost_cycle_rate = 1e-3;
+  o.torque_offset_std = 0.3;
+  o.torque_drift_std = 0.002;
+  o.encoder_resolution = 2.0 * M_PI / 262144.0;  // 18 bit per turn
+  o.velocity_filter_hz = 100.0;
+  o.stiction = true;
+  o.breakaway_ratio = 1.2;
+  o.stribeck_decay_velocity = 0.02;
+  o.presliding = 5e-5;
+  o.stick_velocity = 1e-3;
+  o.load_friction = 0.05;
+  o.friction_variation = 0.20;
+}
+
 std::string plantModelPath(const PlantOptions& options) {
   if (!options.flexible_joints) return options.model_path;
   if (!options.flexible_model_path.empty()) return options.flexible_model_path;
@@ -101,7 +156,7 @@ std::string plantModelPath(const PlantOptions& options) {
 }
 
 MujocoPlant::MujocoPlant(const PlantOptions& options, std::vector<ArmDescription> arms)
-    : options_(options), descriptions_(std::move(arms)), rng_(options.seed) {
+    : options_(options), descriptions_(std::move(arms)), rng_(options.seed), loop_rng_(options.seed ^ 0x9e3779b9u) {
   char error[1000] = "";
   const std::string path = plantModelPath(options_);
   model_ = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
@@ -127,12 +182,31 @@ void MujocoPlant::configure() {
   model_->opt.integrator = options_.implicit_integrator ? mjINT_IMPLICIT : mjINT_EULER;
   if (!(options_.friction_scale >= 0.0)) throw SimError("plant.friction_scale: expected >= 0");
   if (!(options_.stribeck_velocity > 0.0)) throw SimError("plant.stribeck_velocity: expected > 0");
-
-  for (const auto& p : options_.payloads) {
-    if (p.body.empty()) continue;
-    if (!(p.mass > 0.0)) throw SimError("plant.payload.mass: expected > 0 for body '" + p.body + "'");
-    addPointMass(model_, bodyId(p.body), p.mass, p.com);
-  }
+  nominal_timestep_ = model_->opt.timestep;
+  const auto check = [](bool ok, const char* key, const char* expected) {
+    if (!ok) throw SimError(std::string("plant.") + key + ": expected " + expected);
+  };
+  const PlantOptions& o = options_;
+  check(o.mass_variation >= 0.0 && o.mass_variation < 1.0, "mass_variation", "0 <= value < 1");
+  check(o.com_offset >= 0.0, "com_offset", ">= 0");
+  check(o.inertia_variation >= 0.0 && o.inertia_variation < 1.0, "inertia_variation", "0 <= value < 1");
+  check(o.cable_mass >= 0.0, "cable_mass", ">= 0");
+  check(o.joint_stiffness_variation >= 0.0 && o.joint_stiffness_variation < 1.0, "joint_stiffness_variation",
+        "0 <= value < 1");
+  check(o.latency_cycles == 0 || o.latency_cycles == 1, "latency_cycles", "0 or 1");
+  check(o.period_jitter >= 0.0 && o.period_jitter < 0.5 * o.control_period, "period_jitter",
+        ">= 0 and < half the control period");
+  check(o.lost_cycle_rate >= 0.0 && o.lost_cycle_rate < 1.0, "lost_cycle_rate", "0 <= value < 1");
+  check(o.torque_offset_std >= 0.0, "torque_offset_std", ">= 0");
+  check(o.torque_drift_std >= 0.0, "torque_drift_std", ">= 0");
+  check(o.encoder_resolution >= 0.0, "encoder_resolution", ">= 0");
+  check(o.velocity_filter_hz >= 0.0, "velocity_filter_hz", ">= 0");
+  check(o.breakaway_ratio >= 1.0, "breakaway_ratio", ">= 1");
+  check(o.stribeck_decay_velocity > 0.0, "stribeck_decay_velocity", "> 0");
+  check(o.presliding > 0.0, "presliding", "> 0");
+  check(o.stick_velocity > 0.0, "stick_velocity", "> 0");
+  check(o.load_friction >= 0.0, "load_friction", ">= 0");
+  check(o.friction_variation >= 0.0 && o.friction_variation < 1.0, "friction_variation", "0 <= value < 1");
 
   for (const auto& desc : descriptions_) {
     PlantArm a;
@@ -224,11 +298,109 @@ void MujocoPlant::configure() {
       }
     }
     a.u = a.tau_f = a.tau_link = a.dq_prev = a.f_lin = a.c_lin = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+    a.u_cmd = a.u_next = a.torque_offset = a.torque_drift = a.anchor = a.q_enc = a.dq_filt = a.tau_load = a.u;
+    a.breakaway = options_.breakaway_ratio * a.coulomb;
+    a.bristle_k = a.bristle_c = a.u;
+    a.stuck.assign(n, 1);
+    a.armed.assign(n, 0);
     arms_.push_back(std::move(a));
+  }
+  perturbModel();
+  for (const auto& p : options_.payloads) {
+    if (p.body.empty()) continue;
+    if (!(p.mass > 0.0)) throw SimError("plant.payload.mass: expected > 0 for body '" + p.body + "'");
+    addPointMass(model_, bodyId(p.body), p.mass, p.com);
   }
   body_pos0_.assign(model_->body_pos, model_->body_pos + 3 * model_->nbody);
   data_ = mj_makeData(model_);
   reset("", {});
+}
+
+// The draws that make one robot: model mismatch, joint-stiffness and friction variation, sensor offsets and
+// drift rates, in a fixed order from draw_seed (0: seed). With every knob at 0 nothing is drawn or changed.
+void MujocoPlant::perturbModel() {
+  const PlantOptions& o = options_;
+  std::mt19937 rng(o.draw_seed != 0 ? o.draw_seed : o.seed);
+  std::uniform_real_distribution<double> sym(-1.0, 1.0), unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const auto ballPoint = [&](double radius) {  // uniform in a ball
+    Eigen::Vector3d d(normal(rng), normal(rng), normal(rng));
+    d.normalize();
+    return Eigen::Vector3d(radius * std::cbrt(unit(rng)) * d);
+  };
+  // The distributed gripper: the 2F-85's 0.9 kg as its base plus two finger linkages of 0.0612 kg each
+  // (driver + coupler + spring link + follower + pad, [MM] 2f85.xml, fact sheet §6.2), each lumped midway
+  // between the knuckle pivots (z 0.055 m) and the pads (z 0.130 m), 40 mm either side of the axis (§6.3).
+  if (o.distributed_gripper) {
+    constexpr double kFinger = 0.0612;
+    for (const std::string& name : o.gripper_bodies) {
+      const int b = bodyId(name);
+      const double m = model_->body_mass[b];
+      if (!(m > 2.0 * kFinger)) throw SimError("plant.distributed_gripper: body '" + name + "' is too light");
+      const double base = m - 2.0 * kFinger;
+      for (int k = 0; k < 3; ++k) model_->body_inertia[3 * b + k] *= base / m;
+      model_->body_mass[b] = base;
+      addPointMass(model_, b, kFinger, Eigen::Vector3d(0.0, 0.04, 0.095));
+      addPointMass(model_, b, kFinger, Eigen::Vector3d(0.0, -0.04, 0.095));
+    }
+  }
+  // Per moving link (and gripper): mass, COM, principal inertia; then the cable mass.
+  std::vector<int> bodies;
+  for (const PlantArm& a : arms_)
+    for (int jid : a.joint_id) bodies.push_back(model_->jnt_bodyid[jid]);
+  if (o.distributed_gripper || o.mass_variation > 0.0 || o.inertia_variation > 0.0 || o.com_offset > 0.0) {
+    for (const std::string& name : o.gripper_bodies) {
+      const int b = mj_name2id(model_, mjOBJ_BODY, name.c_str());
+      if (b >= 0) bodies.push_back(b);
+    }
+  }
+  if (o.mass_variation > 0.0 || o.com_offset > 0.0 || o.inertia_variation > 0.0) {
+    for (int b : bodies) {
+      const double fm = 1.0 + o.mass_variation * sym(rng);
+      model_->body_mass[b] *= fm;
+      const Eigen::Vector3d dc = ballPoint(o.com_offset);
+      Eigen::Vector3d I;
+      for (int k = 0; k < 3; ++k) I[k] = model_->body_inertia[3 * b + k] * fm * (1.0 + o.inertia_variation * sym(rng));
+      // A physical inertia obeys the triangle inequality: shrink a moment that the draw pushed beyond it.
+      for (int k = 0; k < 3; ++k) I[k] = std::min(I[k], I[(k + 1) % 3] + I[(k + 2) % 3]);
+      for (int k = 0; k < 3; ++k) {
+        model_->body_ipos[3 * b + k] += dc[k];
+        model_->body_inertia[3 * b + k] = I[k];
+      }
+    }
+  }
+  if (o.cable_mass > 0.0) {
+    for (const PlantArm& a : arms_) {
+      for (int jid : a.joint_id) {
+        const int b = model_->jnt_bodyid[jid];
+        const double mass = 2.0 * o.cable_mass * unit(rng);
+        const Eigen::Vector3d at = Eigen::Vector3d(model_->body_ipos + 3 * b) + ballPoint(0.04);
+        if (mass > 0.0) addPointMass(model_, b, mass, at);
+      }
+    }
+  }
+  for (PlantArm& a : arms_) {
+    const std::size_t n = a.joint_id.size();
+    if (!a.tendon_id.empty() && o.joint_stiffness_variation > 0.0) {
+      for (std::size_t j = 0; j < n; ++j) {
+        a.stiffness[j] *= 1.0 + o.joint_stiffness_variation * sym(rng);
+        model_->tendon_stiffness[a.tendon_id[j]] = a.stiffness[j];
+      }
+    }
+    if (o.friction_variation > 0.0) {
+      for (std::size_t j = 0; j < n; ++j) {
+        const double fc = 1.0 + o.friction_variation * sym(rng);
+        a.coulomb[j] *= fc;
+        a.breakaway[j] *= fc;
+        a.viscous[j] *= 1.0 + o.friction_variation * sym(rng);
+      }
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      if (o.torque_offset_std > 0.0) a.torque_offset[j] = o.torque_offset_std * normal(rng);
+      if (o.torque_drift_std > 0.0) a.torque_drift[j] = o.torque_drift_std * normal(rng);
+      a.bristle_k[j] = a.breakaway[j] / o.presliding;  // the damper is set in reset(), at the configuration
+    }
+  }
 }
 
 MujocoPlant::~MujocoPlant() {
@@ -280,8 +452,58 @@ void MujocoPlant::reset(const std::string& key, const std::vector<Eigen::VectorX
     }
   }
   if (flexible_) mj_forward(model_, data_);
+  for (auto& a : arms_) {
+    // The actuator was holding the arm before the first command: with latency, the first period gets g(q).
+    a.u_cmd = options_.latency_cycles > 0 ? a.tau_link : a.u;
+    a.u_next = a.u_cmd;
+    a.tau_load = a.tau_link.cwiseAbs();
+    for (std::size_t j = 0; j < a.joint_id.size(); ++j) {
+      const int mq = a.rotor_qpos_adr.empty() ? a.qpos_adr[j] : a.rotor_qpos_adr[j];
+      a.anchor[j] = data_->qpos[mq];  // at rest, stuck, bristle relaxed
+      a.stuck[j] = 1;
+      a.armed[j] = 0;
+    }
+  }
+  // The bristle's damper: critical for the joint's inertia at this configuration (M_jj + B, from MuJoCo's
+  // mass matrix; rotor only when flexible), so a load step does not overshoot through the breakaway.
+  for (auto& a : arms_) {
+    for (std::size_t j = 0; j < a.joint_id.size(); ++j) {
+      const int d = a.motor_dof_adr[j];
+      a.bristle_c[j] = 2.0 * std::sqrt(a.bristle_k[j] * data_->qM[model_->dof_Madr[d]]);
+    }
+  }
+  model_->opt.timestep = nominal_timestep_;
+  last_period_ = 0.0;
+  lost_cycles_ = 0;
+  sensors_sampled_ = false;
+  sampleSensors();
   rng_.seed(options_.seed);
   noise_.reset();
+  loop_rng_.seed(options_.seed ^ 0x9e3779b9u);
+  unit_.reset();
+}
+
+void MujocoPlant::sampleSensors() {
+  const double res = options_.encoder_resolution;
+  const double fc = options_.velocity_filter_hz;
+  const bool have_period = sensors_sampled_ && last_period_ > 0.0;
+  const double alpha = have_period ? 1.0 - std::exp(-2.0 * M_PI * fc * last_period_) : 0.0;
+  for (auto& a : arms_) {
+    for (std::size_t j = 0; j < a.qpos_adr.size(); ++j) {
+      const double q = data_->qpos[a.qpos_adr[j]];
+      const double qe = res > 0.0 ? res * std::round(q / res) : q;
+      if (fc > 0.0) {
+        if (have_period) {
+          const double raw = (qe - a.q_enc[j]) / last_period_;
+          a.dq_filt[j] += alpha * (raw - a.dq_filt[j]);
+        } else {
+          a.dq_filt[j] = data_->qvel[a.dof_adr[j]];
+        }
+      }
+      a.q_enc[j] = qe;
+    }
+  }
+  sensors_sampled_ = true;
 }
 
 void MujocoPlant::offsetBody(const std::string& body, const Eigen::Vector3d& offset) {
@@ -300,12 +522,16 @@ bool MujocoPlant::read(std::vector<JointState>& states) {
         static_cast<std::size_t>(s.tau_J.size()) != n) {
       return false;
     }
+    const bool encoder = options_.encoder_resolution > 0.0;
+    const bool filtered = options_.velocity_filter_hz > 0.0;
+    const bool biased = options_.torque_offset_std > 0.0 || options_.torque_drift_std > 0.0;
     for (std::size_t j = 0; j < n; ++j) {
-      s.q[j] = data_->qpos[a.qpos_adr[j]];
-      s.dq[j] = data_->qvel[a.dof_adr[j]];
+      s.q[j] = encoder ? a.q_enc[j] : data_->qpos[a.qpos_adr[j]];
+      s.dq[j] = filtered ? a.dq_filt[j] : data_->qvel[a.dof_adr[j]];
       double noise = 0.0;
       if (options_.torque_noise_std > 0.0) noise = options_.torque_noise_std * noise_(rng_);
       s.tau_J[j] = options_.torque_sign * a.tau_link[j] + noise;
+      if (biased) s.tau_J[j] += a.torque_offset[j] + a.torque_drift[j] * data_->time;
     }
   }
   return true;
@@ -316,12 +542,72 @@ bool MujocoPlant::write(const std::vector<Eigen::VectorXd>& torques) {
   for (std::size_t i = 0; i < arms_.size(); ++i) {
     if (torques[i].size() != arms_[i].u.size() || !torques[i].allFinite()) return false;
   }
+  // A lost cycle: the command never reaches the actuators, which hold the last one that did.
+  if (options_.lost_cycle_rate > 0.0 && unit_(loop_rng_) < options_.lost_cycle_rate) {
+    ++lost_cycles_;
+    return true;
+  }
   for (std::size_t i = 0; i < arms_.size(); ++i) {
     PlantArm& a = arms_[i];
-    a.u = torques[i];
+    a.u_cmd = torques[i];
+    if (options_.latency_cycles > 0) continue;  // advance() applies it a period later
+    a.u = a.u_cmd;
     for (std::size_t j = 0; j < a.actuator_id.size(); ++j) data_->ctrl[a.actuator_id[j]] = a.u[j];
   }
   return true;
+}
+
+// Stick/slip friction of joint j over one substep at motor velocity v (semi-implicit like the smooth model:
+// the slope goes into dof_damping, the rest is applied explicitly; f_lin, c_lin keep both for the sensor).
+//   stuck: a bristle anchored at θ_a holds the joint, f = k_b(θ − θ_a) + c_b·v, until |k_b(θ − θ_a)| > F_s;
+//   slipping: f = (F_c + (F_s − F_c)·exp(−(v/v_d)²))·tanh(v/v_s) + F_v·v; once it has moved faster than
+//   2·v_stick, a joint slower than v_stick sticks again, the anchor placed so that the force is continuous.
+// F_c and F_s grow by load_friction·|τ_link| (the transmitted torque of the last period).
+void MujocoPlant::frictionStep(PlantArm& a, std::size_t j, double v) {
+  const PlantOptions& o = options_;
+  const int d = a.motor_dof_adr[j];
+  const int mq = a.rotor_qpos_adr.empty() ? a.qpos_adr[j] : a.rotor_qpos_adr[j];
+  const double theta = data_->qpos[mq];
+  const double load = o.load_friction * a.tau_load[j];
+  const double Fc = a.coulomb[j] + load, Fs = a.breakaway[j] + load, Fv = a.viscous[j];
+  if (!(Fs > 0.0)) a.stuck[j] = 0;  // no dry friction at all: nothing to stick with
+  const double k = Fs > 0.0 ? Fs / o.presliding : 0.0, c = a.bristle_c[j];
+  const auto kinetic = [&](double vel, double& slope) {
+    const double th = std::tanh(vel / o.stribeck_velocity);
+    const double e = std::exp(-(vel * vel) / (o.stribeck_decay_velocity * o.stribeck_decay_velocity));
+    const double F = Fc + (Fs - Fc) * e;
+    slope = F * (1.0 - th * th) / o.stribeck_velocity -
+            (Fs - Fc) * e * 2.0 * vel / (o.stribeck_decay_velocity * o.stribeck_decay_velocity) * th + Fv;
+    return F * th + Fv * vel;
+  };
+  if (!a.stuck[j]) {
+    if (std::abs(v) > 2.0 * o.stick_velocity) a.armed[j] = 1;
+    if (a.armed[j] && std::abs(v) < o.stick_velocity && Fs > 0.0) {
+      double slope = 0.0;
+      const double spring = std::clamp(kinetic(v, slope) - c * v, -Fs, Fs);
+      a.anchor[j] = theta - spring / k;
+      a.stuck[j] = 1;
+    }
+  }
+  if (a.stuck[j]) {
+    const double spring = k * (theta - a.anchor[j]);
+    if (std::abs(spring) <= Fs) {
+      a.f_lin[j] = spring + c * v;
+      a.c_lin[j] = c;
+      model_->dof_damping[d] = c;
+      data_->qfrc_applied[d] = -spring;
+      return;
+    }
+    a.stuck[j] = 0;  // breakaway
+    a.armed[j] = 0;
+  }
+  double slope = 0.0;
+  const double f = kinetic(v, slope);
+  const double ci = std::max(slope, 0.0);
+  a.f_lin[j] = f;
+  a.c_lin[j] = ci;
+  model_->dof_damping[d] = ci;
+  data_->qfrc_applied[d] = -(f - ci * v);
 }
 
 void MujocoPlant::substep() {
@@ -330,6 +616,10 @@ void MujocoPlant::substep() {
     for (std::size_t j = 0; j < a.motor_dof_adr.size(); ++j) {
       const int d = a.motor_dof_adr[j];
       const double v = data_->qvel[d];
+      if (options_.stiction) {
+        frictionStep(a, j, v);
+        continue;
+      }
       const double th = std::tanh(v / vs);
       const double f = a.coulomb[j] * th + a.viscous[j] * v;
       const double c = a.coulomb[j] * (1.0 - th * th) / vs + a.viscous[j];  // ∂f/∂v ≥ 0
@@ -345,9 +635,21 @@ void MujocoPlant::substep() {
 
 void MujocoPlant::advance(double dt) {
   // The plant steps in whole control periods; dt other than the configured period is rounded to substeps.
-  const int steps = std::max(1, static_cast<int>(std::lround(dt / model_->opt.timestep)));
-  const double h = model_->opt.timestep;
-  for (auto& a : arms_) a.tau_link.setZero();
+  const int steps = std::max(1, static_cast<int>(std::lround(dt / nominal_timestep_)));
+  double h = nominal_timestep_;
+  if (options_.period_jitter > 0.0) {  // this period lasts T + U(±jitter): the controller sees it in time()
+    h = (steps * nominal_timestep_ + options_.period_jitter * (2.0 * unit_(loop_rng_) - 1.0)) / steps;
+    model_->opt.timestep = h;
+  }
+  for (auto& a : arms_) {
+    if (options_.latency_cycles > 0) {  // the command written this cycle acts from the next period on
+      a.u = a.u_next;
+      a.u_next = a.u_cmd;
+      for (std::size_t j = 0; j < a.actuator_id.size(); ++j) data_->ctrl[a.actuator_id[j]] = a.u[j];
+    }
+    if (options_.load_friction > 0.0) a.tau_load = a.tau_link.cwiseAbs();
+    a.tau_link.setZero();
+  }
   for (int s = 0; s < steps; ++s) {
     for (auto& a : arms_) {
       for (std::size_t j = 0; j < a.motor_dof_adr.size(); ++j) a.dq_prev[j] = data_->qvel[a.motor_dof_adr[j]];
@@ -370,6 +672,8 @@ void MujocoPlant::advance(double dt) {
       a.tau_link[j] = a.stiffness[j] * defl + a.spring_damping[j] * rate;
     }
   }
+  last_period_ = steps * h;
+  sampleSensors();
 }
 
 void MujocoPlant::applyForce(int body, const Eigen::Vector3d& force, const Eigen::Vector3d& point_world) {

@@ -66,6 +66,16 @@ void RunOutput::appendLog(const ScenarioRun::Impl& run) {
   }
 }
 
+void RunOutput::writeSummary(const std::string& dir, const RunReport& report) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw ScenarioError("cannot create " + dir + ": " + ec.message());
+  writeMetricsJson(dir + "/metrics.json", report.metrics);
+  std::ofstream notes(dir + "/notes.txt");
+  if (!notes) throw ScenarioError("cannot write " + dir + "/notes.txt");
+  for (const auto& n : report.notes) notes << n << "\n";
+}
+
 void RunOutput::writeReport(const RunReport& report) const {
   writeMetricsJson(dir_ + "/metrics.json", report.metrics);
   std::ofstream notes(dir_ + "/notes.txt");

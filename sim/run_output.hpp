@@ -18,6 +18,8 @@ class RunOutput {
   explicit RunOutput(const std::string& dir);
   void appendLog(const ScenarioRun::Impl& run);     // the header before the first run's rows
   void writeReport(const RunReport& report) const;  // metrics.json, notes.txt
+  // The seeds' summary: DIR/metrics.json and DIR/notes.txt (no log; each seed has its own). Throws ScenarioError.
+  static void writeSummary(const std::string& dir, const RunReport& report);
 
  private:
   std::string dir_;

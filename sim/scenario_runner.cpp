@@ -2,6 +2,7 @@
 #include "compliant/sim/scenario_runner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "metrics/metric_families.hpp"
@@ -13,6 +14,11 @@ double RunReport::value(const std::string& name) const {
   for (const auto& m : metrics)
     if (m.first == name) return m.second;
   throw ScenarioError("metric '" + name + "' was not produced");
+}
+
+Worse RunReport::worseOf(const std::string& name) const {
+  const auto it = worse.find(name);
+  return it == worse.end() ? Worse::kHigher : it->second;
 }
 
 bool RunReport::has(const std::string& name) const {
@@ -58,8 +64,9 @@ RunReport runScenario(const Scenario& scenario, const RunnerOptions& options) {
   const std::vector<const VariantSpec*> runs = plannedRuns(scenario);
   std::unique_ptr<RunOutput> output;
   if (!options.out_dir.empty()) output = std::make_unique<RunOutput>(options.out_dir);
-  MetricSet metrics;
+  MetricSet metrics, always;
   RunTiming timing;
+  std::uint64_t lost = 0;
   Notes notes;
   RunProgress progress;
   progress.scenario = &scenario;
@@ -81,17 +88,89 @@ RunReport runScenario(const Scenario& scenario, const RunnerOptions& options) {
     timing.add(done);
     notes.insert(notes.end(), done.notes.begin(), done.notes.end());
     for (MetricFamily family : kFamilies) family(done, metrics, notes);
+    vibrationMetrics(done, always, notes);
+    lost += done.plant->lostCycles();
     if (output) output->appendLog(done);
   }
 
-  Metrics all = metrics.combined();
-  appendObserverRatios(all);
   RunReport report;
+  Metrics all = metrics.combined(&report.worse);
+  appendObserverRatios(all);
+  for (const auto& m : all)
+    if (m.first.rfind("observer_rmse_ratio_", 0) == 0) report.worse[m.first] = Worse::kLower;
   report.metrics = requested(scenario, all);
-  timing.appendTo(report.metrics, scenario.plant.control_period);
+  for (const auto& m : always.combined(&report.worse)) report.metrics.push_back(m);
+  timing.appendTo(report.metrics, scenario.plant.control_period, &report.worse);
+  report.metrics.emplace_back("lost_cycles", static_cast<double>(lost));
   report.notes = std::move(notes);
   if (output) output->writeReport(report);
   return report;
+}
+
+namespace {
+
+// The p-th percentile (linear interpolation) of v, taken in the direction bad for the metric: for a metric
+// where lower is worse, the value that 95 % of the seeds are no worse than is the 5th percentile.
+double percentileWorse(std::vector<double> v, double p, Worse worse) {
+  std::sort(v.begin(), v.end());
+  if (worse == Worse::kLower) p = 100.0 - p;
+  const double x = p / 100.0 * static_cast<double>(v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(std::floor(x));
+  const std::size_t j = std::min(i + 1, v.size() - 1);
+  return v[i] + (x - static_cast<double>(i)) * (v[j] - v[i]);
+}
+
+}  // namespace
+
+RunReport aggregateSeeds(const std::vector<RunReport>& per_seed) {
+  if (per_seed.empty()) throw ScenarioError("aggregateSeeds: no seeds");
+  RunReport out;
+  out.worse = per_seed.front().worse;
+  for (const auto& m : per_seed.front().metrics) {
+    std::vector<double> v;
+    for (const RunReport& r : per_seed)
+      if (r.has(m.first)) v.push_back(r.value(m.first));
+    const Worse w = per_seed.front().worseOf(m.first);
+    double mean = 0.0;
+    for (double x : v) mean += x;
+    mean /= static_cast<double>(v.size());
+    const double worst =
+        w == Worse::kLower ? *std::min_element(v.begin(), v.end()) : *std::max_element(v.begin(), v.end());
+    out.metrics.emplace_back(m.first, mean);
+    out.metrics.emplace_back(m.first + "_p95", percentileWorse(v, 95.0, w));
+    out.metrics.emplace_back(m.first + "_worst", worst);
+  }
+  out.metrics.emplace_back("seeds", static_cast<double>(per_seed.size()));
+  for (std::size_t k = 0; k < per_seed.size(); ++k)
+    for (const auto& n : per_seed[k].notes) out.notes.push_back("seed " + std::to_string(k + 1) + ": " + n);
+  return out;
+}
+
+RunReport runSeeds(const Scenario& scenario, int seeds, const RunnerOptions& options) {
+  if (seeds < 1) throw ScenarioError("--seeds: expected >= 1, got " + std::to_string(seeds));
+  std::vector<RunReport> reports;
+  for (int k = 1; k <= seeds; ++k) {
+    Scenario s = scenario;
+    s.plant.draw_seed = static_cast<std::uint32_t>(k);
+    s.plant.seed = scenario.plant.seed + 1000u * static_cast<std::uint32_t>(k - 1);
+    RunnerOptions o;
+    if (!options.out_dir.empty()) o.out_dir = options.out_dir + "/seed_" + std::to_string(k);
+    if (options.progress) {
+      o.progress = [&options, k, seeds](const RunProgress& p) {
+        RunProgress q = p;
+        q.seed = static_cast<std::size_t>(k);
+        q.seeds = static_cast<std::size_t>(seeds);
+        q.fraction = (static_cast<double>(k - 1) + p.fraction) / static_cast<double>(seeds);
+        options.progress(q);
+      };
+    }
+    reports.push_back(runScenario(s, o));
+  }
+  RunReport out = aggregateSeeds(reports);
+  if (!options.out_dir.empty()) {
+    RunOutput::writeSummary(options.out_dir, out);
+  }
+  return out;
 }
 
 }  // namespace compliant

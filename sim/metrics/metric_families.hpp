@@ -8,6 +8,7 @@
 //                      responses and a mirroring arm's follow error (mean)
 //   blending.cpp       torque steps and tool-error jumps around schedule events (max), rmse_mm_<label>
 //                      (pooled RMS per labelled segment)
+//   vibration.cpp      fast_torque_rms_nm: RMS of τ_J above 10 Hz (pooled RMS; every scenario reports it)
 //   timing.cpp         wall-clock figures and health counts over all runs (RunTiming)
 #pragma once
 
@@ -27,6 +28,7 @@ void trackingMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes)
 void pinInsertionMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void pushMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void blendingMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
+void vibrationMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 
 // Metrics of the combined ones: observer_rmse_ratio_<pd|pid> = rmse_mm_observer_off / rmse_mm_observer_<…>.
 void appendObserverRatios(Metrics& combined);
@@ -36,7 +38,8 @@ class RunTiming {
  public:
   void add(const ScenarioRun::Impl& run);
   // realtime_factor … plant_warnings (sim/scenario_runner.hpp lists them).
-  void appendTo(Metrics& out, double control_period) const;
+  // With `worse`, each one's bad direction goes there (realtime_factor: lower; simulated_s, runs: neither).
+  void appendTo(Metrics& out, double control_period, std::map<std::string, Worse>* worse = nullptr) const;
 
  private:
   std::vector<float> controller_us_, cycle_us_;  // every cycle [µs]

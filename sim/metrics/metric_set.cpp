@@ -9,30 +9,37 @@ namespace compliant {
 
 double rms(double sum_squares, double count) { return count > 0 ? std::sqrt(sum_squares / count) : 0.0; }
 
-MetricSet::Entry& MetricSet::entry(const std::string& name, OverRuns rule) {
+Worse defaultWorse(OverRuns rule) { return rule == OverRuns::kMin ? Worse::kLower : Worse::kHigher; }
+
+MetricSet::Entry& MetricSet::entry(const std::string& name, OverRuns rule, Worse worse) {
   for (Entry& e : entries_) {
     if (e.name != name) continue;
     if (e.rule != rule) throw std::logic_error("metric '" + name + "' recorded with two aggregation rules");
     return e;
   }
-  entries_.push_back(Entry{name, rule, {}, 0.0, 0.0});
+  entries_.push_back(Entry{name, rule, worse, {}, 0.0, 0.0});
   return entries_.back();
 }
 
 void MetricSet::add(const std::string& name, OverRuns rule, double value) {
+  add(name, rule, defaultWorse(rule), value);
+}
+
+void MetricSet::add(const std::string& name, OverRuns rule, Worse worse, double value) {
   if (rule == OverRuns::kPooledRms) throw std::logic_error("metric '" + name + "': pooled RMS takes addSquares");
-  entry(name, rule).values.push_back(value);
+  entry(name, rule, worse).values.push_back(value);
 }
 
 void MetricSet::addSquares(const std::string& name, double sum_squares, double count) {
-  Entry& e = entry(name, OverRuns::kPooledRms);
+  Entry& e = entry(name, OverRuns::kPooledRms, Worse::kHigher);
   e.sum_squares += sum_squares;
   e.count += count;
 }
 
-Metrics MetricSet::combined() const {
+Metrics MetricSet::combined(std::map<std::string, Worse>* worse) const {
   Metrics out;
   for (const Entry& e : entries_) {
+    if (worse) (*worse)[e.name] = e.worse;
     const std::vector<double>& v = e.values;
     double value = 0.0;
     switch (e.rule) {

@@ -27,8 +27,8 @@ void pinInsertionMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& no
   const double depth = run.samples.empty() ? 0.0 : run.samples.back().tip_depth;  // [m]
   const bool success = depth > s.pin.success_depth_mm * 1e-3;
   const double depth_mm = std::max(0.0, depth) * 1e3;
-  out.add("success_rate", OverRuns::kMean, success ? 1.0 : 0.0);
-  out.add("insertion_depth_mm", OverRuns::kMean, depth_mm);
+  out.add("success_rate", OverRuns::kMean, Worse::kLower, success ? 1.0 : 0.0);
+  out.add("insertion_depth_mm", OverRuns::kMean, Worse::kLower, depth_mm);
   out.add("min_insertion_depth_mm", OverRuns::kMin, depth_mm);
   out.add("max_contact_force_n", OverRuns::kMax, run.max_force);
   out.add("searches", OverRuns::kSum, run.pin->searched() ? 1.0 : 0.0);

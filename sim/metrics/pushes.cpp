@@ -46,8 +46,8 @@ void pushMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes&) {
   out.add("elbow_peak_displacement_mm", OverRuns::kMax, point_peak * 1e3);
   out.add("joint_return_error_rad", OverRuns::kMax, joint_return);
   if (run.expected_tool >= 0.0) {
-    out.add("expected_tool_deviation_mm", OverRuns::kMean, run.expected_tool * 1e3);
-    out.add("expected_elbow_displacement_mm", OverRuns::kMean, run.expected_point * 1e3);
+    out.add("expected_tool_deviation_mm", OverRuns::kMean, Worse::kNeither, run.expected_tool * 1e3);
+    out.add("expected_elbow_displacement_mm", OverRuns::kMean, Worse::kNeither, run.expected_point * 1e3);
   }
   // Expected spring deflection |F| / (dᵀ K_x d), with the arm's task stiffness (position block).
   const Eigen::Matrix3d K = arm.controller->activeGains().task_stiffness.topLeftCorner<3, 3>();
@@ -55,7 +55,8 @@ void pushMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes&) {
   if (f > 0) {
     const Eigen::Vector3d dir = arm.base.linear().transpose() * (ds.force / f);
     const double k = dir.dot(K * dir);
-    out.add("expected_deflection_mm", OverRuns::kMean, k > 0 ? f / k * 1e3 : std::numeric_limits<double>::infinity());
+    out.add("expected_deflection_mm", OverRuns::kMean, Worse::kNeither,
+            k > 0 ? f / k * 1e3 : std::numeric_limits<double>::infinity());
   }
   // Follow error of a mirroring arm: its tool vs its own commanded (mirrored) tool, after settle_time.
   for (std::size_t j = 0; j < run.arms.size(); ++j) {

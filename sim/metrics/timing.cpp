@@ -31,7 +31,15 @@ void RunTiming::add(const ScenarioRun::Impl& run) {
   plant_warnings_ += run.plant->warnings();
 }
 
-void RunTiming::appendTo(Metrics& out, double control_period) const {
+void RunTiming::appendTo(Metrics& out, double control_period, std::map<std::string, Worse>* worse) const {
+  if (worse) {
+    for (const char* name : {"controller_us_p50", "controller_us_p99", "cycle_us_p50", "cycle_us_p99",
+                             "physics_us_per_cycle", "loop_us_per_cycle", "controller_faults", "plant_warnings"})
+      (*worse)[name] = Worse::kHigher;
+    (*worse)["realtime_factor"] = Worse::kLower;
+    (*worse)["simulated_s"] = Worse::kNeither;
+    (*worse)["runs"] = Worse::kNeither;
+  }
   const double cycles = simulated_s_ / control_period;
   out.emplace_back("realtime_factor", wall_s_ > 0 ? simulated_s_ / wall_s_ : 0.0);
   out.emplace_back("controller_us_p50", percentile(controller_us_, 50.0));

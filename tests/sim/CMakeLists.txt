@@ -17,6 +17,9 @@ compliant_add_test(test_sim_allocations
 compliant_add_test(test_plant_flexible
   SOURCES test_plant_flexible.cpp
   DEPS compliant::sim LABELS unit)
+compliant_add_test(test_plant_realistic
+  SOURCES test_plant_realistic.cpp
+  DEPS compliant::sim LABELS unit)
 compliant_add_test(test_velocity_limits
   SOURCES test_velocity_limits.cpp test_limits_scenario.cpp
   DEPS compliant::sim LABELS unit)

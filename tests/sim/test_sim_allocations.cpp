@@ -24,9 +24,11 @@ struct Counted {
   std::unique_ptr<ScenarioRun> run;
   std::size_t allocations = 0;
 };
-Counted allocationsDuring(const std::string& name, std::size_t skip, std::size_t cycles) {
+Counted allocationsDuring(const std::string& name, std::size_t skip, std::size_t cycles,
+                          PlantPreset preset = PlantPreset::kIdeal) {
   Counted c;
   c.scenario = std::make_unique<Scenario>(test::loadRepoScenario(name));
+  if (preset != PlantPreset::kIdeal) applyPlantPreset(c.scenario->plant, preset);
   c.run = std::make_unique<ScenarioRun>(*c.scenario, 0);
   EXPECT_EQ(c.run->advance(skip), skip);
   std::size_t ran = 0;
@@ -67,6 +69,14 @@ TEST(SimulatedLoop, PinContactAndSearchAllocateNothing) {
   const Counted c = allocationsDuring("pin_insertion", 4000, 2000);
   EXPECT_EQ(c.allocations, 0u);
   EXPECT_GE(c.run->pinPhase(), 3);  // contact was detected: searching or inserting by now
+}
+
+TEST(SimulatedLoop, TheRealisticPlantAllocatesNothing) {
+  // The same pin cycles on the realistic plant: latency, jitter, lost cycles, sensor model, stiction,
+  // load-dependent friction, flexible joints.
+  const Counted c = allocationsDuring("pin_insertion", 4000, 2000, PlantPreset::kRealistic);
+  EXPECT_EQ(c.allocations, 0u);
+  EXPECT_GT(c.scenario->plant.lost_cycle_rate * 2000, 1.0);  // a couple of lost cycles among them
 }
 
 }  // namespace

@@ -83,7 +83,53 @@ struct PlantOptions {
   std::string flexible_model_path;
   Eigen::VectorXd joint_stiffness;       // K_s override (7) [N·m/rad]; empty = the MJCF's (4000 / 3500)
   Eigen::VectorXd joint_spring_damping;  // D_s override (7) [N·m·s/rad]; empty = the MJCF's
+
+  // ---- Realistic-plant effects (sim/README.md "The realistic plant"). Every default below is the ideal
+  // plant (exactly the behaviour before these existed); applyPlantPreset(kRealistic) sets the documented
+  // realistic values. Random draws: `draw_seed` (0 = `seed`) fixes the robot (mismatch, friction and
+  // stiffness variation, sensor offsets and drift rates); `seed` the noise, jitter and lost cycles.
+  std::string preset = "ideal";  // what the scenario file asked for (applyPlantPreset sets the fields)
+  std::uint32_t draw_seed = 0;
+  // Model mismatch, applied to the plant's mjModel at load (the controller's URDF never changes). Per moving
+  // link of each arm (the 7 bodies its joints move, and `gripper_bodies`): mass × (1 + U(±mass_variation)),
+  // COM moved uniformly within a ball of radius com_offset [m], each principal moment × (1 + U(±·)).
+  double mass_variation = 0.0;
+  double com_offset = 0.0;  // [m]
+  double inertia_variation = 0.0;
+  // Unmodelled cables/connectors: per link a point mass U(0, 2·cable_mass) [kg] within 40 mm of its COM.
+  double cable_mass = 0.0;
+  // The 2F-85 as base + two finger linkages (total mass kept, COM and inertia move); the controller keeps
+  // the lumped body of the URDF.
+  bool distributed_gripper = false;
+  std::vector<std::string> gripper_bodies = {"left_robotiq_2f85", "right_robotiq_2f85"};
+  double joint_stiffness_variation = 0.0;  // flexible: K_s × (1 + U(±·)) per joint
+  // The low-level loop.
+  int latency_cycles = 0;        // 0 or 1: a command written at cycle k acts from cycle k + latency_cycles
+  double period_jitter = 0.0;    // [s] each period lasts control_period + U(±period_jitter); time() shows it
+  double lost_cycle_rate = 0.0;  // probability that a written command never arrives (the actuator holds)
+  // Sensors.
+  double torque_offset_std = 0.0;   // [N·m] per-joint τ_J offset ~ N(0, σ²), drawn per robot
+  double torque_drift_std = 0.0;    // [N·m/s] per-joint linear drift rate ~ N(0, σ²), drawn per robot
+  double encoder_resolution = 0.0;  // [rad] quantum of the reported q; 0 = exact
+  double velocity_filter_hz = 0.0;  // > 0: q̇ = first-order low-pass of the encoder's difference quotient
+  // Friction (on top of coulomb / viscous / friction_scale / stribeck_velocity above).
+  bool stiction = false;                  // true: stick/slip with a bristle anchor (no creep below breakaway)
+  double breakaway_ratio = 1.0;           // F_s / F_c
+  double stribeck_decay_velocity = 0.02;  // [rad/s] of the exp(−(v/v_d)²) fall from F_s to F_c
+  double presliding = 5e-5;               // [rad] bristle deflection at breakaway: k_b = F_s / presliding
+  double stick_velocity = 1e-3;           // [rad/s] a slipping joint slower than this sticks again
+  double load_friction = 0.0;             // Coulomb and breakaway grow by load_friction·|τ_link|
+  double friction_variation = 0.0;        // per-joint × (1 + U(±·)) of F_c (and F_s) and, drawn apart, F_v
 };
+
+enum class PlantPreset { kIdeal, kRealistic };
+// "ideal" / "realistic" → the preset; throws SimError otherwise.
+PlantPreset plantPresetFromString(const std::string& name);
+// kIdeal: the realistic-effect fields back to their ideal defaults (flexible_joints false).
+// kRealistic: every effect on with its documented default (sim/README.md), flexible joints included.
+// Leaves model paths, period, seeds, noise σ and the mismatch knobs of the ideal plant (payloads,
+// friction_scale, coulomb, viscous, rotor_inertia, joint_stiffness overrides) alone.
+void applyPlantPreset(PlantOptions& options, PlantPreset preset);
 
 // The MJCF a PlantOptions loads: model_path, or its flexible variant when flexible_joints is set.
 std::string plantModelPath(const PlantOptions& options);
@@ -105,6 +151,17 @@ struct PlantArm {
   // Both: the dof the motor drives (n): dof_adr (rigid) or the rotor's dof (flexible).
   std::vector<int> motor_dof_adr;
   Eigen::VectorXd f_lin, c_lin;  // scratch (n): friction at v and its slope, this substep
+  // Realistic-plant state (all sized n at load; see PlantOptions).
+  Eigen::VectorXd u_cmd;                    // last command that arrived [N·m] (u = what acts this period)
+  Eigen::VectorXd u_next;                   // latency: the command that acts from the next period [N·m]
+  Eigen::VectorXd torque_offset;            // τ_J offset [N·m]
+  Eigen::VectorXd torque_drift;             // τ_J drift rate [N·m/s]
+  Eigen::VectorXd breakaway;                // F_s before the load part [N·m]
+  Eigen::VectorXd bristle_k, bristle_c;     // stiction anchor spring [N·m/rad] and damper [N·m·s/rad]
+  Eigen::VectorXd anchor;                   // stuck joint's anchor angle (motor coordinate) [rad]
+  std::vector<unsigned char> stuck, armed;  // stiction state per joint (armed: has slipped past 2·v_stick)
+  Eigen::VectorXd q_enc, dq_filt;           // encoder reading at the last period's end [rad], filtered q̇ [rad/s]
+  Eigen::VectorXd tau_load;                 // |τ_link| of the last period, for the load-dependent friction [N·m]
 };
 
 class MujocoPlant final : public HardwareInterface {
@@ -151,11 +208,17 @@ class MujocoPlant final : public HardwareInterface {
   const PlantArm& arm(std::size_t i) const { return arms_[i]; }
   int substeps() const { return substeps_; }
   bool flexible() const { return flexible_; }
+  const PlantOptions& options() const { return options_; }
+  std::uint64_t lostCycles() const { return lost_cycles_; }  // commands that never arrived
+  double lastPeriod() const { return last_period_; }         // [s] length of the last advance()
   std::uint64_t warnings() const;  // MuJoCo warnings raised so far (instability, bad qacc, …)
 
  private:
   void substep();
-  void configure();  // the constructor's work after the MJCF is loaded
+  void configure();                                         // the constructor's work after the MJCF is loaded
+  void perturbModel();                                      // the model-mismatch draws (configure)
+  void frictionStep(PlantArm& a, std::size_t j, double v);  // stiction model of one joint, one substep
+  void sampleSensors();                                     // encoder + velocity filter at the end of a period
 
   PlantOptions options_;
   mjModel* model_ = nullptr;
@@ -167,6 +230,12 @@ class MujocoPlant final : public HardwareInterface {
   bool flexible_ = false;
   std::mt19937 rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};
+  std::mt19937 loop_rng_;  // jitter and lost cycles (apart from the sensor noise: ideal runs keep theirs)
+  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+  double nominal_timestep_ = 0.001;  // [s] control_period / substeps
+  double last_period_ = 0.0;         // [s]
+  std::uint64_t lost_cycles_ = 0;
+  bool sensors_sampled_ = false;  // encoder / filter state valid (after reset)
 };
 
 // Default per-joint friction of a Gen3 arm (7 joints), gen3_parameters.md §3.3 ([MKT] code defaults).

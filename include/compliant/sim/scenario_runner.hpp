@@ -11,11 +11,18 @@
 //   physics and the hook (read → reference sources / followers → both controllers → write → fault log,
 //   CycleSample::compute_time); physics_us_per_cycle = the rest of the loop's wall time minus the hook,
 //   i.e. MuJoCo's advance(); loop_us_per_cycle = all of it; simulated_s, runs, controller_faults,
-//   plant_warnings.
+//   plant_warnings, lost_cycles (commands the realistic plant dropped). Before them, after the requested
+//   ones: fast_torque_rms_nm (RMS of τ_J above 10 Hz, sim/metrics/vibration.cpp), in every scenario.
+//
+// Seeds (runSeeds): N plant draws of one scenario, seed k = 1..N each a robot of its own (plant.draw_seed = k,
+// plant.seed = the file's + 1000·(k − 1) for the noise), DIR/seed_<k>/ each a full run's files, DIR/metrics.json
+// every metric's mean over the seeds under its own name, NAME_p95 (the 95th percentile in the direction bad
+// for it) and NAME_worst (the worst seed), and `seeds`.
 #pragma once
 
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,9 +34,10 @@ namespace compliant {
 
 struct RunProgress {
   const Scenario* scenario = nullptr;
-  std::size_t run = 0;    // 0-based index of the run in progress
-  std::size_t runs = 0;   // repetitions × variants
-  double fraction = 0.0;  // share of all runs' simulated time done, 0..1
+  std::size_t seed = 0, seeds = 0;  // runSeeds: the draw in progress (1-based) of how many; 0 otherwise
+  std::size_t run = 0;              // 0-based index of the run in progress
+  std::size_t runs = 0;             // repetitions × variants
+  double fraction = 0.0;            // share of all runs' simulated time done, 0..1
 };
 
 struct RunnerOptions {
@@ -40,8 +48,14 @@ struct RunnerOptions {
 
 using Metrics = std::vector<std::pair<std::string, double>>;
 
+// The direction that is bad for a metric: what NAME_worst picks over seeds (kNeither: a prediction or a count
+// of the set-up; its "worst" is the largest).
+enum class Worse { kHigher, kLower, kNeither };
+
 struct RunReport {
-  Metrics metrics;                              // in output order
+  Metrics metrics;                     // in output order
+  std::map<std::string, Worse> worse;  // per metric name; missing = kHigher
+  Worse worseOf(const std::string& name) const;
   std::vector<std::string> notes;               // human-readable remarks (per-run outcomes)
   double value(const std::string& name) const;  // throws ScenarioError if absent
   bool has(const std::string& name) const;
@@ -49,6 +63,11 @@ struct RunReport {
 
 // Throws ScenarioError (scenario, output files), ConfigError / ModelError (controller set-up), SimError (plant).
 RunReport runScenario(const Scenario& scenario, const RunnerOptions& options);
+
+// N plant draws (see the top of this file). Throws what runScenario throws; ScenarioError for seeds < 1.
+RunReport runSeeds(const Scenario& scenario, int seeds, const RunnerOptions& options);
+// Over per-seed reports (same metrics): mean under NAME, NAME_p95, NAME_worst, then `seeds`.
+RunReport aggregateSeeds(const std::vector<RunReport>& per_seed);
 
 // Writes `metrics` as one flat JSON object (non-finite values as null).
 void writeMetricsJson(const std::string& path, const Metrics& metrics);

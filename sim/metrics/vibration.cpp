@@ -1,0 +1,81 @@
+// Vibration: fast_torque_rms_nm, the RMS of the joint-torque sensor signal τ_J above 10 Hz, over every joint
+// of the recorded arms. A sustained oscillation (a ringing joint spring, a limit cycle of the observer) shows
+// here; the tracking itself (≤ a few Hz) and the gravity load do not.
+//
+// Each joint's τ_J series (one sample per cycle) goes through a second-order Butterworth high-pass at 10 Hz
+// (bilinear transform at the control period), forward and then backward (zero phase, fourth order in
+// effect); the first and last 0.5 s of the run are left out (the filter's start and end transients, and the
+// run's own start). Pooled over runs.
+#include <cmath>
+#include <vector>
+
+#include "metrics/metric_families.hpp"
+
+namespace compliant {
+
+namespace {
+
+constexpr double kCutoffHz = 10.0;
+constexpr double kEdgeS = 0.5;  // left out at either end [s]
+
+struct Biquad {
+  double b0, b1, b2, a1, a2;  // y = b0 x + b1 x1 + b2 x2 − a1 y1 − a2 y2
+};
+
+Biquad butterworthHighPass(double fc, double dt) {
+  const double k = std::tan(M_PI * fc * dt);
+  const double q = 1.0 / std::sqrt(2.0);
+  const double norm = 1.0 / (1.0 + k / q + k * k);
+  Biquad f;
+  f.b0 = norm;
+  f.b1 = -2.0 * norm;
+  f.b2 = norm;
+  f.a1 = 2.0 * (k * k - 1.0) * norm;
+  f.a2 = (1.0 - k / q + k * k) * norm;
+  return f;
+}
+
+// In place, forward then backward.
+void filtFilt(const Biquad& f, std::vector<double>& x) {
+  const auto pass = [&f](std::vector<double>& v, bool forward) {
+    double x1 = 0, x2 = 0, y1 = 0, y2 = 0;
+    const std::size_t n = v.size();
+    if (n == 0) return;
+    // Start from the first sample as a steady state (a high-pass settles at 0 for a constant input).
+    x1 = x2 = forward ? v.front() : v.back();
+    for (std::size_t i = 0; i < n; ++i) {
+      double& xi = v[forward ? i : n - 1 - i];
+      const double y = f.b0 * xi + f.b1 * x1 + f.b2 * x2 - f.a1 * y1 - f.a2 * y2;
+      x2 = x1;
+      x1 = xi;
+      y2 = y1;
+      y1 = y;
+      xi = y;
+    }
+  };
+  pass(x, true);
+  pass(x, false);
+}
+
+}  // namespace
+
+void vibrationMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes&) {
+  const std::size_t n = run.samples.size();
+  const double dt = run.s.plant.control_period;
+  const std::size_t edge = static_cast<std::size_t>(kEdgeS / dt);
+  if (n <= 2 * edge + 1 || run.recordedArms() == 0) return;
+  const Biquad f = butterworthHighPass(kCutoffHz, dt);
+  std::vector<double> x(n);
+  double sum2 = 0.0, count = 0.0;
+  for (std::size_t i = 0; i < run.recordedArms(); ++i) {
+    for (int j = 0; j < kSimArmJoints; ++j) {
+      for (std::size_t k = 0; k < n; ++k) x[k] = run.samples[k].arm[i].tau_J[j];
+      filtFilt(f, x);
+      for (std::size_t k = edge; k + edge < n; ++k) sum2 += x[k] * x[k];
+      count += static_cast<double>(n - 2 * edge);
+    }
+  }
+  out.addSquares("fast_torque_rms_nm", sum2, count);
+}
+
+}  // namespace compliant

@@ -1,0 +1,386 @@
+// The realistic plant's effects (PlantOptions, applyPlantPreset; sim/README.md "The realistic plant"), one
+// property each, every one on a plant that differs from the ideal one only in that effect, so each test fails
+// with its effect switched off:
+//   latency, jitter, lost cycles, torque offset + drift, encoder quantisation, differentiated + filtered
+//   velocity, stiction (no creep below breakaway, motion above), load-dependent friction, per-joint
+//   friction and stiffness variation, model mismatch (mass, COM, inertia, cables, distributed gripper),
+//   the presets and their scenario keys, and the seeds' aggregation (mean / p95 / worst in the bad direction).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <vector>
+
+#include "compliant/sim/scenario_runner.hpp"
+#include "support/frank_plant.hpp"
+
+namespace compliant {
+namespace {
+
+using test::FrankPlant;
+
+// Rigid plant, no friction, no noise: the effect under test is the only thing between command and motion.
+PlantOptions quietRigid() {
+  PlantOptions po = test::frankPlantOptions();
+  po.coulomb = Eigen::VectorXd::Zero(7);
+  po.viscous = Eigen::VectorXd::Zero(7);
+  return po;
+}
+
+// u = what holds each arm where it is now (MuJoCo's bias forces at the link dofs) [N·m].
+std::vector<Eigen::VectorXd> holding(const MujocoPlant& p) {
+  std::vector<Eigen::VectorXd> u(2, Eigen::VectorXd(7));
+  for (std::size_t i = 0; i < 2; ++i)
+    for (int j = 0; j < 7; ++j) u[i][j] = p.data()->qfrc_bias[p.arm(i).dof_adr[static_cast<std::size_t>(j)]];
+  return u;
+}
+
+// Velocity change of left joint 4 over one period under `u` [rad/s] (exact MuJoCo q̇).
+double dqChange(MujocoPlant& p, const std::vector<Eigen::VectorXd>& u) {
+  const int d = p.arm(0).dof_adr[3];
+  const double before = p.data()->qvel[d];
+  p.write(u);
+  p.advance(0.001);
+  return p.data()->qvel[d] - before;
+}
+
+// A 5 N·m step on left J4 written at cycle k acts in period k (no latency) or only from k + 1 (latency 1).
+double stepResponse(int latency, double& next_period) {
+  PlantOptions po = quietRigid();
+  po.latency_cycles = latency;
+  FrankPlant f(po);
+  MujocoPlant& p = *f.plant;
+  for (int k = 0; k < 3; ++k) dqChange(p, holding(p));  // the arm held still, pipeline full
+  std::vector<Eigen::VectorXd> u = holding(p);
+  u[0][3] += 5.0;
+  const double first = dqChange(p, u);
+  u = holding(p);
+  u[0][3] += 5.0;
+  next_period = dqChange(p, u);
+  return first;
+}
+
+TEST(PlantRealistic, LatencyTheCommandOfCycleKActsFromKPlusOne) {
+  double next0 = 0.0, next1 = 0.0;
+  const double first0 = stepResponse(0, next0), first1 = stepResponse(1, next1);
+  // ≈ 5 N·m / (M + B) · 1 ms of acceleration: the step shows at once without latency, a period later with it.
+  EXPECT_GT(std::abs(first0), 2e-3);
+  EXPECT_LT(std::abs(first1), 1e-5);
+  EXPECT_GT(std::abs(next1), 2e-3);
+  EXPECT_NEAR(next1, first0, 0.05 * std::abs(first0));
+}
+
+TEST(PlantRealistic, PeriodJitterShowsInThePlantClock) {
+  PlantOptions po = quietRigid();
+  po.period_jitter = 50e-6;
+  FrankPlant f(po);
+  MujocoPlant& p = *f.plant;
+  double t = p.time(), lo = 1.0, hi = 0.0, sum = 0.0;
+  const int n = 2000;
+  for (int k = 0; k < n; ++k) {
+    p.write(holding(p));
+    p.advance(0.001);
+    const double dt = p.time() - t;
+    t = p.time();
+    EXPECT_NEAR(p.lastPeriod(), dt, 1e-12);
+    lo = std::min(lo, dt);
+    hi = std::max(hi, dt);
+    sum += dt;
+  }
+  EXPECT_GE(lo, 0.001 - 50e-6 - 1e-12);
+  EXPECT_LE(hi, 0.001 + 50e-6 + 1e-12);
+  EXPECT_GT(hi - lo, 80e-6);          // it varies (uniform ±50 µs)
+  EXPECT_NEAR(sum / n, 0.001, 3e-6);  // around the nominal period
+}
+
+TEST(PlantRealistic, ALostCycleLeavesTheActuatorOnTheLastCommand) {
+  PlantOptions po = quietRigid();
+  po.lost_cycle_rate = 0.3;
+  FrankPlant f(po);
+  MujocoPlant& p = *f.plant;
+  std::size_t held = 0, lost_before = 0;
+  Eigen::VectorXd last = p.arm(0).u;
+  for (int k = 0; k < 500; ++k) {
+    std::vector<Eigen::VectorXd> u = holding(p);
+    u[0][0] += 0.001 * k;  // every command differs
+    ASSERT_TRUE(p.write(u));
+    p.advance(0.001);
+    if (p.lostCycles() > lost_before) {
+      EXPECT_EQ(p.arm(0).u, last);  // the actuator held the previous one
+      ++held;
+    } else {
+      EXPECT_EQ(p.arm(0).u, u[0]);
+    }
+    lost_before = p.lostCycles();
+    last = p.arm(0).u;
+  }
+  EXPECT_NEAR(static_cast<double>(held) / 500.0, 0.3, 0.07);
+}
+
+TEST(PlantRealistic, TorqueSensorOffsetAndDriftPerJoint) {
+  PlantOptions po = quietRigid();
+  FrankPlant ideal(po);
+  po.torque_offset_std = 0.3;
+  po.torque_drift_std = 0.01;
+  FrankPlant biased(po);
+  for (int k = 0; k < 2000; ++k) {  // the same commands on both
+    for (FrankPlant* f : {&ideal, &biased}) {
+      f->plant->write(holding(*f->plant));
+      f->plant->advance(0.001);
+    }
+  }
+  const std::vector<JointState> a = ideal.read(), b = biased.read();
+  const double t = biased.plant->time();
+  for (std::size_t i = 0; i < 2; ++i) {
+    const PlantArm& arm = biased.plant->arm(i);
+    for (int j = 0; j < 7; ++j) {
+      EXPECT_NEAR(b[i].tau_J[j] - a[i].tau_J[j], arm.torque_offset[j] + arm.torque_drift[j] * t, 1e-9);
+      EXPECT_NEAR(b[i].q[j], a[i].q[j], 1e-12);  // the sensor's error, not the arm's motion
+    }
+    EXPECT_GT(arm.torque_offset.cwiseAbs().maxCoeff(), 0.05);
+    EXPECT_GT(arm.torque_drift.cwiseAbs().maxCoeff(), 1e-3);
+    EXPECT_NE(arm.torque_offset[0], arm.torque_offset[1]);
+  }
+  // Drawn per robot: another draw seed, other offsets.
+  po.draw_seed = 77;
+  FrankPlant other(po);
+  EXPECT_NE(other.plant->arm(0).torque_offset, biased.plant->arm(0).torque_offset);
+}
+
+TEST(PlantRealistic, EncoderQuantisesTheAngleAndTheVelocityIsItsFilteredDifference) {
+  PlantOptions po = quietRigid();
+  po.encoder_resolution = 2.0 * M_PI / 262144.0;
+  po.velocity_filter_hz = 100.0;
+  FrankPlant f(po);
+  MujocoPlant& p = *f.plant;
+  const double res = po.encoder_resolution, alpha = 1.0 - std::exp(-2.0 * M_PI * 100.0 * 0.001);
+  std::vector<JointState> s = f.read();
+  Eigen::VectorXd q_prev = s[0].q, dq_model = s[0].dq;
+  double worst_filter = 0.0, worst_exact = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    std::vector<Eigen::VectorXd> u = holding(p);
+    for (int j = 0; j < 7; ++j) u[0][j] += (j < 4 ? 3.0 : 0.5) * std::sin(0.02 * k + j);
+    p.write(u);
+    p.advance(0.001);
+    s = f.read();
+    for (int j = 0; j < 7; ++j) {
+      const double q = p.data()->qpos[p.arm(0).qpos_adr[static_cast<std::size_t>(j)]];
+      EXPECT_NEAR(std::remainder(s[0].q[j], res), 0.0, 1e-9 * res + 1e-15);  // a whole number of counts
+      EXPECT_LE(std::abs(s[0].q[j] - q), 0.5 * res + 1e-15);
+    }
+    // The reported q̇: first-order low-pass (100 Hz) of the encoder's difference quotient.
+    dq_model += alpha * ((s[0].q - q_prev) / 0.001 - dq_model);
+    q_prev = s[0].q;
+    worst_filter = std::max(worst_filter, (s[0].dq - dq_model).cwiseAbs().maxCoeff());
+    for (int j = 0; j < 7; ++j)
+      worst_exact =
+          std::max(worst_exact, std::abs(s[0].dq[j] - p.data()->qvel[p.arm(0).dof_adr[static_cast<std::size_t>(j)]]));
+  }
+  EXPECT_LT(worst_filter, 1e-9);
+  EXPECT_GT(worst_exact, 1e-3);  // not MuJoCo's q̇
+}
+
+// Left joint `j` (rigid plant, arm held at its bias forces) with `extra` N·m on top, ramped in over 0.2 s,
+// for `T` s. Returns how far it moved from 0.4 s (the ramp and the bristle's transient over) to T [rad];
+// `moved_total` from the start.
+double creep(const PlantOptions& po, int j, double extra, double T, double* moved_total = nullptr) {
+  FrankPlant f(po);
+  MujocoPlant& p = *f.plant;
+  const int qa = p.arm(0).qpos_adr[static_cast<std::size_t>(j)];
+  const double q0 = p.data()->qpos[qa];
+  double q_ref = q0;
+  const int n = static_cast<int>(T / 0.001);
+  for (int k = 0; k < n; ++k) {
+    std::vector<Eigen::VectorXd> u = holding(p);
+    u[0][j] += extra * std::min(1.0, k / 200.0);
+    p.write(u);
+    p.advance(0.001);
+    if (k == 399) q_ref = p.data()->qpos[qa];
+  }
+  if (moved_total) *moved_total = p.data()->qpos[qa] - q0;
+  EXPECT_EQ(p.warnings(), 0u);
+  return p.data()->qpos[qa] - q_ref;
+}
+
+TEST(PlantRealistic, StictionHoldsBelowBreakawayWithoutCreep) {
+  PlantOptions po = test::frankPlantOptions();  // the Gen3 friction, J1 F_c = 3 N·m
+  po.breakaway_ratio = 1.5;                     // F_s = 4.5 N·m
+  const double below = 0.8 * 4.5;               // above F_c, below F_s
+  const double smooth = creep(po, 0, below, 1.5);
+  po.stiction = true;
+  double total = 0.0;
+  const double stuck = creep(po, 0, below, 1.5, &total);
+  EXPECT_GT(std::abs(smooth), 0.1);                         // the smooth tanh model slides (F > F_c)
+  EXPECT_LT(std::abs(stuck), 1e-9);                         // stuck: no creep over the last 1.1 s
+  EXPECT_LT(std::abs(total), 1.1 * po.presliding);          // only the bristle's pre-sliding deflection
+  EXPECT_GT(std::abs(creep(po, 0, 1.3 * 4.5, 0.6)), 0.01);  // above breakaway it moves
+}
+
+TEST(PlantRealistic, FrictionGrowsWithTheTransmittedTorque) {
+  // The most loaded of left J1-J4: with 5 % of its load added to F_s, a torque above the unloaded breakaway
+  // holds; without the load part the same torque breaks it away.
+  PlantOptions po = test::frankPlantOptions();
+  po.stiction = true;
+  po.breakaway_ratio = 1.2;  // F_s = 3.6 N·m
+  po.load_friction = 0.05;
+  FrankPlant probe(po);
+  int j = 0;
+  double load = 0.0;
+  for (int c = 0; c < 4; ++c) {
+    const double g = std::abs(probe.plant->data()->qfrc_bias[probe.plant->arm(0).dof_adr[static_cast<std::size_t>(c)]]);
+    if (g > load) load = g, j = c;
+  }
+  ASSERT_GT(load, 4.0);
+  const double extra = 3.6 + 0.6 * 0.05 * load;
+  EXPECT_LT(std::abs(creep(po, j, extra, 0.8)), 1e-9);
+  po.load_friction = 0.0;
+  EXPECT_GT(std::abs(creep(po, j, extra, 0.8)), 1e-3);
+}
+
+TEST(PlantRealistic, FrictionAndJointStiffnessVaryPerJointAndSeed) {
+  PlantOptions po = test::frankPlantOptions();
+  po.flexible_joints = true;
+  const FrankPlant nominal(po);
+  po.friction_variation = 0.2;
+  po.joint_stiffness_variation = 0.25;
+  const FrankPlant varied(po);
+  po.draw_seed = 5;
+  const FrankPlant other(po);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const PlantArm &a = nominal.plant->arm(i), &b = varied.plant->arm(i);
+    const Eigen::VectorXd rc = b.coulomb.cwiseQuotient(a.coulomb), rv = b.viscous.cwiseQuotient(a.viscous);
+    const Eigen::VectorXd rk = b.stiffness.cwiseQuotient(a.stiffness);
+    EXPECT_LE((rc.array() - 1.0).abs().maxCoeff(), 0.2 + 1e-12);
+    EXPECT_LE((rv.array() - 1.0).abs().maxCoeff(), 0.2 + 1e-12);
+    EXPECT_LE((rk.array() - 1.0).abs().maxCoeff(), 0.25 + 1e-12);
+    EXPECT_GT(rc.maxCoeff() - rc.minCoeff(), 0.05);
+    EXPECT_GT(rk.maxCoeff() - rk.minCoeff(), 0.05);
+    for (std::size_t j = 0; j < 7; ++j)  // the MJCF spring the physics uses is the drawn one
+      EXPECT_DOUBLE_EQ(varied.plant->model()->tendon_stiffness[b.tendon_id[j]], b.stiffness[j]);
+  }
+  EXPECT_NE(other.plant->arm(0).coulomb, varied.plant->arm(0).coulomb);
+}
+
+TEST(PlantRealistic, ModelMismatchPerturbsThePlantsInertialsOnly) {
+  PlantOptions po = test::frankPlantOptions();
+  const FrankPlant ideal(po);
+  po.mass_variation = 0.10;
+  po.com_offset = 0.010;
+  po.inertia_variation = 0.20;
+  const FrankPlant perturbed(po);
+  const mjModel *m0 = ideal.plant->model(), *m1 = perturbed.plant->model();
+  double lo = 1.0, hi = 1.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (int jid : perturbed.plant->arm(i).joint_id) {
+      const int b = m1->jnt_bodyid[jid];
+      const double r = m1->body_mass[b] / m0->body_mass[b];
+      lo = std::min(lo, r);
+      hi = std::max(hi, r);
+      const Eigen::Vector3d dc = Eigen::Vector3d(m1->body_ipos + 3 * b) - Eigen::Vector3d(m0->body_ipos + 3 * b);
+      EXPECT_LE(dc.norm(), 0.010 + 1e-12);
+      for (int k = 0; k < 3; ++k) {
+        const double ri = m1->body_inertia[3 * b + k] / m0->body_inertia[3 * b + k];
+        EXPECT_GE(ri, 0.9 * 0.8 - 1e-12);
+        EXPECT_LE(ri, 1.1 * 1.2 + 1e-12);
+      }
+    }
+  }
+  EXPECT_GE(lo, 0.9 - 1e-12);
+  EXPECT_LE(hi, 1.1 + 1e-12);
+  EXPECT_GT(hi - lo, 0.05);
+  // The controller's model (URDF) is unchanged: its gravity now differs from the plant's.
+  const std::vector<JointState> s = perturbed.read();
+  const std::vector<Eigen::VectorXd> g = perturbed.gravity(s);
+  double worst = 0.0;
+  for (int j = 0; j < 7; ++j)
+    worst = std::max(worst, std::abs(g[0][j] - perturbed.plant->data()->qfrc_bias[perturbed.plant->arm(0).dof_adr[j]]));
+  EXPECT_GT(worst, 0.03);  // [N·m]
+}
+
+TEST(PlantRealistic, CablesAddMassAndTheGripperIsDistributed) {
+  PlantOptions po = test::frankPlantOptions();
+  const FrankPlant ideal(po);
+  po.distributed_gripper = true;
+  po.cable_mass = 0.03;  // on the joints' bodies only, not on the gripper's
+  const FrankPlant real(po);
+  const int b = real.plant->bodyId("left_robotiq_2f85");
+  const mjModel *m0 = ideal.plant->model(), *m1 = real.plant->model();
+  EXPECT_NEAR(m1->body_mass[b], m0->body_mass[b], 1e-12);  // same total, redistributed
+  // Base 0.7776 kg at z 0.0355 plus 2 × 0.0612 kg at z 0.095: the COM moves 8.1 mm out along z.
+  EXPECT_NEAR(m1->body_ipos[3 * b + 2] - m0->body_ipos[3 * b + 2], 2 * 0.0612 * (0.095 - 0.0354675) / 0.9, 1e-6);
+  double added = 0.0;
+  for (int jid : real.plant->arm(0).joint_id) {
+    const int lb = m1->jnt_bodyid[jid];
+    const double dm = m1->body_mass[lb] - m0->body_mass[lb];
+    EXPECT_GE(dm, 0.0);
+    EXPECT_LE(dm, 0.06 + 1e-12);
+    added += dm;
+  }
+  EXPECT_GT(added, 0.05);
+  EXPECT_LT(added, 0.42);
+}
+
+TEST(PlantRealistic, PresetsSetEveryEffectAndIdealIsTheDefault) {
+  PlantOptions o;
+  const PlantOptions ideal = o;
+  applyPlantPreset(o, PlantPreset::kRealistic);
+  EXPECT_TRUE(o.flexible_joints);
+  EXPECT_TRUE(o.stiction);
+  EXPECT_EQ(o.latency_cycles, 1);
+  EXPECT_GT(o.period_jitter, 0.0);
+  EXPECT_GT(o.lost_cycle_rate, 0.0);
+  EXPECT_GT(o.torque_offset_std, 0.0);
+  EXPECT_GT(o.encoder_resolution, 0.0);
+  EXPECT_GT(o.velocity_filter_hz, 0.0);
+  EXPECT_GT(o.mass_variation, 0.0);
+  EXPECT_TRUE(o.distributed_gripper);
+  EXPECT_GT(o.friction_variation, 0.0);
+  applyPlantPreset(o, PlantPreset::kIdeal);
+  EXPECT_FALSE(o.flexible_joints);
+  EXPECT_FALSE(o.stiction);
+  EXPECT_EQ(o.latency_cycles, ideal.latency_cycles);
+  EXPECT_EQ(o.lost_cycle_rate, ideal.lost_cycle_rate);
+  EXPECT_EQ(o.mass_variation, ideal.mass_variation);
+  EXPECT_THROW(plantPresetFromString("sceptical"), SimError);
+}
+
+TEST(PlantRealistic, ScenarioKeysOverrideThePreset) {
+  const std::string path = ::testing::TempDir() + "/plant_preset.yaml";
+  {
+    std::ofstream f(path);
+    f << "name: t\nduration: 0.1\nplant:\n  preset: realistic\n  latency_cycles: 0\n  period_jitter_us: 20\n"
+         "  com_offset_mm: 5\n";
+  }
+  const Scenario s = loadScenario(path, test::repoRoot());
+  EXPECT_EQ(s.plant.preset, "realistic");
+  EXPECT_TRUE(s.plant.flexible_joints);
+  EXPECT_EQ(s.plant.latency_cycles, 0);
+  EXPECT_DOUBLE_EQ(s.plant.period_jitter, 20e-6);
+  EXPECT_DOUBLE_EQ(s.plant.com_offset, 0.005);
+  EXPECT_TRUE(s.plant.stiction);
+  {
+    std::ofstream f(path);
+    f << "name: t\nduration: 0.1\nplant:\n  preset: honest\n";
+  }
+  EXPECT_THROW(loadScenario(path, test::repoRoot()), ScenarioError);
+}
+
+TEST(PlantRealistic, SeedsAggregateMeanP95AndWorstInTheBadDirection) {
+  std::vector<RunReport> seeds(20);
+  for (int k = 0; k < 20; ++k) {
+    seeds[k].metrics = {{"success_rate", k == 3 ? 0.5 : 1.0}, {"rmse_cm_z", 0.1 * (k + 1)}, {"runs", 2.0}};
+    seeds[k].worse = {{"success_rate", Worse::kLower}, {"runs", Worse::kNeither}};
+  }
+  const RunReport r = aggregateSeeds(seeds);
+  EXPECT_DOUBLE_EQ(r.value("seeds"), 20.0);
+  EXPECT_NEAR(r.value("success_rate"), (19 + 0.5) / 20.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.value("success_rate_worst"), 0.5);
+  EXPECT_NEAR(r.value("rmse_cm_z"), 0.1 * 10.5, 1e-12);
+  EXPECT_DOUBLE_EQ(r.value("rmse_cm_z_worst"), 2.0);
+  EXPECT_NEAR(r.value("rmse_cm_z_p95"), 0.1 + 0.95 * 19 * 0.1, 1e-12);  // higher is worse: the 95th percentile
+  EXPECT_NEAR(r.value("success_rate_p95"), 0.975, 1e-12);  // lower is worse: the 5th (0.5 and 1.0 interpolated)
+  EXPECT_DOUBLE_EQ(r.value("runs_worst"), 2.0);
+}
+
+}  // namespace
+}  // namespace compliant
