@@ -273,10 +273,7 @@ void ArmRuntime::adoptSource(const JointState& state, double t) {
 
 void ArmRuntime::noteMotion(CommandStatus s) {
   status_.last_motion_status = s;
-  if (s == CommandStatus::kRejectedNotValidated || s == CommandStatus::kRejectedShape ||
-      s == CommandStatus::kRejectedAllInPast || s == CommandStatus::kRejectedInvalid) {
-    ++status_.commands_rejected;
-  }
+  if (isRejection(s)) ++status_.commands_rejected;
 }
 
 void ArmRuntime::applyCommands(const JointState& state, double t) {

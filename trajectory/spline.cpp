@@ -71,6 +71,16 @@ Polynomial fitSegment(SplineKind kind, const KnotState& s0, const KnotState& s1,
   return poly;
 }
 
+SplinePeaks splinePeaks(const Polynomial& poly, int samples) {
+  SplinePeaks peaks;
+  for (int k = 0; k <= samples; ++k) {
+    const KnotState s = poly.evaluate(poly.duration * k / samples);
+    peaks.velocity = std::max(peaks.velocity, std::abs(s.v));
+    peaks.acceleration = std::max(peaks.acceleration, std::abs(s.a));
+  }
+  return peaks;
+}
+
 Polynomial fitStopToRest(const KnotState& s0, double T) {
   if (!(T > 0.0)) return holdPolynomial(s0.p);
   // v(τ) = v0 + a0 τ + b2 τ² + b3 τ³ with v(T) = 0, v'(T) = 0; p = ∫v.

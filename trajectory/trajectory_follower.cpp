@@ -17,6 +17,36 @@ constexpr double kTimeEpsilon = 1e-9;
 
 bool finite(double x) { return std::isfinite(x); }
 
+KnotState knotOf(const TrajectoryBuffer& b, std::size_t j, std::size_t k) {
+  const auto jj = static_cast<Eigen::Index>(j), kk = static_cast<Eigen::Index>(k);
+  KnotState s;
+  s.p = b.positions(jj, kk);
+  if (b.kind != SplineKind::kLinear) s.v = b.velocities(jj, kk);
+  if (b.kind == SplineKind::kQuintic) s.a = b.accelerations(jj, kk);
+  return s;
+}
+
+// The first point of `b` (points at start + time_from_start) after t_eff: where the join segment ends.
+std::size_t firstRemaining(const TrajectoryBuffer& b, double start, double t_eff) {
+  std::size_t k = 0;
+  while (k + 1 < b.num_points && start + b.time_from_start[static_cast<Eigen::Index>(k)] <= t_eff + kTimeEpsilon) ++k;
+  return k;
+}
+
+// End state of the join of joint j: point k, with (for linear trajectories, which carry no velocity) the
+// slope of the segment that follows it, so the join is C1 there.
+KnotState joinTarget(const TrajectoryBuffer& b, std::size_t j, std::size_t k) {
+  KnotState s = knotOf(b, j, k);
+  if (b.kind == SplineKind::kLinear && k + 1 < b.num_points) {
+    const auto jj = static_cast<Eigen::Index>(j), kk = static_cast<Eigen::Index>(k);
+    s.v = (b.positions(jj, kk + 1) - b.positions(jj, kk)) / (b.time_from_start[kk + 1] - b.time_from_start[kk]);
+  }
+  return s;
+}
+
+// The multiple of 2π that brings position p of a continuous joint within π of `from` (the short way).
+double shortWayShift(double from, double p) { return kTwoPi * std::round((from - p) / kTwoPi); }
+
 }  // namespace
 
 // Tables in enum order (the static_asserts catch a new enumerator without a name).
@@ -27,10 +57,25 @@ const char* toString(CommandStatus s) {
                                            "rejected: buffer not validated by prepare()",
                                            "rejected: shape mismatch",
                                            "rejected: all points in the past",
-                                           "rejected: invalid values"};
-  static_assert(std::size(kNames) == static_cast<std::size_t>(CommandStatus::kRejectedInvalid) + 1);
+                                           "rejected: invalid values",
+                                           "rejected: the join to the first point exceeds the limits"};
+  static_assert(std::size(kNames) == static_cast<std::size_t>(CommandStatus::kRejectedLimits) + 1);
   const auto i = static_cast<std::size_t>(s);
   return i < std::size(kNames) ? kNames[i] : "unknown";
+}
+
+bool isRejection(CommandStatus s) {
+  switch (s) {
+    case CommandStatus::kAccepted:
+    case CommandStatus::kQueued:
+    case CommandStatus::kStopping: return false;
+    case CommandStatus::kRejectedNotValidated:
+    case CommandStatus::kRejectedShape:
+    case CommandStatus::kRejectedAllInPast:
+    case CommandStatus::kRejectedInvalid:
+    case CommandStatus::kRejectedLimits: return true;
+  }
+  return true;
 }
 
 const char* toString(FollowerMode m) {
@@ -113,6 +158,7 @@ bool TrajectoryFollower::copyPlanFrom(const TrajectoryFollower& o) {
   active_.copyFrom(o.active_);
   pending_.copyFrom(o.pending_);
   has_pending_ = o.has_pending_;
+  pending_delay_ = o.pending_delay_;
   abs_time_ = o.abs_time_;
   first_ = o.first_;
   t0_ = o.t0_;
@@ -154,29 +200,6 @@ void TrajectoryFollower::reset(const Eigen::Ref<const Eigen::VectorXd>& q, doubl
   rejection_[0] = '\0';
 }
 
-KnotState TrajectoryFollower::knot(std::size_t j, std::size_t k) const {
-  const auto jj = static_cast<Eigen::Index>(j), kk = static_cast<Eigen::Index>(k);
-  KnotState s;
-  s.p = active_.positions(jj, kk);
-  if (active_.kind != SplineKind::kLinear) s.v = active_.velocities(jj, kk);
-  if (active_.kind == SplineKind::kQuintic) s.a = active_.accelerations(jj, kk);
-  return s;
-}
-
-// End state of the join segment of joint j: the first remaining point, with (for linear trajectories,
-// which carry no velocity) the slope of the segment that follows it, so the join is C1 there.
-KnotState TrajectoryFollower::firstTarget(std::size_t j) const {
-  KnotState s = knot(j, first_);
-  if (active_.kind == SplineKind::kLinear) {
-    const std::size_t k = first_;
-    if (k + 1 < active_.num_points) {
-      const auto jj = static_cast<Eigen::Index>(j), kk = static_cast<Eigen::Index>(k);
-      s.v = (active_.positions(jj, kk + 1) - active_.positions(jj, kk)) / (abs_time_[kk + 1] - abs_time_[kk]);
-    }
-  }
-  return s;
-}
-
 void TrajectoryFollower::evaluate(double t, DesiredJointState& out) const {
   // Segment of the given points containing t (only meaningful for t_first_ ≤ t < t_end_).
   std::size_t seg = first_;
@@ -194,7 +217,8 @@ void TrajectoryFollower::evaluate(double t, DesiredJointState& out) const {
       s = join_[j].evaluate(t - t0_);
     } else if (in_points) {
       const auto k = static_cast<Eigen::Index>(seg);
-      const Polynomial poly = fitSegment(active_.kind, knot(j, seg), knot(j, seg + 1), abs_time_[k + 1] - abs_time_[k]);
+      const Polynomial poly = fitSegment(active_.kind, knotOf(active_, j, seg), knotOf(active_, j, seg + 1),
+                                         abs_time_[k + 1] - abs_time_[k]);
       s = poly.evaluate(t - abs_time_[k]);
     } else {
       s = tail_[j].evaluateHeld(t - t_end_);
@@ -224,14 +248,74 @@ void TrajectoryFollower::planStop(double t, const DesiredJointState& from) {
   has_pending_ = false;
 }
 
-void TrajectoryFollower::activate(const DesiredJointState& from, double t_eff, double start) {
+// The join's limits check (see the header): per commanded joint the quintic from `from` to the first
+// remaining point, as activate() will build it, sampled at kJoinSamples; limits relaxed to the boundary values.
+// kTimeScale: the join duration grows geometrically from the rest-to-rest estimate (quintic peaks
+// 15/8·|Δ|/T and 10/√3·|Δ|/T²) until every joint fits.
+double TrajectoryFollower::joinDelay(const TrajectoryBuffer& traj, double start, double t_eff,
+                                     const DesiredJointState& from) {
+  constexpr int kJoinSamples = 32;
+  constexpr double kSlack = 1e-9;  // relative: a join exactly at the limit passes
+  constexpr double kGrowth = 1.15;
+  constexpr int kMaxIterations = 80;
+  if (cfg_.segment_limits == SegmentLimitPolicy::kUnchecked) return 0.0;
+  const std::size_t first = firstRemaining(traj, start, t_eff);
+  const double T0 = start + traj.time_from_start[static_cast<Eigen::Index>(first)] - t_eff;
+  // Worst excess over all commanded joints for a join of duration T: max(v/v_lim, √(a/a_lim)) ≤ 1 fits.
+  std::size_t worst_joint = 0;
+  double worst_figure = 0.0, worst_limit = 0.0;
+  bool worst_acc = false;
+  auto excess = [&](double T) {
+    double worst = 0.0;
+    for (std::size_t j = 0; j < n_; ++j) {
+      if (!traj.commanded[j]) continue;
+      const auto jj = static_cast<Eigen::Index>(j);
+      const KnotState s0{from.q[jj], from.dq[jj], from.ddq[jj]};
+      KnotState s1 = joinTarget(traj, j, first);
+      if (continuous_[j]) s1.p += shortWayShift(s0.p, s1.p);
+      const double v_lim = std::max({cfg_.max_velocity[jj], std::abs(s0.v), std::abs(s1.v)});
+      const double a_lim = std::max({cfg_.max_acceleration[jj], std::abs(s0.a), std::abs(s1.a)});
+      const SplinePeaks peaks = splinePeaks(fitSegment(SplineKind::kQuintic, s0, s1, T), kJoinSamples);
+      const double ev = peaks.velocity / v_lim, ea = std::sqrt(peaks.acceleration / a_lim);
+      if (std::max(ev, ea) > worst) {
+        worst = std::max(ev, ea);
+        worst_joint = j;
+        worst_acc = ea > ev;
+        worst_figure = worst_acc ? peaks.acceleration : peaks.velocity;
+        worst_limit = worst_acc ? a_lim : v_lim;
+      }
+    }
+    return worst;
+  };
+  if (excess(T0) <= 1.0 + kSlack) return 0.0;
+  if (cfg_.segment_limits == SegmentLimitPolicy::kReject) {
+    reject(
+        "the join from the current desired state to points[%zu] of joint '%s' (%.4g s): %s %.4g %s exceeds the "
+        "limit %.4g %s",
+        first, cfg_.joint_names[worst_joint].c_str(), T0, worst_acc ? "acceleration" : "velocity", worst_figure,
+        worst_acc ? "rad/s^2" : "rad/s", worst_limit, worst_acc ? "rad/s^2" : "rad/s");
+    return -1.0;
+  }
+  double T = T0;
+  for (std::size_t j = 0; j < n_; ++j) {
+    if (!traj.commanded[j]) continue;
+    const auto jj = static_cast<Eigen::Index>(j);
+    double d = joinTarget(traj, j, first).p - from.q[jj];
+    if (continuous_[j]) d = std::remainder(d, kTwoPi);
+    T = std::max(
+        {T, 1.875 * std::abs(d) / cfg_.max_velocity[jj], std::sqrt(5.7735 * std::abs(d) / cfg_.max_acceleration[jj])});
+  }
+  for (int it = 0; it < kMaxIterations && excess(T) > 1.0 + kSlack; ++it) T *= kGrowth;
+  return T - T0;
+}
+
+void TrajectoryFollower::activate(const DesiredJointState& from, double t_eff, double start, double delay) {
   const std::size_t m = active_.num_points;
+  first_ = firstRemaining(active_, start, t_eff);  // points in the past are dropped before any delay
   for (std::size_t k = 0; k < m; ++k) {
     const auto kk = static_cast<Eigen::Index>(k);
-    abs_time_[kk] = start + active_.time_from_start[kk];
+    abs_time_[kk] = start + delay + active_.time_from_start[kk];
   }
-  first_ = 0;
-  while (first_ + 1 < m && abs_time_[static_cast<Eigen::Index>(first_)] <= t_eff + kTimeEpsilon) ++first_;
   t0_ = t_eff;
   t_first_ = abs_time_[static_cast<Eigen::Index>(first_)];
   t_end_ = abs_time_[static_cast<Eigen::Index>(m - 1)];
@@ -240,8 +324,7 @@ void TrajectoryFollower::activate(const DesiredJointState& from, double t_eff, d
   for (std::size_t j = 0; j < n_; ++j) {
     if (!active_.commanded[j] || !continuous_[j]) continue;
     const auto jj = static_cast<Eigen::Index>(j);
-    const double d = from.q[jj] - active_.positions(jj, static_cast<Eigen::Index>(first_));
-    const double shift = kTwoPi * std::round(d / kTwoPi);
+    const double shift = shortWayShift(from.q[jj], active_.positions(jj, static_cast<Eigen::Index>(first_)));
     if (shift != 0.0) active_.positions.row(jj).head(static_cast<Eigen::Index>(m)).array() += shift;
   }
 
@@ -261,8 +344,8 @@ void TrajectoryFollower::activate(const DesiredJointState& from, double t_eff, d
       stop_[j] = fitStopToRest(s0, T_stop);
       continue;
     }
-    join_[j] = fitSegment(SplineKind::kQuintic, s0, firstTarget(j), t_first_ - t0_);
-    const KnotState last = knot(j, m - 1);
+    join_[j] = fitSegment(SplineKind::kQuintic, s0, joinTarget(active_, j, first_), t_first_ - t0_);
+    const KnotState last = knotOf(active_, j, m - 1);
     if (active_.kind == SplineKind::kLinear || (last.v == 0.0 && last.a == 0.0)) {
       tail_[j] = holdPolynomial(last.p);
     } else {
@@ -279,7 +362,7 @@ void TrajectoryFollower::advance(double t) {
     evaluate(start, scratch_);  // the current plan, spliced at the start time
     active_.swap(pending_);
     has_pending_ = false;
-    activate(scratch_, start, start);
+    activate(scratch_, start, start, pending_delay_);
     result_ = GoalResult{};
     result_.state = GoalState::kActive;
     result_.trajectory_id = active_.id;
@@ -343,18 +426,23 @@ CommandStatus TrajectoryFollower::setTrajectory(const TrajectoryBuffer& traj, do
     reject("all %zu points lie in the past: the last is %.6f s before the time it would take effect", m, t_eff - last);
     return CommandStatus::kRejectedAllInPast;
   }
+  // The join starts from the current plan's desired state at t_eff (for a queued trajectory: at its start,
+  // which nothing but a newer command, a stop or an abort — each of which discards it — can change).
+  evaluate(t_eff, scratch_);
+  const double delay = joinDelay(traj, start, t_eff, scratch_);
+  if (delay < 0.0) return CommandStatus::kRejectedLimits;
   if (t_eff > t) {
     pending_.copyFrom(traj);
     pending_.start_time = start;
+    pending_delay_ = delay;
     has_pending_ = true;
     if (mode_ == FollowerMode::kStreaming) mode_ = FollowerMode::kTrajectory;  // watchdog off
     stale_ = false;
     return CommandStatus::kQueued;
   }
-  evaluate(t, scratch_);
   active_.copyFrom(traj);
   has_pending_ = false;
-  activate(scratch_, t, start);
+  activate(scratch_, t, start, delay);
   stale_ = false;
   result_ = GoalResult{};
   result_.state = GoalState::kActive;
@@ -389,11 +477,8 @@ double TrajectoryFollower::streamHorizon(const StreamSetpoint& sp, const Desired
       const KnotState s1{target, sp.has_velocities ? sp.velocities[jj] : 0.0, 0.0};
       const double v_lim = std::max({cfg_.max_velocity[jj], std::abs(s0.v), std::abs(s1.v)}) * (1.0 + 1e-9);
       const double a_lim = std::max(cfg_.max_acceleration[jj], std::abs(s0.a)) * (1.0 + 1e-9);
-      const Polynomial poly = fitSegment(SplineKind::kQuintic, s0, s1, T);
-      for (int k = 1; k < kHorizonSamples && feasible; ++k) {
-        const KnotState s = poly.evaluate(T * k / kHorizonSamples);
-        feasible = std::abs(s.v) <= v_lim && std::abs(s.a) <= a_lim;
-      }
+      const SplinePeaks peaks = splinePeaks(fitSegment(SplineKind::kQuintic, s0, s1, T), kHorizonSamples);
+      feasible = peaks.velocity <= v_lim && peaks.acceleration <= a_lim;
     }
     if (feasible) break;
   }
@@ -449,7 +534,7 @@ CommandStatus TrajectoryFollower::setSetpoint(const StreamSetpoint& sp, double t
   active_.accelerations.col(0).setZero();
   std::fill(active_.commanded.begin(), active_.commanded.end(), 1);
   has_pending_ = false;
-  activate(scratch_, t, t);
+  activate(scratch_, t, t, 0.0);  // streamHorizon already fits the join to the limits
   mode_ = FollowerMode::kStreaming;
   last_setpoint_t_ = t;
   stale_ = false;

@@ -17,7 +17,6 @@ std::string fieldsOf(const JointTrajectoryPoint& p) {
   return s;
 }
 
-constexpr double kTwoPi = 6.283185307179586476925;
 constexpr int kLimitSamples = 64;  // per segment, for the peak velocity and acceleration of its spline
 
 // The time scale s ≥ 1 a segment needs for its peak |v| and |a| (joint j) to fit the limits, with the
@@ -29,12 +28,8 @@ struct SegmentNeed {
 };
 
 SegmentNeed segmentNeed(const Polynomial& poly, bool check_acceleration, double v_max, double a_max) {
-  double v_peak = 0.0, a_peak = 0.0;
-  for (int k = 0; k <= kLimitSamples; ++k) {
-    const KnotState s = poly.evaluate(poly.duration * k / kLimitSamples);
-    v_peak = std::max(v_peak, std::abs(s.v));
-    a_peak = std::max(a_peak, std::abs(s.a));
-  }
+  const SplinePeaks peaks = splinePeaks(poly, kLimitSamples);
+  const double v_peak = peaks.velocity, a_peak = peaks.acceleration;
   SegmentNeed need;
   need.scale = v_peak / v_max;
   need.figure = v_peak;
@@ -47,16 +42,16 @@ SegmentNeed segmentNeed(const Polynomial& poly, bool check_acceleration, double 
   return need;
 }
 
-// Checks every segment of the filled buffer (and the join from `from`) against the limits; scales the
-// buffer when allowed. Returns the reason on rejection.
-std::string applyLimits(const FollowerConfig& cfg, const Eigen::VectorXd* from, TrajectoryBuffer& out,
-                        double& time_scale) {
+// Checks every segment of the filled buffer against the limits; scales the buffer when allowed. Returns the
+// reason on rejection. (The join from the arm's desired state to the first point is the follower's: only it
+// knows that state, when the trajectory takes effect.)
+std::string applyLimits(const FollowerConfig& cfg, TrajectoryBuffer& out, double& time_scale) {
   constexpr double kSlack = 1e-9;  // relative: a trajectory planned exactly at the limit passes
   const std::size_t np = out.num_points;
   const std::size_t n = out.numJoints();
   const bool acc = out.kind != SplineKind::kLinear;
   SegmentNeed worst;
-  std::size_t worst_joint = 0, worst_segment = 0;  // segment k ends at point k; 0 is the join from `from`
+  std::size_t worst_joint = 0, worst_segment = 0;  // segment k ends at point k
   auto consider = [&](const SegmentNeed& need, std::size_t j, std::size_t k) {
     if (need.scale > worst.scale) {
       worst = need;
@@ -80,29 +75,14 @@ std::string applyLimits(const FollowerConfig& cfg, const Eigen::VectorXd* from, 
       const double T = out.time_from_start[kk] - out.time_from_start[kk - 1];
       consider(segmentNeed(fitSegment(out.kind, knot(jj, kk - 1), knot(jj, kk), T), acc, v_max, a_max), j, k);
     }
-    if (from != nullptr && np > 0 && out.time_from_start[0] > 0.0) {
-      // The follower's join: a quintic from rest at `from` to the first point (for a linear trajectory with
-      // the slope of the segment after it), the short way round for a continuous joint.
-      KnotState end = knot(jj, 0);
-      if (out.kind == SplineKind::kLinear && np > 1)
-        end.v = (out.positions(jj, 1) - out.positions(jj, 0)) / (out.time_from_start[1] - out.time_from_start[0]);
-      KnotState start{(*from)[jj], 0.0, 0.0};
-      if (cfg.continuous[j]) start.p = end.p + std::remainder(start.p - end.p, kTwoPi);
-      consider(segmentNeed(fitSegment(SplineKind::kQuintic, start, end, out.time_from_start[0]), true, v_max, a_max), j,
-               0);
-    }
   }
   time_scale = 1.0;
   if (worst.scale <= 1.0 + kSlack) return {};
   if (cfg.segment_limits != SegmentLimitPolicy::kTimeScale) {
     const auto jj = static_cast<Eigen::Index>(worst_joint);
     std::ostringstream s;
-    if (worst_segment == 0) {
-      s << "the join from the current position to points[0]";
-    } else {
-      s << "points[" << worst_segment - 1 << "]->points[" << worst_segment << "]";
-    }
-    s << " of joint '" << cfg.joint_names[worst_joint] << "': ";
+    s << "points[" << worst_segment - 1 << "]->points[" << worst_segment << "] of joint '"
+      << cfg.joint_names[worst_joint] << "': ";
     if (worst.acceleration) {
       s << "acceleration " << worst.figure << " rad/s^2 exceeds the limit " << cfg.max_acceleration[jj] << " rad/s^2";
     } else {
@@ -180,8 +160,7 @@ FollowerConfig checkedConfig(FollowerConfig c) {
   return c;
 }
 
-Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& in, TrajectoryBuffer& out,
-                             const Eigen::VectorXd* from) {
+Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& in, TrajectoryBuffer& out) {
   const std::size_t n = cfg.joint_names.size();
   out.clear();
   auto fail = [&out](const std::string& why) {
@@ -308,11 +287,8 @@ Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& i
       if (has_a) out.accelerations(j, kk) = p.accelerations[i];
     }
   }
-  if (from != nullptr && static_cast<std::size_t>(from->size()) != n)
-    return fail("from: expected " + std::to_string(n) + " positions, got " + std::to_string(from->size()));
-  if (from != nullptr && !from->allFinite()) return fail("from: not finite");
   Validation result;
-  if (cfg.segment_limits != SegmentLimitPolicy::kUnchecked) why = applyLimits(cfg, from, out, result.time_scale);
+  if (cfg.segment_limits != SegmentLimitPolicy::kUnchecked) why = applyLimits(cfg, out, result.time_scale);
   if (!why.empty()) return fail(why);
   out.validated = true;
   return result;

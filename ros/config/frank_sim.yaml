@@ -29,7 +29,8 @@ stop_on_fault: false
 trajectory:
   max_points: 200            # per trajectory (preallocated)
   buffers: 4                 # trajectories in flight per arm
-  max_acceleration: 10.0     # [rad/s^2] smooth stops and streaming horizons
+  max_acceleration: 10.0     # [rad/s^2] smooth stops, streaming horizons, trajectory checks
+  limits: reject             # too fast for the velocity/acceleration limits: reject (INVALID_GOAL) or time_scale
   default_velocity_limit: 1.0  # [rad/s] for joints whose URDF limit is 0
   stream_timeout: 0.1        # [s] setpoint watchdog: smooth stop and hold when the stream stops
   stream_min_horizon: 0.01   # [s]

@@ -150,6 +150,12 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   const double stream_timeout = positiveParam(pnh_, "trajectory/stream_timeout", 0.1);
   const double stream_min_horizon = positiveParam(pnh_, "trajectory/stream_min_horizon", 0.01);
   const double stop_min_duration = positiveParam(pnh_, "trajectory/stop_min_duration", 0.05);
+  // What a too-fast trajectory gets (its segments, or the join to its first point, beyond the velocity or
+  // acceleration limits): reject (INVALID_GOAL, the JTC's answer) or time_scale (slowed down to fit).
+  const std::string limits = param<std::string>(pnh_, "trajectory/limits", "reject");
+  if (limits != "reject" && limits != "time_scale")
+    throw NodeSetupError(pnh_.resolveName("trajectory/limits") + ": expected reject or time_scale, got '" + limits +
+                         "'");
   const int buffers = param(pnh_, "trajectory/buffers", 4);
   if (buffers < 2) throw NodeSetupError(pnh_.resolveName("trajectory/buffers") + ": expected >= 2");
 
@@ -193,6 +199,7 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
     fc.stream_timeout = stream_timeout;
     fc.stream_min_horizon = stream_min_horizon;
     fc.stop_min_duration = stop_min_duration;
+    fc.segment_limits = limits == "time_scale" ? SegmentLimitPolicy::kTimeScale : SegmentLimitPolicy::kReject;
     fc.default_tolerances = readTolerances(pnh_, model.jointNames());
     ArmRuntimeOptions ro;
     ro.trajectory_buffers = static_cast<std::size_t>(buffers);

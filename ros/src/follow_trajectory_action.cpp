@@ -4,15 +4,6 @@
 
 namespace compliant::ros_bridge {
 
-namespace {
-
-bool isRejection(CommandStatus s) {
-  return s == CommandStatus::kRejectedNotValidated || s == CommandStatus::kRejectedShape ||
-         s == CommandStatus::kRejectedAllInPast || s == CommandStatus::kRejectedInvalid;
-}
-
-}  // namespace
-
 FollowTrajectoryAction::FollowTrajectoryAction(const ros::NodeHandle& nh, std::string arm_name,
                                                std::vector<std::string> joints, ArmRuntime& runtime,
                                                Tolerances default_tolerances, FollowTrajectoryHooks hooks)

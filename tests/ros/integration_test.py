@@ -19,12 +19,14 @@ Run by tests/ros/run_integration.sh, which owns the master and the launch. Every
  10. goal lifecycle as a MoveIt client sees it (issue 9): every accepted goal ends (a queued goal behind a
      path-tolerance abort is aborted too); a goal with nothing to execute is rejected without preempting the
      active goal (action and command topic); an empty goal without joint names is INVALID_JOINTS;
-     goal_time_tolerance < 0 means no grace time; query_state answers the desired state at a time
+     goal_time_tolerance < 0 means no grace time; query_state answers the desired state at a time; a first
+     point too far for its time (the join beyond the limits) is rejected, INVALID_GOAL
  11. a flood of alternating bad setpoints is logged a few times a second, with a count of the rest
  12. bad node parameters (a string for loop_rate, sim/initial_positions beyond the limits or NaN) stop a node
      with a message naming the parameter
 """
 import argparse
+import os
 import math
 import subprocess
 import sys
@@ -626,6 +628,36 @@ def test_goal_lifecycle(mon):
           "|q(end) - goal| = %.2e, |q(mid) - midpoint| = %.2e" % (err_end, err_mid))
     first.wait_for_result(rospy.Duration(6.0))
 
+    # Item 6: a first point 0.5 rad away at time_from_start 1 ms cannot be reached within the limits: the goal
+    # is REJECTED (INVALID_GOAL) naming the join, the joint and the figure, the same on `command`, and the
+    # arm keeps holding.
+    _, st = mon.wait_state(arm, lambda m: m.mode == "hold", timeout=5.0)
+    q_far = list(st.desired.positions)
+    q_far[0] -= math.copysign(0.5, q_far[0])  # towards the middle of the range
+    far = FollowJointTrajectoryGoal()
+    far.trajectory.joint_names = names
+    far.trajectory.points = [point(q_far, 0.001)]
+    second.send_goal(far)
+    wait_terminal(second, 3.0)
+    r = second.get_result()
+    check("goal whose first point is 0.5 rad away at 1 ms REJECTED (INVALID_GOAL) naming the join",
+          second.get_state() == GoalStatus.REJECTED and r and r.error_code == FollowJointTrajectoryResult.INVALID_GOAL
+          and "the join from the current desired state to points[0] of joint" in r.error_string, result_text(second))
+    cmd = rospy.Publisher(ns(arm) + "/command", JointTrajectory, queue_size=1)
+    time.sleep(1.2)  # past the refusal log's 1 s throttle of this reason class (the goal's refusal logged one)
+    mark = mon.log_mark()
+    t = JointTrajectory()
+    t.joint_names = names
+    t.points = [point(q_far, 0.1)]
+    cmd.publish(t)
+    msg = mon.wait_log(mark, "exceeds the limit", timeout=2.0)
+    check("command whose first point is 0.5 rad away at 0.1 s refused with a reason", msg is not None, repr(msg))
+    cmd.unregister()
+    time.sleep(0.3)
+    m = mon.latest(arm)
+    moved = max_abs([a - b for a, b in zip(m.desired.positions, st.desired.positions)])
+    check("after the refused join the arm holds", moved < 1e-9, "max |q* - q*0| = %.2e rad" % moved)
+
     # Item 1: the running goal's trajectory aborts on its path tolerance while a newer goal waits (future
     # start): the running goal was preempted when the newer one was accepted, and the newer one -- discarded
     # with the stop -- is ABORTED (PATH_TOLERANCE_VIOLATED), as the JTC does. Every accepted goal ends.
@@ -682,11 +714,14 @@ def test_bad_node_parameters(_mon):
               "sim/initial_positions/left[1] (left_joint_2): 10 rad outside the joint limits"),
              ("sim/initial_positions NaN",
               lambda p: p["sim"].update(initial_positions={"left": [0.0, float("nan"), 0.0, 0.0, 0.0, 0.0, 0.0]}),
-              "sim/initial_positions/left[1] (left_joint_2): not finite")]
+              "sim/initial_positions/left[1] (left_joint_2): not finite"),
+             ("trajectory/limits not a policy", lambda p: p["trajectory"].update(limits="fast"),
+              "trajectory/limits: expected reject or time_scale, got 'fast'")]
     for i, (what, change, text) in enumerate(cases):
         name = "bad_param_node_%d" % i
         params = dict(base)
         params["sim"] = dict(base.get("sim", {}))
+        params["trajectory"] = dict(base.get("trajectory", {}))
         change(params)
         rospy.set_param("/" + name, params)
         try:
@@ -720,9 +755,12 @@ def main():
     time.sleep(1.0)
     write_node_pids(args.pid_file)
     started = time.time()
+    only = [n for n in os.environ.get("COMPLIANT_INTEGRATION_ONLY", "").split(",") if n]  # e.g. test_action
     for test in (test_message_definitions, test_joint_states, test_slow_subscriber, test_dynparam, test_profiles, test_streaming, test_command,
                  test_action, test_goal_lifecycle, test_target_pose, test_bad_input, test_refusal_flood,
                  test_bad_node_parameters):
+        if only and test.__name__ not in only:
+            continue
         try:
             test(mon)
         except Exception as e:  # a crash in one check must not hide the others

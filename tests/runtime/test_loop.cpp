@@ -108,6 +108,28 @@ TEST(ControlLoop, InvalidTrajectoryIsRejectedOnTheSenderSide) {
   EXPECT_FALSE(v.reason.empty());
 }
 
+TEST(ControlLoop, AFirstPointTooFarForItsTimeIsRefusedByTheLoopAndTheArmHolds) {
+  // Issue 9 item 6: 0.5 rad away at 1 ms or 0.1 s; every segment is fine (one point), the join is not.
+  for (const double t : {0.001, 0.1}) {
+    FrankRig rig;
+    ASSERT_TRUE(rig.loop->cycle());
+    Eigen::VectorXd far = frankPosture();
+    far[1] += 0.5;
+    std::uint64_t seq = 0;
+    ASSERT_TRUE(rig.arms[0]->sendTrajectory(onePointTrajectory(*rig.arms[0], far, t), &seq).ok);
+    rig.loop->run(500);
+    ArmFeedback fb;
+    ASSERT_TRUE(rig.arms[0]->pollFeedback(fb));
+    EXPECT_EQ(fb.trajectory_seq, seq);
+    EXPECT_EQ(fb.last_motion_status, CommandStatus::kRejectedLimits) << t;
+    EXPECT_EQ(rig.arms[0]->status().commands_rejected, 1u);
+    EXPECT_NE(std::string(rig.arms[0]->follower().lastRejection()).find("joint 'left_joint_2'"), std::string::npos)
+        << rig.arms[0]->follower().lastRejection();
+    EXPECT_TRUE(rig.arms[0]->desired().q.isApprox(frankPosture()));  // still holding where it was
+    EXPECT_LT((rig.hw->position(0) - frankPosture()).cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
 TEST(ControlLoop, PoolExhaustionIsReportedNotBlocking) {
   ArmRuntimeOptions few;
   few.trajectory_buffers = 2;

@@ -47,6 +47,14 @@ Polynomial holdPolynomial(double p);
 // duration ≤ 0 (a degenerate segment) yields a hold at end.p.
 Polynomial fitSegment(SplineKind kind, const KnotState& start, const KnotState& end, double duration);
 
+// Peak |velocity| and |acceleration| of `poly` over [0, duration], sampled at samples + 1 evenly spaced
+// instants (the ends included). The limit checks of trajectories, joins and streamed setpoints use it.
+struct SplinePeaks {
+  double velocity = 0.0;      // [rad/s or m/s]
+  double acceleration = 0.0;  // [rad/s² or m/s²]
+};
+SplinePeaks splinePeaks(const Polynomial& poly, int samples);
+
 // A stop to rest over `duration` [s] from `start`, continuous in p, v and a at τ = 0 and ending with
 // v = a = 0. The velocity follows the cubic Hermite curve from (start.v, start.a) to (0, 0), so the
 // position is a quartic ending at start.p + start.v·T/2 + start.a·T²/12. duration ≤ 0 yields a hold at

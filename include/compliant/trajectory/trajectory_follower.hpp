@@ -8,7 +8,11 @@
 //    points with absolute time start + time_from_start ≤ t_eff are dropped; if none is left it is
 //    rejected and the current motion carries on unchanged. Otherwise the follower runs a quintic join
 //    segment from the current desired state (q*, q̇*, q̈* at t_eff, so no step in any of them) to the
-//    first remaining point, then the given points with the spline their fields select. With a start in
+//    first remaining point, then the given points with the spline their fields select. That join must
+//    respect the velocity and acceleration limits (limits relaxed to the boundary values when those
+//    already exceed them) unless cfg.segment_limits is kUnchecked: kReject refuses the trajectory
+//    (kRejectedLimits, naming the joint and the figure), kTimeScale delays all its points by the least
+//    time that makes the join fit. With a start in
 //    the future, the current plan (hold, trajectory or stream) continues until start_time, as the JTC's
 //    "splice at traj start". A newer command discards a queued (not yet started) trajectory. A path
 //    tolerance abort of the running trajectory discards the queued one too (the arm stops), and says so
@@ -72,8 +76,11 @@ enum class CommandStatus {
   kRejectedShape,         // buffer / setpoint sizes differ from the follower's
   kRejectedAllInPast,     // every point lies at or before the time it would take effect
   kRejectedInvalid,       // setpoint: NaN/Inf, outside limits, negative time (see lastRejection())
+  kRejectedLimits,        // trajectory: the join to its first point exceeds the velocity/acceleration limits
 };
 const char* toString(CommandStatus s);
+// True for the kRejected* statuses: the command was refused and the current motion carries on.
+bool isRejection(CommandStatus s);
 
 enum class FollowerMode { kHold, kTrajectory, kStreaming, kStopping };
 const char* toString(FollowerMode m);
@@ -136,12 +143,14 @@ class TrajectoryFollower {
   double endTime() const;
 
  private:
-  KnotState knot(std::size_t j, std::size_t k) const;
-  KnotState firstTarget(std::size_t j) const;
   void evaluate(double t, DesiredJointState& out) const;
   void advance(double t);
   void planStop(double t, const DesiredJointState& from);
-  void activate(const DesiredJointState& from, double t_eff, double start);
+  // The delay [s] ≥ 0 the points of `traj` (taking effect at t_eff, from the desired state `from`) need for
+  // their join to fit the limits: 0 when it fits or limits are unchecked; < 0 (and lastRejection() set) when
+  // kReject refuses it.
+  double joinDelay(const TrajectoryBuffer& traj, double start, double t_eff, const DesiredJointState& from);
+  void activate(const DesiredJointState& from, double t_eff, double start, double delay);
   double streamHorizon(const StreamSetpoint& sp, const DesiredJointState& from) const;
   void reject(const char* fmt, ...);
 
@@ -154,6 +163,7 @@ class TrajectoryFollower {
   TrajectoryBuffer active_;   // points of the running trajectory / stream
   TrajectoryBuffer pending_;  // queued trajectory with a future start
   bool has_pending_ = false;
+  double pending_delay_ = 0.0;    // [s] joinDelay of the queued trajectory, computed when it was queued
   Eigen::VectorXd abs_time_;      // (capacity) [s] loop time of each point of active_
   std::size_t first_ = 0;         // first point of active_ after t0_
   double t0_ = 0.0;               // [s] time the plan took effect

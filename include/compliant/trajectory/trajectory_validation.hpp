@@ -33,12 +33,10 @@ FollowerConfig checkedConfig(FollowerConfig c);
 // max_velocity, and (cfg.segment_limits kReject or kTimeScale) every segment's spline (the one its points' fields
 // select: linear, cubic, quintic) within max_velocity and — cubic and quintic — max_acceleration at 64 points per
 // segment (a linear trajectory's velocity steps at its knots are its semantics, as in the JTC, and are not an
-// acceleration). `from` (n, follower order) [rad], when given, is the position the arm will start from (its current
-// desired position, at rest): the follower's quintic join from there to the first point is checked too,
-// which catches a first point far away at a small time_from_start. A segment beyond the limits rejects
-// the trajectory ("points[2]->points[3] of joint 'j': velocity 3.1 rad/s exceeds the limit 1.4 rad/s"),
-// or with kTimeScale slows it down (Validation::time_scale says by how much).
-Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& in, TrajectoryBuffer& out,
-                             const Eigen::VectorXd* from = nullptr);
+// acceleration). A segment beyond the limits rejects the trajectory ("points[2]->points[3] of joint 'j': velocity 3.1
+// rad/s exceeds the limit 1.4 rad/s"), or with kTimeScale slows it down (Validation::time_scale says by how much). The
+// join from the arm's desired state to the first point is checked by the follower when the trajectory takes effect
+// (TrajectoryFollower::setTrajectory, CommandStatus::kRejectedLimits).
+Validation prepareTrajectory(const FollowerConfig& cfg, const JointTrajectory& in, TrajectoryBuffer& out);
 
 }  // namespace compliant
