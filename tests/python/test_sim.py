@@ -221,3 +221,26 @@ def test_memory_flat_over_many_steps(sim):
     grown = _rss_kib() - before
     assert sim.cycles == cycles + 60000
     assert grown < 2048, f"RSS grew by {grown} KiB over 80 000 steps"
+
+
+def test_observe_waits_for_a_running_step(sim):
+    start = sim.cycles
+    th = threading.Thread(target=sim.step, args=(3000,))
+    th.start()
+    time.sleep(0.01)  # the step is under way
+    seen = sim.observe()["cycles"]
+    th.join()
+    assert seen in (start, start + 3000), f"observe() saw cycle {seen} in the middle of step(3000) from {start}"
+
+
+def test_render_gives_an_rgb_image(sim):
+    if not cc.HAVE_RENDERER:
+        pytest.skip("built without the renderer (EGL, OpenGL, libpng)")
+    try:
+        img = sim.render("overview", 320, 240)
+    except cc.RenderError as e:  # built with it, but no EGL display on this machine
+        pytest.skip(str(e))
+    assert img.shape == (240, 320, 3) and img.dtype == np.uint8
+    assert img.std() > 5.0  # a scene, not a blank frame
+    with pytest.raises(cc.RenderError, match="camera"):
+        sim.render("no_such_camera", 320, 240)

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""Benchmarks of the Python package (a documented script, not a timed test; numbers depend on the machine).
+
+    PYTHONPATH=build/python /usr/bin/python3 python/bench/bench_python.py [--cycles 5000] [--repeat 5]
+
+  1. FrankSim.step(1) called once per control period from Python: the real-time factor (simulated s per
+     wall s), for Frank's two arms holding (no contact), for one controlled arm (a one-arm configuration
+     of the same robot; the other arm's physics still runs, unactuated and resting on its joint friction),
+     and for Frank during the pin insertion's contact and spiral search;
+  2. the binding's overhead per step() call: step(0) (GIL release, mutex, no cycle), and step(1) x N
+     against one step(N) over the same simulated interval;
+  3. CompliantController.update() from Python per call, beside the C++ BM_Update/combined figure.
+Each figure is the median of --repeat runs.
+"""
+import argparse
+import os
+import statistics
+import tempfile
+import time
+
+import numpy as np
+
+import compliant_control as cc
+
+p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+p.add_argument("--cycles", type=int, default=5000)
+p.add_argument("--repeat", type=int, default=5)
+args = p.parse_args()
+N = args.cycles
+
+
+def median(f):
+    return statistics.median(f() for _ in range(args.repeat))
+
+
+def timed(f):
+    t0 = time.perf_counter()
+    f()
+    return time.perf_counter() - t0
+
+
+def measure(sim, start_s, chunk):
+    """Wall time of N cycles from `start_s` into a fresh run (reset(seed=0)), in calls of step(chunk)."""
+    sim.reset(seed=0)
+    sim.step(int(round(start_s / sim.period)))
+    t0 = time.perf_counter()
+    for _ in range(N // chunk):
+        sim.step(chunk)
+    return time.perf_counter() - t0
+
+
+def report_sim(label, sim, start_s=0.0):
+    """step(1) per control period against one step(N) over the same simulated interval."""
+    per_call, one_call = [], []
+    for _ in range(args.repeat):  # interleaved: the machine's load hits both alike
+        per_call.append(measure(sim, start_s, 1))
+        one_call.append(measure(sim, start_s, N))
+    per_call, one_call = statistics.median(per_call), statistics.median(one_call)
+    print(f"{label:52s} step(1): {per_call / N * 1e6:5.1f} us/cycle, real-time factor {N * sim.period / per_call:5.1f}"
+          f" | step({N}): {one_call / N * 1e6:5.1f} us/cycle, factor {N * sim.period / one_call:5.1f}")
+
+
+# 1a. Frank, both arms holding, no contact.
+report_sim("Frank, 2 arms holding (tracking scenario, no targets)", cc.FrankSim("tracking"))
+
+# 1b. One controlled arm: the right arm of config/frank.yaml alone.
+with tempfile.TemporaryDirectory() as tmp:
+    data = cc.data_dir()
+    text = open(os.path.join(data, "config", "frank.yaml")).read()
+    text = text.replace("urdf: ../models/frank.urdf", f"urdf: {data}/models/frank.urdf")
+    text = text.replace("  left: {base_link: left_base_link, tip_link: left_tool_frame}\n", "")
+    config = os.path.join(tmp, "frank_right.yaml")
+    open(config, "w").write(text)
+    scenario = open(os.path.join(data, "scenarios", "tracking.yaml")).read()
+    scenario = scenario.replace("config: config/frank.yaml", f"config: {config}")
+    scenario = "\n".join(line for line in scenario.splitlines() if not line.startswith("  left:"))
+    path = os.path.join(tmp, "one_arm.yaml")
+    open(path, "w").write(scenario)
+    one = cc.FrankSim(path)
+    assert one.arm_names == ["right"]
+    report_sim("one arm (right) controlled, the left unactuated", one)
+
+# 1c. Frank during contact: the pin insertion routine (scenario targets), from t = 4 s (pin on the block).
+pin = cc.FrankSim("pin_insertion_search", targets=True)
+report_sim(f"Frank, pin insertion from t = 4 s (contact, {N * pin.period:.0f} s)", pin, start_s=4.0)
+pin.reset(seed=0)
+contact = 0
+for _ in range(int(4.0 / pin.period)):
+    pin.step(1)
+for _ in range(N // 10):
+    pin.step(10)
+    contact += np.linalg.norm(pin.contact_force("right_pin")) > 0.1
+print(f"    the pin touches the block in {100 * contact / (N // 10):.0f} % of that interval")
+
+# 2. The binding alone: step(0) releases the GIL, takes the mutex and returns without a cycle.
+sim = cc.FrankSim("tracking")
+calls = 100000
+per0 = median(lambda: timed(lambda: [sim.step(0) for _ in range(calls)])) / calls
+print(f"FrankSim.step(0) (binding overhead of a step call): {per0 * 1e6:.2f} us/call")
+
+# 3. CompliantController.update from Python.
+arm = cc.load_setup("frank").arm("left")
+c = cc.CompliantController(arm)
+q = np.array([0.0, 0.26, 3.14, -2.27, 0.0, 0.96, 1.57])
+z = np.zeros(7)
+tau_J = -arm.model.gravity(q)
+c.start(q, z, tau_J)
+
+
+def updates():
+    for _ in range(N):
+        c.update(q, z, tau_J, q, z)
+
+
+per = median(lambda: timed(updates)) / N
+print(f"CompliantController.update (combined) from Python: {per * 1e6:.2f} us/call "
+      f"(C++ BM_Update/combined in the README: 2.46 us; the difference is the binding)")
