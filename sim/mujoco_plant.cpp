@@ -19,6 +19,18 @@ Eigen::VectorXd gen3DefaultViscous() {
   return v;
 }
 
+Eigen::VectorXd gen3DefaultJointStiffness() {
+  Eigen::VectorXd v(7);
+  v << 4000, 4000, 4000, 4000, 3500, 3500, 3500;
+  return v;
+}
+
+Eigen::VectorXd gen3DefaultSpringDamping() {
+  Eigen::VectorXd v(7);
+  v << 1.6, 1.6, 1.6, 1.6, 1.11, 1.11, 1.11;
+  return v;
+}
+
 namespace {
 
 Eigen::VectorXd perJoint(const Eigen::VectorXd& given, const Eigen::VectorXd& fallback, std::size_t n,
@@ -102,6 +114,7 @@ PlantPreset plantPresetFromString(const std::string& name) {
 void applyPlantPreset(PlantOptions& o, PlantPreset preset) {
   const PlantOptions ideal;
   o.flexible_joints = false;
+  o.elastic_joints = false;
   o.mass_variation = ideal.mass_variation;
   o.com_offset = ideal.com_offset;
   o.inertia_variation = ideal.inertia_variation;
@@ -124,7 +137,7 @@ void applyPlantPreset(PlantOptions& o, PlantPreset preset) {
   o.friction_variation = ideal.friction_variation;
   if (preset == PlantPreset::kIdeal) return;
   // The realistic defaults; the source or the reasoning of each is in sim/README.md ("The realistic plant").
-  o.flexible_joints = true;
+  o.elastic_joints = true;  // the flexible plant's rotor + spring, integrated here at one step per period
   o.mass_variation = 0.10;
   o.com_offset = 0.010;
   o.inertia_variation = 0.20;
@@ -187,6 +200,8 @@ void MujocoPlant::configure() {
     if (!ok) throw SimError(std::string("plant.") + key + ": expected " + expected);
   };
   const PlantOptions& o = options_;
+  check(!(o.elastic_joints && o.flexible_joints), "elastic_joints", "not together with flexible_joints");
+  elastic_ = o.elastic_joints;
   check(o.mass_variation >= 0.0 && o.mass_variation < 1.0, "mass_variation", "0 <= value < 1");
   check(o.com_offset >= 0.0, "com_offset", ">= 0");
   check(o.inertia_variation >= 0.0 && o.inertia_variation < 1.0, "inertia_variation", "0 <= value < 1");
@@ -269,6 +284,16 @@ void MujocoPlant::configure() {
         model_->dof_damping[dd] = 0.0;
       }
     }
+    if (elastic_) {
+      if (flexible) throw SimError("plant.elastic_joints: '" + path + "' already has rotor hinges (use a rigid MJCF)");
+      a.stiffness = perJoint(options_.joint_stiffness, gen3DefaultJointStiffness(), n, "joint_stiffness");
+      a.spring_damping = perJoint(options_.joint_spring_damping, gen3DefaultSpringDamping(), n, "joint_spring_damping");
+      for (std::size_t j = 0; j < n; ++j) {
+        if (!(a.stiffness[j] > 0.0)) throw SimError("plant.joint_stiffness: expected > 0");
+        if (!(a.spring_damping[j] >= 0.0)) throw SimError("plant.joint_spring_damping: expected >= 0");
+        model_->dof_armature[a.dof_adr[j]] = 0.0;  // B moves to the rotor this class integrates
+      }
+    }
     if (flexible) {
       if (options_.joint_stiffness.size()) {
         const Eigen::VectorXd K = perJoint(options_.joint_stiffness, options_.joint_stiffness, n, "joint_stiffness");
@@ -299,6 +324,7 @@ void MujocoPlant::configure() {
     }
     a.u = a.tau_f = a.tau_link = a.dq_prev = a.f_lin = a.c_lin = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
     a.u_cmd = a.u_next = a.torque_offset = a.torque_drift = a.anchor = a.q_enc = a.dq_filt = a.tau_load = a.u;
+    if (elastic_) a.rotor_q = a.rotor_dq = a.u;
     a.breakaway = options_.breakaway_ratio * a.coulomb;
     a.bristle_k = a.bristle_c = a.u;
     a.stuck.assign(n, 1);
@@ -381,10 +407,10 @@ void MujocoPlant::perturbModel() {
   }
   for (PlantArm& a : arms_) {
     const std::size_t n = a.joint_id.size();
-    if (!a.tendon_id.empty() && o.joint_stiffness_variation > 0.0) {
+    if ((!a.tendon_id.empty() || elastic_) && o.joint_stiffness_variation > 0.0) {
       for (std::size_t j = 0; j < n; ++j) {
         a.stiffness[j] *= 1.0 + o.joint_stiffness_variation * sym(rng);
-        model_->tendon_stiffness[a.tendon_id[j]] = a.stiffness[j];
+        if (!a.tendon_id.empty()) model_->tendon_stiffness[a.tendon_id[j]] = a.stiffness[j];
       }
     }
     if (o.friction_variation > 0.0) {
@@ -453,13 +479,21 @@ void MujocoPlant::reset(const std::string& key, const std::vector<Eigen::VectorX
   }
   if (flexible_) mj_forward(model_, data_);
   for (auto& a : arms_) {
+    if (!elastic_) continue;
+    for (std::size_t j = 0; j < a.dof_adr.size(); ++j) {  // each spring carries gravity: θ = q + g/K_s
+      a.rotor_q[j] = data_->qpos[a.qpos_adr[j]] + a.tau_link[j] / a.stiffness[j];
+      a.rotor_dq[j] = 0.0;
+    }
+    for (int act : a.actuator_id) data_->ctrl[act] = 0.0;  // the motor drives the rotor, never the link
+  }
+  for (auto& a : arms_) {
     // The actuator was holding the arm before the first command: with latency, the first period gets g(q).
     a.u_cmd = options_.latency_cycles > 0 ? a.tau_link : a.u;
     a.u_next = a.u_cmd;
     a.tau_load = a.tau_link.cwiseAbs();
     for (std::size_t j = 0; j < a.joint_id.size(); ++j) {
       const int mq = a.rotor_qpos_adr.empty() ? a.qpos_adr[j] : a.rotor_qpos_adr[j];
-      a.anchor[j] = data_->qpos[mq];  // at rest, stuck, bristle relaxed
+      a.anchor[j] = elastic_ ? a.rotor_q[j] : data_->qpos[mq];  // at rest, stuck, bristle relaxed
       a.stuck[j] = 1;
       a.armed[j] = 0;
     }
@@ -469,7 +503,8 @@ void MujocoPlant::reset(const std::string& key, const std::vector<Eigen::VectorX
   for (auto& a : arms_) {
     for (std::size_t j = 0; j < a.joint_id.size(); ++j) {
       const int d = a.motor_dof_adr[j];
-      a.bristle_c[j] = 2.0 * std::sqrt(a.bristle_k[j] * data_->qM[model_->dof_Madr[d]]);
+      const double inertia = elastic_ ? a.armature[j] : data_->qM[model_->dof_Madr[d]];
+      a.bristle_c[j] = 2.0 * std::sqrt(a.bristle_k[j] * inertia);
     }
   }
   model_->opt.timestep = nominal_timestep_;
@@ -552,6 +587,7 @@ bool MujocoPlant::write(const std::vector<Eigen::VectorXd>& torques) {
     a.u_cmd = torques[i];
     if (options_.latency_cycles > 0) continue;  // advance() applies it a period later
     a.u = a.u_cmd;
+    if (elastic_) continue;  // the rotor integration applies u
     for (std::size_t j = 0; j < a.actuator_id.size(); ++j) data_->ctrl[a.actuator_id[j]] = a.u[j];
   }
   return true;
@@ -563,11 +599,8 @@ bool MujocoPlant::write(const std::vector<Eigen::VectorXd>& torques) {
 //   slipping: f = (F_c + (F_s − F_c)·exp(−(v/v_d)²))·tanh(v/v_s) + F_v·v; once it has moved faster than
 //   2·v_stick, a joint slower than v_stick sticks again, the anchor placed so that the force is continuous.
 // F_c and F_s grow by load_friction·|τ_link| (the transmitted torque of the last period).
-void MujocoPlant::frictionStep(PlantArm& a, std::size_t j, double v) {
+void MujocoPlant::frictionStep(PlantArm& a, std::size_t j, double theta, double v) {
   const PlantOptions& o = options_;
-  const int d = a.motor_dof_adr[j];
-  const int mq = a.rotor_qpos_adr.empty() ? a.qpos_adr[j] : a.rotor_qpos_adr[j];
-  const double theta = data_->qpos[mq];
   const double load = o.load_friction * a.tau_load[j];
   const double Fc = a.coulomb[j] + load, Fs = a.breakaway[j] + load, Fv = a.viscous[j];
   if (!(Fs > 0.0)) a.stuck[j] = 0;  // no dry friction at all: nothing to stick with
@@ -594,8 +627,6 @@ void MujocoPlant::frictionStep(PlantArm& a, std::size_t j, double v) {
     if (std::abs(spring) <= Fs) {
       a.f_lin[j] = spring + c * v;
       a.c_lin[j] = c;
-      model_->dof_damping[d] = c;
-      data_->qfrc_applied[d] = -spring;
       return;
     }
     a.stuck[j] = 0;  // breakaway
@@ -606,18 +637,49 @@ void MujocoPlant::frictionStep(PlantArm& a, std::size_t j, double v) {
   const double ci = std::max(slope, 0.0);
   a.f_lin[j] = f;
   a.c_lin[j] = ci;
-  model_->dof_damping[d] = ci;
-  data_->qfrc_applied[d] = -(f - ci * v);
+}
+
+void MujocoPlant::elasticSubstep(PlantArm& a) {
+  const double h = model_->opt.timestep, vs = options_.stribeck_velocity;
+  for (std::size_t j = 0; j < a.dof_adr.size(); ++j) {
+    const int d = a.dof_adr[j];
+    const double q = data_->qpos[a.qpos_adr[j]], qd = data_->qvel[d];
+    const double th = a.rotor_q[j], v = a.rotor_dq[j];
+    const double B = a.armature[j], K = a.stiffness[j], D = a.spring_damping[j];
+    if (options_.stiction) {
+      frictionStep(a, j, th, v);
+    } else {
+      const double t = std::tanh(v / vs);
+      a.f_lin[j] = a.coulomb[j] * t + a.viscous[j] * v;
+      a.c_lin[j] = a.coulomb[j] * (1.0 - t * t) / vs + a.viscous[j];
+    }
+    const double c = a.c_lin[j];
+    // Rotor: spring explicit (its mode, ≤ 30 Hz, is resolved), the friction's slope implicit.
+    const double v_new = (B / h * v + a.u[j] - (a.f_lin[j] - c * v) - K * (th - q) - D * (v - qd)) / (B / h + c);
+    a.tau_f[j] = a.f_lin[j] + c * (v_new - v);
+    a.rotor_dq[j] = v_new;
+    a.rotor_q[j] = th + h * v_new;
+    // Link: K(θ⁺ − q) + D·θ̇⁺ explicit, −(D + h·K)·q̇⁺ through MuJoCo's implicit dof damping.
+    model_->dof_damping[d] = D + h * K;
+    data_->qfrc_applied[d] = K * (a.rotor_q[j] - q) + D * v_new;
+  }
 }
 
 void MujocoPlant::substep() {
   const double vs = options_.stribeck_velocity;
   for (auto& a : arms_) {
+    if (elastic_) {
+      elasticSubstep(a);
+      continue;
+    }
     for (std::size_t j = 0; j < a.motor_dof_adr.size(); ++j) {
       const int d = a.motor_dof_adr[j];
       const double v = data_->qvel[d];
       if (options_.stiction) {
-        frictionStep(a, j, v);
+        const int mq = a.rotor_qpos_adr.empty() ? a.qpos_adr[j] : a.rotor_qpos_adr[j];
+        frictionStep(a, j, data_->qpos[mq], v);
+        model_->dof_damping[d] = a.c_lin[j];
+        data_->qfrc_applied[d] = -(a.f_lin[j] - a.c_lin[j] * v);
         continue;
       }
       const double th = std::tanh(v / vs);
@@ -645,7 +707,8 @@ void MujocoPlant::advance(double dt) {
     if (options_.latency_cycles > 0) {  // the command written this cycle acts from the next period on
       a.u = a.u_next;
       a.u_next = a.u_cmd;
-      for (std::size_t j = 0; j < a.actuator_id.size(); ++j) data_->ctrl[a.actuator_id[j]] = a.u[j];
+      if (!elastic_)
+        for (std::size_t j = 0; j < a.actuator_id.size(); ++j) data_->ctrl[a.actuator_id[j]] = a.u[j];
     }
     if (options_.load_friction > 0.0) a.tau_load = a.tau_link.cwiseAbs();
     a.tau_link.setZero();
@@ -656,6 +719,7 @@ void MujocoPlant::advance(double dt) {
     }
     substep();
     for (auto& a : arms_) {
+      if (elastic_) continue;  // tau_f set by the rotor integration, the sensor is the spring (below)
       for (std::size_t j = 0; j < a.motor_dof_adr.size(); ++j) {
         const double qdd = (data_->qvel[a.motor_dof_adr[j]] - a.dq_prev[j]) / h;
         a.tau_f[j] = a.f_lin[j] + a.c_lin[j] * h * qdd;  // the friction the step applied
@@ -669,6 +733,12 @@ void MujocoPlant::advance(double dt) {
     for (std::size_t j = 0; j < a.rotor_qpos_adr.size(); ++j) {
       const double defl = data_->qpos[a.rotor_qpos_adr[j]] - data_->qpos[a.qpos_adr[j]];
       const double rate = data_->qvel[a.motor_dof_adr[j]] - data_->qvel[a.dof_adr[j]];
+      a.tau_link[j] = a.stiffness[j] * defl + a.spring_damping[j] * rate;
+    }
+    if (!elastic_) continue;
+    for (std::size_t j = 0; j < a.dof_adr.size(); ++j) {
+      const double defl = a.rotor_q[j] - data_->qpos[a.qpos_adr[j]];
+      const double rate = a.rotor_dq[j] - data_->qvel[a.dof_adr[j]];
       a.tau_link[j] = a.stiffness[j] * defl + a.spring_damping[j] * rate;
     }
   }

@@ -126,7 +126,16 @@ void parsePlant(const Ctx& c, const YAML::Node& p, PlantOptions& o) {
   if (p["seed"]) o.seed = static_cast<std::uint32_t>(c.number(p["seed"], "plant.seed", 0, 4294967295.0));
   if (p["substeps"]) o.substeps = static_cast<int>(c.number(p["substeps"], "plant.substeps", 1, 100));
   // true: the flexible-joint variant of plant.model (models/frank_flexible.xml for models/frank.xml).
-  if (p["flexible_joints"]) o.flexible_joints = c.boolean(p["flexible_joints"], "plant.flexible_joints");
+  if (p["flexible_joints"]) {
+    o.flexible_joints = c.boolean(p["flexible_joints"], "plant.flexible_joints");
+    if (o.flexible_joints) o.elastic_joints = false;  // the MJCF rotors instead of the plant's own
+  }
+  // true: the same rotor + spring integrated by the plant on the rigid MJCF (the realistic preset's choice).
+  if (p["elastic_joints"]) {
+    o.elastic_joints = c.boolean(p["elastic_joints"], "plant.elastic_joints");
+    if (o.elastic_joints && o.flexible_joints)
+      c.fail(p["elastic_joints"], "plant.elastic_joints", "not together with flexible_joints: true");
+  }
   if (const YAML::Node pl = p["payload"]) {
     auto one = [&](const YAML::Node& n, const std::string& key) {
       c.allowKeys(n, key, {"body", "mass", "com"});
@@ -316,7 +325,10 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
 
   if (const YAML::Node n = doc["controller"]) {
     c.allowKeys(n, "controller",
-                {"config", "profile", "observer", "gains", "torque_rate_limit", "null_space_projection"});
+                {"config", "profile", "observer", "gains", "torque_rate_limit", "null_space_projection",
+                 "motor_angle_from_torque"});
+    if (n["motor_angle_from_torque"])
+      s.motor_angle_from_torque = c.boolean(n["motor_angle_from_torque"], "controller.motor_angle_from_torque") ? 1 : 0;
     if (n["config"]) s.controller_config = c.text(n["config"], "controller.config");
     if (n["profile"]) s.profile = c.text(n["profile"], "controller.profile");
     if (n["observer"]) s.observer = c.observer(n["observer"], "controller.observer");

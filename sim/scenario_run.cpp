@@ -101,6 +101,8 @@ void ScenarioRun::Impl::buildArms() {
     if (mode == ObserverMode::kPd || mode == ObserverMode::kPid) opt.observer_enabled = true;
     if (s.torque_rate_limit > 0.0) opt.torque_rate_limit = s.torque_rate_limit;
     if (s.null_space_set) opt.null_space_projection = s.null_space_projection;
+    if (s.motor_angle_from_torque >= 0) opt.motor_angle_from_torque = s.motor_angle_from_torque == 1;
+    if (s.motor_angle_from_torque == 1) opt.flexible_joint_offset = true;  // the option needs the K_s⁻¹·g offset
     GainSet g = forObserverMode(a.setup->profile(s.profile));
     for (const auto& kv : s.gains.values) {
       const Eigen::Map<const Eigen::VectorXd> val(kv.second.data(), static_cast<Eigen::Index>(kv.second.size()));

@@ -237,6 +237,51 @@ TEST(PlantRealistic, FrictionGrowsWithTheTransmittedTorque) {
   EXPECT_GT(std::abs(creep(po, j, extra, 0.8)), 1e-3);
 }
 
+// The elastic joints the plant integrates itself (one MuJoCo step per ms, PlantOptions::elastic_joints) against
+// the flexible MJCF (rotor hinges + spring tendons, two 0.5 ms steps): same start (springs carrying gravity),
+// same commands (gravity held through the spring, plus a 2 N·m / 0.5 N·m step on every motor for 0.3 s): the
+// links move the same to within a few per cent of how far they move.
+TEST(PlantRealistic, ElasticJointsMatchTheFlexibleMjcf) {
+  PlantOptions po = quietRigid();
+  po.elastic_joints = true;
+  FrankPlant elastic(po);
+  po.elastic_joints = false;
+  po.flexible_joints = true;
+  FrankPlant mjcf(po);
+  ASSERT_TRUE(elastic.plant->elastic());
+  ASSERT_TRUE(mjcf.plant->flexible());
+  std::vector<JointState> se = elastic.read(), sm = mjcf.read();
+  std::vector<Eigen::VectorXd> g(2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_LT((se[i].tau_J - sm[i].tau_J).cwiseAbs().maxCoeff(), 1e-6);  // both pre-loaded with g(q)
+    g[i] = -sm[i].tau_J;
+  }
+  const Eigen::VectorXd q0 = sm[0].q;
+  double diff = 0.0, moved = 0.0, tau_diff = 0.0, tau_range = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    std::vector<Eigen::VectorXd> u = g;
+    for (auto& ui : u)
+      for (int j = 0; j < 7; ++j) ui[j] += j < 4 ? 2.0 : 0.5;
+    for (FrankPlant* f : {&elastic, &mjcf}) {
+      f->plant->write(u);
+      f->plant->advance(0.001);
+    }
+    se = elastic.read();
+    sm = mjcf.read();
+    diff = std::max(diff, (se[0].q - sm[0].q).cwiseAbs().maxCoeff());
+    moved = std::max(moved, (sm[0].q - q0).cwiseAbs().maxCoeff());
+    tau_diff = std::max(tau_diff, (se[0].tau_J - sm[0].tau_J).cwiseAbs().maxCoeff());
+    tau_range = std::max(tau_range, (sm[0].tau_J + g[0]).cwiseAbs().maxCoeff());
+  }
+  std::printf("[elastic vs MJCF] link angle %.3g of %.3g rad moved, spring torque %.3g of %.3g N·m\n", diff, moved,
+              tau_diff, tau_range);
+  EXPECT_GT(moved, 0.02);
+  EXPECT_LT(diff, 0.05 * moved);
+  EXPECT_LT(tau_diff, 0.2 * tau_range);  // the wrist springs ring at ≈ 240 Hz, damped numerically here
+  EXPECT_EQ(elastic.plant->warnings(), 0u);
+  EXPECT_EQ(elastic.plant->substeps(), 1);
+}
+
 TEST(PlantRealistic, FrictionAndJointStiffnessVaryPerJointAndSeed) {
   PlantOptions po = test::frankPlantOptions();
   po.flexible_joints = true;
@@ -324,7 +369,7 @@ TEST(PlantRealistic, PresetsSetEveryEffectAndIdealIsTheDefault) {
   PlantOptions o;
   const PlantOptions ideal = o;
   applyPlantPreset(o, PlantPreset::kRealistic);
-  EXPECT_TRUE(o.flexible_joints);
+  EXPECT_TRUE(o.elastic_joints);
   EXPECT_TRUE(o.stiction);
   EXPECT_EQ(o.latency_cycles, 1);
   EXPECT_GT(o.period_jitter, 0.0);
@@ -336,6 +381,7 @@ TEST(PlantRealistic, PresetsSetEveryEffectAndIdealIsTheDefault) {
   EXPECT_TRUE(o.distributed_gripper);
   EXPECT_GT(o.friction_variation, 0.0);
   applyPlantPreset(o, PlantPreset::kIdeal);
+  EXPECT_FALSE(o.elastic_joints);
   EXPECT_FALSE(o.flexible_joints);
   EXPECT_FALSE(o.stiction);
   EXPECT_EQ(o.latency_cycles, ideal.latency_cycles);
@@ -353,7 +399,7 @@ TEST(PlantRealistic, ScenarioKeysOverrideThePreset) {
   }
   const Scenario s = loadScenario(path, test::repoRoot());
   EXPECT_EQ(s.plant.preset, "realistic");
-  EXPECT_TRUE(s.plant.flexible_joints);
+  EXPECT_TRUE(s.plant.elastic_joints);
   EXPECT_EQ(s.plant.latency_cycles, 0);
   EXPECT_DOUBLE_EQ(s.plant.period_jitter, 20e-6);
   EXPECT_DOUBLE_EQ(s.plant.com_offset, 0.005);

@@ -120,5 +120,46 @@ TEST(Scenario, Tracking) {
   EXPECT_LT(r.value("tool_rmse_mm"), 20.0);
 }
 
+// The realistic plant (sim/README.md "The realistic plant": model mismatch, elastic joints, latency, jitter,
+// lost cycles, sensor offsets / drift / quantisation, stiction). Three repetitions, each a robot of its own.
+// The controller feeds the observer the motor angle the torque sensor implies (motor_angle_from_torque):
+// the shipped configs' link angle rings the joint springs (next test).
+TEST(Scenario, PinInsertionOnTheRealisticPlant) {
+  Scenario s = test::loadRepoScenario("pin_insertion");
+  applyPlantPreset(s.plant, PlantPreset::kRealistic);
+  s.motor_angle_from_torque = 1;
+  s.repetitions = 3;
+  RunnerOptions o;
+  const RunReport r = runScenario(s, o);
+  for (const auto& m : r.metrics) std::printf("  %-32s %g\n", m.first.c_str(), m.second);
+  EXPECT_EQ(r.value("controller_faults"), 0.0);
+  EXPECT_EQ(r.value("plant_warnings"), 0.0);
+  expectEveryPinInserted(r);
+  EXPECT_LE(r.value("rmse_cm_x"), 0.41 / 2);
+  EXPECT_LE(r.value("rmse_cm_y"), 0.53 / 2);
+  EXPECT_LE(r.value("rmse_cm_z"), 1.20 / 2);
+  EXPECT_LT(r.value("max_contact_force_n"), 60.0);
+  EXPECT_LE(r.value("fast_torque_rms_nm"), 0.5);
+}
+
+// On the elastic joints the shipped configs (the observer fed the link angle) ring at 20-26 Hz; the motor
+// angle from the torque sensor does not (issue 10; 3 s of the 0.5 Hz sweep).
+TEST(Scenario, TheLinkAngleRingsTheRealisticPlantsSpringsTheMotorAngleDoesNot) {
+  double fast[2] = {0.0, 0.0};
+  for (int motor = 0; motor < 2; ++motor) {
+    Scenario s = test::loadRepoScenario("tracking");
+    applyPlantPreset(s.plant, PlantPreset::kRealistic);
+    s.motor_angle_from_torque = motor;
+    s.duration = 3.0;
+    RunnerOptions o;
+    const RunReport r = runScenario(s, o);
+    EXPECT_EQ(r.value("plant_warnings"), 0.0);
+    fast[motor] = r.value("fast_torque_rms_nm");
+  }
+  std::printf("  fast torque RMS: link angle %.3g N·m, motor angle %.3g N·m\n", fast[0], fast[1]);
+  EXPECT_GT(fast[0], 2.0);
+  EXPECT_LT(fast[1], 0.5);
+}
+
 }  // namespace
 }  // namespace compliant

@@ -83,6 +83,16 @@ struct PlantOptions {
   std::string flexible_model_path;
   Eigen::VectorXd joint_stiffness;       // K_s override (7) [N·m/rad]; empty = the MJCF's (4000 / 3500)
   Eigen::VectorXd joint_spring_damping;  // D_s override (7) [N·m·s/rad]; empty = the MJCF's
+  // Elastic joints integrated by the plant itself on the rigid MJCF (model_path), one MuJoCo step per period:
+  // the same rotor + spring as the flexible MJCF, with the rotor angle θ per joint a state of this class.
+  //   rotor (semi-implicit, friction slope implicit): B·θ̈ = u − τ_f(θ̇) − K_s(θ − q) − D_s(θ̇ − q̇)
+  //   link (the spring backward-Euler in q̇⁺, via MuJoCo's implicit dof damping D_s + h·K_s):
+  //        τ_spring = K_s(θ⁺ − q − h·q̇⁺) + D_s(θ̇⁺ − q̇⁺)
+  // The link-side implicitness keeps the light wrist links' spring mode (≈ 240 Hz, beyond a 1 ms step) stable
+  // at one step, where the MJCF model needs two; it adds numerical damping ≈ ω·h/2 to the link's share of the
+  // joint modes (sim/README.md). K_s / D_s: joint_stiffness / joint_spring_damping, else the flexible MJCF's
+  // 4000 / 3500 N·m/rad and 1.6 / 1.11 N·m·s/rad. Not together with flexible_joints.
+  bool elastic_joints = false;
 
   // ---- Realistic-plant effects (sim/README.md "The realistic plant"). Every default below is the ideal
   // plant (exactly the behaviour before these existed); applyPlantPreset(kRealistic) sets the documented
@@ -162,6 +172,7 @@ struct PlantArm {
   std::vector<unsigned char> stuck, armed;  // stiction state per joint (armed: has slipped past 2·v_stick)
   Eigen::VectorXd q_enc, dq_filt;           // encoder reading at the last period's end [rad], filtered q̇ [rad/s]
   Eigen::VectorXd tau_load;                 // |τ_link| of the last period, for the load-dependent friction [N·m]
+  Eigen::VectorXd rotor_q, rotor_dq;        // elastic_joints: rotor angle [rad] and velocity [rad/s] (n)
 };
 
 class MujocoPlant final : public HardwareInterface {
@@ -208,6 +219,7 @@ class MujocoPlant final : public HardwareInterface {
   const PlantArm& arm(std::size_t i) const { return arms_[i]; }
   int substeps() const { return substeps_; }
   bool flexible() const { return flexible_; }
+  bool elastic() const { return elastic_; }  // elastic_joints: rotors integrated here (see PlantOptions)
   const PlantOptions& options() const { return options_; }
   std::uint64_t lostCycles() const { return lost_cycles_; }  // commands that never arrived
   double lastPeriod() const { return last_period_; }         // [s] length of the last advance()
@@ -215,10 +227,13 @@ class MujocoPlant final : public HardwareInterface {
 
  private:
   void substep();
-  void configure();                                         // the constructor's work after the MJCF is loaded
-  void perturbModel();                                      // the model-mismatch draws (configure)
-  void frictionStep(PlantArm& a, std::size_t j, double v);  // stiction model of one joint, one substep
-  void sampleSensors();                                     // encoder + velocity filter at the end of a period
+  void configure();     // the constructor's work after the MJCF is loaded
+  void perturbModel();  // the model-mismatch draws (configure)
+  // Friction of joint j at motor angle theta, velocity v over one substep: f_lin[j] (at v) and c_lin[j] (the
+  // slope the integrator treats implicitly).
+  void frictionStep(PlantArm& a, std::size_t j, double theta, double v);  // stiction model
+  void elasticSubstep(PlantArm& a);                                       // elastic_joints: rotors + springs
+  void sampleSensors();  // encoder + velocity filter at the end of a period
 
   PlantOptions options_;
   mjModel* model_ = nullptr;
@@ -228,6 +243,7 @@ class MujocoPlant final : public HardwareInterface {
   std::vector<double> body_pos0_;  // MJCF body positions (3·nbody), for offsetBody
   int substeps_ = 1;
   bool flexible_ = false;
+  bool elastic_ = false;
   std::mt19937 rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};
   std::mt19937 loop_rng_;  // jitter and lost cycles (apart from the sensor noise: ideal runs keep theirs)
@@ -241,5 +257,8 @@ class MujocoPlant final : public HardwareInterface {
 // Default per-joint friction of a Gen3 arm (7 joints), gen3_parameters.md §3.3 ([MKT] code defaults).
 Eigen::VectorXd gen3DefaultCoulomb();
 Eigen::VectorXd gen3DefaultViscous();
+// Joint stiffness K_s and spring damping D_s of the flexible plant (models/frank_flexible.xml's values).
+Eigen::VectorXd gen3DefaultJointStiffness();
+Eigen::VectorXd gen3DefaultSpringDamping();
 
 }  // namespace compliant

@@ -3,7 +3,7 @@
 //   "pin_insertion.yaml:12: plant.friction_scale: expected a number >= 0, got 'abc'".
 // Schema (all times in s, lengths in m unless the key says _mm, forces in N):
 //   name, description, duration (per run), repetitions (default 1), log_decimation (default 1)
-//   controller: {config: config/frank.yaml, profile: combined, observer: pid|pd|off,
+//   controller: {config: config/frank.yaml, profile: combined, observer: pid|pd|off, motor_angle_from_torque,
 //                gains: {joint_stiffness, joint_damping, task_stiffness, task_damping}   (overrides),
 //                options: {torque_rate_limit, ...}}
 //   plant: {model, friction_scale, coulomb, viscous, stribeck_velocity, rotor_inertia, torque_noise_std, seed,
@@ -129,6 +129,9 @@ struct Scenario {
   double torque_rate_limit = -1.0;  // < 0: the config's
   bool null_space_projection = false;
   bool null_space_set = false;
+  // controller.motor_angle_from_torque (with flexible_joint_offset): the motor angle θ = q + K_s⁻¹·τ_J for the
+  // observer, what an elastic plant needs (sim/README.md); < 0: the config's.
+  int motor_angle_from_torque = -1;
 
   PlantOptions plant;
   std::string keyframe = "home";
