@@ -649,9 +649,10 @@ void MujocoPlant::elasticSubstep(PlantArm& a) {
     if (options_.stiction) {
       frictionStep(a, j, th, v);
     } else {
+      const double Fc = a.coulomb[j] + options_.load_friction * a.tau_load[j];
       const double t = std::tanh(v / vs);
-      a.f_lin[j] = a.coulomb[j] * t + a.viscous[j] * v;
-      a.c_lin[j] = a.coulomb[j] * (1.0 - t * t) / vs + a.viscous[j];
+      a.f_lin[j] = Fc * t + a.viscous[j] * v;
+      a.c_lin[j] = Fc * (1.0 - t * t) / vs + a.viscous[j];
     }
     const double c = a.c_lin[j];
     // Rotor: spring explicit (its mode, ≤ 30 Hz, is resolved), the friction's slope implicit.
@@ -682,9 +683,12 @@ void MujocoPlant::substep() {
         data_->qfrc_applied[d] = -(a.f_lin[j] - a.c_lin[j] * v);
         continue;
       }
+      // Coulomb, plus its load-dependent part (none on the ideal plant: load_friction = 0).
+      const double Fc =
+          options_.load_friction > 0.0 ? a.coulomb[j] + options_.load_friction * a.tau_load[j] : a.coulomb[j];
       const double th = std::tanh(v / vs);
-      const double f = a.coulomb[j] * th + a.viscous[j] * v;
-      const double c = a.coulomb[j] * (1.0 - th * th) / vs + a.viscous[j];  // ∂f/∂v ≥ 0
+      const double f = Fc * th + a.viscous[j] * v;
+      const double c = Fc * (1.0 - th * th) / vs + a.viscous[j];  // ∂f/∂v ≥ 0
       a.f_lin[j] = f;
       a.c_lin[j] = c;
       // Implicit part −c·v⁺ through MuJoCo's (implicit) dof damping, the rest explicitly.
