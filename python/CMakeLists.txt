@@ -3,6 +3,11 @@
 # (PYTHONPATH=build/python); `cmake --install` puts it in <prefix>/${COMPLIANT_PYTHON_INSTALL_DIR}.
 # Built for the interpreter CMake finds (pass -DPython3_EXECUTABLE=/usr/bin/python3 here: a pyenv python3
 # comes first on PATH on these machines, the module must match Debian's).
+if(COMPLIANT_SANITIZE OR COMPLIANT_SANITIZE_THREAD)
+  # An instrumented extension cannot be loaded by the uninstrumented interpreter (no LD_PRELOAD games).
+  message(STATUS "python/: skipped in a sanitizer build")
+  return()
+endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
 if(Python3_FOUND)
   set(PYBIND11_FINDPYTHON ON)

@@ -112,6 +112,11 @@ def updates():
         c.update(q, z, tau_J, q, z)
 
 
-per = median(lambda: timed(updates)) / N
-print(f"CompliantController.update (combined) from Python: {per * 1e6:.2f} us/call "
-      f"(C++ BM_Update/combined in the README: 2.46 us; the difference is the binding)")
+per, base = [], []
+for _ in range(args.repeat):  # interleaved with the same calls made from C++ in this process
+    per.append(timed(updates) / N)
+    base.append(c._time_updates(N) / N)
+per, base = statistics.median(per), statistics.median(base)
+print(f"CompliantController.update (combined): from Python {per * 1e6:.2f} us/call, the same calls from C++ "
+      f"{base * 1e6:.2f} us/call: binding overhead {(per - base) * 1e6:.2f} us/call "
+      f"(the README's BM_Update/combined: 2.46 us)")

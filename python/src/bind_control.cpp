@@ -2,6 +2,8 @@
 // The objects are the C++ ones; only the arguments are converted (arrays.hpp).
 #include <pybind11/stl.h>
 
+#include <chrono>
+
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "compliant/control/compliant_controller.hpp"
@@ -45,6 +47,15 @@ class PyController {
       target_.ddq = VectorArg(ddq_d, "ddq_d", n).map();
     }
     return controller_.update(state_, target_, dt);  // NaN in: a status and the safe command, as in C++
+  }
+
+  // Benchmark baseline (python/bench): n C++ update() calls on the last update's inputs, no Python in
+  // between; returns the wall time [s].
+  double timeUpdates(std::size_t n, double dt) {
+    py::gil_scoped_release nogil;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < n; ++i) controller_.update(state_, target_, dt);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
  private:
@@ -241,6 +252,8 @@ void bindControl(py::module_& m) {
           },
           py::arg("blend"), py::arg("ramp_time") = -1.0)
       .def("stop", [](PyController& c) { c.get().stop(); })
+      .def("_time_updates", &PyController::timeUpdates, py::arg("n"), py::arg("dt") = 0.001,
+           "Benchmark baseline: n update() calls in C++ on the last update()'s inputs; wall seconds.")
       .def_property_readonly(
           "model", [](const PyController& c) -> const RobotModel& { return c.get().model(); },
           py::return_value_policy::reference_internal)

@@ -412,24 +412,37 @@ void bindSim(py::module_& m) {
   py::class_<FrankSim>(m, "FrankSim")
       .def(py::init<const std::string&, const std::string&, bool, int>(), py::arg("scenario_path"),
            py::arg("data_root"), py::arg("targets") = false, py::arg("seed") = 0)
-      .def("reset", &FrankSim::reset, py::arg("seed") = py::none())
-      .def("step", &FrankSim::step, py::arg("n") = 1)
-      .def("observe", &FrankSim::observe)
+      .def("reset", &FrankSim::reset, py::arg("seed") = py::none(),
+           "Rebuilds the run as run index `seed` (None: the next index): plant, controllers, loop.")
+      .def("step", &FrankSim::step, py::arg("n") = 1,
+           "Runs n control periods of the loop (GIL released); returns how many ran.")
+      .def("observe", &FrankSim::observe,
+           "The last cycle: {time, cycles, arms: {arm: q, dq, tau_J, q_d, dq_d, tau, tau_joint, tau_task, "
+           "tau_friction, tool_pose (world), contact_force, status}}.")
       .def("send_setpoint", &FrankSim::sendSetpoint, py::arg("arm"), py::arg("q"), py::arg("dq") = py::none(),
-           py::arg("time_from_start") = 0.0)
+           py::arg("time_from_start") = 0.0,
+           "Streams a setpoint (7,) [rad] (and velocities) through the arm's runtime; detaches a reference source. "
+           "Returns the sequence number; the loop's verdict is in observe()['arms'][arm]['status'].")
       .def("send_trajectory", &FrankSim::sendTrajectory, py::arg("arm"), py::arg("times"), py::arg("positions"),
-           py::arg("velocities") = py::none(), py::arg("accelerations") = py::none(), py::arg("start_time") = 0.0)
-      .def("send_target_pose", &FrankSim::sendTargetPose, py::arg("arm"), py::arg("position"), py::arg("quaternion"))
+           py::arg("velocities") = py::none(), py::arg("accelerations") = py::none(), py::arg("start_time") = 0.0,
+           "Sends a trajectory: times (m,) [s from start], positions (m, 7) [, velocities, accelerations]. Raises "
+           "TrajectoryError with the validation's reason.")
+      .def("send_target_pose", &FrankSim::sendTargetPose, py::arg("arm"), py::arg("position"), py::arg("quaternion"),
+           "Tool target, world frame: position (3,) [m], quaternion (4,) w, x, y, z; tracked in the loop by the arm's "
+           "PoseTargetSource (attached on the first call, which returns its sequence number; later calls return 0).")
       .def("set_blend", &FrankSim::setBlend, py::arg("arm"), py::arg("blend"), py::arg("ramp_time") = -1.0)
       .def("set_gains", &FrankSim::setGains, py::arg("arm"), py::arg("gains"), py::arg("ramp_time") = -1.0)
       .def("stop", &FrankSim::stopArm, py::arg("arm"))
-      .def("apply_force", &FrankSim::applyForce, py::arg("body"), py::arg("force"), py::arg("point") = py::none())
+      .def("apply_force", &FrankSim::applyForce, py::arg("body"), py::arg("force"), py::arg("point") = py::none(),
+           "Force (3,) [N], world frame, on MuJoCo body `body` at `point` (3,) [m] in the body's frame, every cycle "
+           "until replaced or cleared.")
       .def("clear_forces", &FrankSim::clearForces)
       .def("contact_force", &FrankSim::contactForce, py::arg("body"))
       .def("body_position", &FrankSim::bodyPosition, py::arg("body"))
       .def("site_position", &FrankSim::sitePosition, py::arg("site"))
       .def("offset_body", &FrankSim::offsetBody, py::arg("body"), py::arg("offset"))
-      .def("render", &FrankSim::render, py::arg("camera") = "overview", py::arg("width") = 640, py::arg("height") = 480)
+      .def("render", &FrankSim::render, py::arg("camera") = "overview", py::arg("width") = 640, py::arg("height") = 480,
+           "An RGB image (height, width, 3) uint8 from an MJCF camera (EGL, headless).")
       .def_property_readonly("arm_names", &FrankSim::armNames)
       .def("joint_names", &FrankSim::jointNames, py::arg("arm"))
       .def("model", &FrankSim::model, py::arg("arm"))

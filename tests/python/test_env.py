@@ -33,7 +33,13 @@ def test_reach_env_truncates_and_a_zero_action_does_not_move_the_tool():
     assert np.linalg.norm(obs[14:17] - start) < 1e-3
 
 
-def test_pin_insertion_env_straight_down_goes_in_when_the_hole_is_where_believed():
+def centre_and_descend(obs):
+    """Centre the pin tip over the believed hole (obs[21:23]: tip - estimated hole) and go down 0.5 mm a step."""
+    e = obs[21:]
+    return np.array([-0.5 * e[0], -0.5 * e[1], -0.0005])
+
+
+def test_pin_insertion_env_goes_in_when_the_hole_is_where_believed():
     env = PinInsertionEnv(hole_error=0.0, max_episode_steps=60)
     obs, info = env.reset(seed=0)
     assert obs.shape == env.observation_space.shape == (24,)
@@ -41,6 +47,20 @@ def test_pin_insertion_env_straight_down_goes_in_when_the_hole_is_where_believed
     np.testing.assert_allclose(obs[21:], [0, 0, env.hover], atol=1.5e-3)
     terminated = truncated = False
     while not (terminated or truncated):
-        obs, reward, terminated, truncated, info = env.step(np.array([0.0, 0.0, -env.max_step]))
+        obs, reward, terminated, truncated, info = env.step(centre_and_descend(obs))
     assert terminated and info["success"] and info["depth"] >= env.success_depth
     assert np.linalg.norm(info["contact_force"]) < 50.0
+
+
+def test_pin_insertion_env_the_same_policy_fails_on_a_misplaced_hole():
+    env = PinInsertionEnv(hole_error=0.003, max_episode_steps=40)
+    for seed in range(20):  # the first episode whose hole is beyond the chamfer's reach (~1.75 mm)
+        obs, info = env.reset(seed=seed)
+        if info["lateral_error"] > 2.5e-3:
+            break
+    assert info["lateral_error"] > 2.5e-3
+    terminated = truncated = False
+    while not (terminated or truncated):
+        obs, reward, terminated, truncated, info = env.step(centre_and_descend(obs))
+    assert truncated and not info["success"] and info["depth"] < 1e-3
+    assert np.linalg.norm(info["contact_force"]) > 1.0  # on the block, next to the hole

@@ -63,6 +63,9 @@ def test_bad_command_arrays(sim):
         sim.send_trajectory("left", [1.0, 2.0], np.zeros((2, 6)))
     with pytest.raises(ValueError, match=r"blend .*expected a number in \[0, 1\]"):
         sim.set_blend("left", 1.5)
+    with pytest.raises(cc.RuntimeSetupError, match="gains: expected every per-joint gain with 7 entries, got "
+                                                   "joint_stiffness with 3"):
+        sim.set_gains("left", cc.GainSet(3))
 
 
 def test_trajectory_rejected_by_the_cpp_validation(sim):
