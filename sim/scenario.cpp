@@ -67,7 +67,8 @@ void parsePlant(const Ctx& c, const YAML::Node& p, PlantOptions& o) {
                "presliding",
                "stick_velocity",
                "load_friction",
-               "friction_variation"});
+               "friction_variation",
+               "elastic_joints"});
   // The preset first (it sets every realistic-effect key), then the file's keys override it.
   if (p["preset"]) {
     const std::string name = c.text(p["preset"], "plant.preset");

@@ -406,6 +406,14 @@ TEST(PlantRealistic, ScenarioKeysOverrideThePreset) {
   EXPECT_TRUE(s.plant.stiction);
   {
     std::ofstream f(path);
+    f << "name: t\nduration: 0.1\nplant:\n  preset: ideal\n  elastic_joints: true\n  stiction: true\n";
+  }
+  const Scenario e = loadScenario(path, test::repoRoot());
+  EXPECT_TRUE(e.plant.elastic_joints);
+  EXPECT_TRUE(e.plant.stiction);
+  EXPECT_EQ(e.plant.latency_cycles, 0);
+  {
+    std::ofstream f(path);
     f << "name: t\nduration: 0.1\nplant:\n  preset: honest\n";
   }
   EXPECT_THROW(loadScenario(path, test::repoRoot()), ScenarioError);
