@@ -12,7 +12,10 @@ options:
   gravity_source: controller      # "driver" on a real Gen3 whose driver adds gravity, as in the paper
   gravity_at: measured
   feedback: nominal               # q_fb = θn (Kim et al.)
-  observer: {enabled: true, window: 1.0, integral_clamp: 0.005}
+  # The integral's window: with 1 s the windowed integral lags the error enough that, against Coulomb
+  # friction, it hunts at rest after a fast motion (a 1-2 Hz wobble of 0.03-0.1 rad/s that never dies out,
+  # tests/sim/test_velocity_limits); 0.5 s comes to rest within 1.5 s and keeps the pin insertion's precision.
+  observer: {enabled: true, window: 0.5, integral_clamp: 0.005}
   flexible_joint_offset: false
   motor_angle_from_torque: false  # true (with the offset) on flexible joints: θ = q + K_s⁻¹·τ_J feeds the observer
   joint_stiffness: [4000, 4000, 4000, 4000, 3500, 3500, 3500]   # K_s, used when flexible_joint_offset is true

@@ -1,7 +1,7 @@
 // Issue 9 item 7 on the MuJoCo plant: a streamed 0.3 rad, 0.5 Hz sine on every joint of the left arm
 // (desired |q̇*| ≤ 0.94 rad/s, within the URDF limits), the paper's soft "combined" profile. With the
 // controller's velocity limiting the measured speed stays within the URDF limit (without it: 104 %),
-// and the travel after the stream stops at full speed stays bounded.
+// and when the stream stops at full speed the watchdog's stop brings the arm to rest within a bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -81,9 +81,13 @@ TEST(VelocityLimits, StreamedSineStaysWithinTheUrdfLimit) {
   const StreamResult on = streamSineThenStop(true);
   EXPECT_GT(off.peak_ratio, 1.0);  // without the limiting the arm overshoots the URDF limit: the test has power
   EXPECT_LE(on.peak_ratio, 1.0);   // with it, within the limit (and so below the 1.2 hard bound)
-  // After the stream stops at full speed the watchdog's stop travels within this bound; coming to rest
-  // (every |q̇| < kRestSpeed) is not yet achieved with the soft profile (see the report on issue 9).
-  EXPECT_LT(on.travel, 0.3);
+  // After the stream stops at full speed (0.94 rad/s) the arm travels the soft profile's tracking lag
+  // (≈ 0.17 rad) plus the watchdog's stop, and is at rest (every |q̇| < kRestSpeed for good) within 2.5 s.
+  // With the friction observer's integral window at 1 s (the shipped value before) it never came to rest:
+  // the windowed integral hunts against Coulomb friction (a 1-2 Hz wobble of 0.03-0.1 rad/s on the wrist).
+  EXPECT_LT(on.travel, 0.25);
+  EXPECT_GE(on.rest_after, 0.0);
+  EXPECT_LE(on.rest_after, 2.5);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ struct ControllerOptions {
   GravityConfiguration gravity_at = GravityConfiguration::kMeasured;
   Feedback feedback = Feedback::kNominal;
   bool observer_enabled = true;            // false: τ̂f = 0 and q_fb = q (the "observer off" ablation)
-  double observer_window = 1.0;            // T of ∫_{t−T}^{t} [s]
+  double observer_window = 0.5;            // T of ∫_{t−T}^{t} [s]; 1 s hunts at rest (config/frank.yaml)
   double observer_integral_clamp = 0.005;  // bound on the window integral [rad·s]
   bool flexible_joint_offset = false;      // τ_q uses q* + K_s⁻¹·g (motor-side equilibrium)
   // Flexible joints whose robot reports only the link angle: the observer and the feedback use the
