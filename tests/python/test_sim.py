@@ -171,24 +171,34 @@ def test_reset_seed_is_deterministic(sim):
 
 
 def test_gil_is_released_during_step(sim):
-    done = threading.Event()
-    ran = []
+    go, done = threading.Event(), threading.Event()
+    span = []
 
     def stepper():
+        go.wait()  # start stepping only once the main thread measures
         t0 = time.perf_counter()
-        ran.append(sim.step(10000))
-        ran.append(time.perf_counter() - t0)
+        n = sim.step(10000)
+        span.append((t0, time.perf_counter(), n))
         done.set()
 
-    count = 0
     th = threading.Thread(target=stepper)
     th.start()
+    count, gap, last = 0, 0.0, time.perf_counter()
+    begin = last
+    go.set()
     while not done.is_set():  # this thread needs the GIL for every iteration
+        now = time.perf_counter()
+        gap = max(gap, now - last)
+        last = now
         count += 1
+    gap = max(gap, time.perf_counter() - last)
     th.join()
-    assert ran[0] == 10000
-    # Held GIL: ~0 iterations while step() runs; released: millions per second.
-    assert count > 20000, f"only {count} iterations of the main thread during step(10000) ({ran[1]:.2f} s)"
+    t0, t1, n = span[0]
+    assert n == 10000 and begin < t0
+    # Held GIL: this thread stalls for the whole step (one gap as long as step()); released: it never stops
+    # for longer than the interpreter's switch interval.
+    assert gap < 0.25 * (t1 - t0), f"the main thread stalled {gap:.3f} s during a {t1 - t0:.3f} s step(10000)"
+    assert count > 10000
 
 
 def test_commands_while_step_runs_in_another_thread(sim):
