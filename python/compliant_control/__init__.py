@@ -104,6 +104,10 @@ if HAVE_SIM:
           targets   False: the arms hold their start and take commands from Python (send_setpoint,
                     send_trajectory, send_target_pose); True: the scenario's own targets drive them
           seed      the run index: sensor-noise seed (plant.seed + seed), as compliant_sim's repetitions
+        FrankSim(config="frank", plant={...}, profile="combined", keyframe="home", seed=0)
+          a controller configuration (a file or a name in config/) and plant options (model,
+          control_period, substeps, torque_noise_std, friction_scale, seed, flexible_joints) instead of a
+          scenario; the arms hold their start in the MJCF keyframe.
 
         step(n) runs n control periods with the GIL released; observe() reports the last cycle: per arm q,
         dq, tau_J (what the controller read), q_d, dq_d, the command tau and its terms, the tool pose
@@ -111,8 +115,17 @@ if HAVE_SIM:
         reset(seed=None) rebuilds the run (None: the next run index).
         """
 
-        def __init__(self, scenario, targets=False, seed=0):
-            super().__init__(scenario_path(scenario), data_dir(), bool(targets), int(seed))
+        def __init__(self, scenario=None, targets=False, seed=0, *, config=None, plant=None, profile="combined",
+                     keyframe="home"):
+            if (scenario is None) == (config is None):
+                raise InvalidArgument("FrankSim: give a scenario or a config (with plant options), not both")
+            if scenario is not None:
+                super().__init__(scenario_path(scenario), data_dir(), bool(targets), int(seed))
+            else:
+                if targets:
+                    raise InvalidArgument("FrankSim: targets=True needs a scenario")
+                super().__init__(_resolve(config, "config"), data_dir(), dict(plant or {}), profile, keyframe,
+                                 int(seed))
 
     def run_scenario(scenario, out_dir=None):
         """The scenario as `compliant_sim run` runs it (every repetition and variant): {"metrics": {...},

@@ -36,11 +36,58 @@ namespace compliant::python {
 
 namespace {
 
+// A Scenario with only a controller and a plant (what a scenario file's controller: and plant: say).
+Scenario configScenario(const std::string& config_path, const std::string& data_root, const py::dict& plant,
+                        const std::string& profile, const std::string& keyframe) {
+  Scenario s;
+  s.source = config_path;
+  s.name = "config";
+  s.duration = 0.0;  // no end: FrankSim keeps no record
+  s.controller_config = config_path;
+  s.profile = profile;
+  s.keyframe = keyframe;
+  s.plant.model_path = data_root + "/models/frank.xml";
+  for (const auto& kv : plant) {
+    const std::string key = py::str(kv.first);
+    const py::handle v = kv.second;
+    if (key == "model") {
+      const std::string m = py::str(v);
+      s.plant.model_path = !m.empty() && m[0] == '/' ? m : data_root + "/" + m;
+    } else if (key == "control_period") {
+      s.plant.control_period = v.cast<double>();
+    } else if (key == "substeps") {
+      s.plant.substeps = v.cast<int>();
+    } else if (key == "torque_noise_std") {
+      s.plant.torque_noise_std = v.cast<double>();
+    } else if (key == "friction_scale") {
+      s.plant.friction_scale = v.cast<double>();
+    } else if (key == "seed") {
+      s.plant.seed = v.cast<std::uint32_t>();
+    } else if (key == "flexible_joints") {
+      s.plant.flexible_joints = v.cast<bool>();
+    } else {
+      throw InvalidArgument("plant: unknown option '" + key +
+                            "' (known: model, control_period, substeps, torque_noise_std, friction_scale, seed, "
+                            "flexible_joints)");
+    }
+  }
+  if (!(s.plant.control_period > 0.0) || s.plant.torque_noise_std < 0.0 || s.plant.friction_scale < 0.0)
+    throw InvalidArgument("plant: control_period must be > 0, torque_noise_std and friction_scale >= 0");
+  return s;
+}
+
 class FrankSim {
  public:
   // Non-real-time: loads the scenario (paths relative to `data_root`) and builds run `seed`.
   FrankSim(const std::string& scenario_path, const std::string& data_root, bool targets, int seed)
       : scenario_(loadScenario(scenario_path, data_root)), targets_(targets) {
+    build(seed);
+  }
+  // From a controller configuration and plant options instead of a scenario file: no targets, schedule
+  // or disturbances; the arms hold their start in the MJCF keyframe `keyframe`.
+  FrankSim(const std::string& config_path, const std::string& data_root, const py::dict& plant,
+           const std::string& profile, const std::string& keyframe, int seed)
+      : scenario_(configScenario(config_path, data_root, plant, profile, keyframe)), targets_(false) {
     build(seed);
   }
 
@@ -412,6 +459,10 @@ void bindSim(py::module_& m) {
   py::class_<FrankSim>(m, "FrankSim")
       .def(py::init<const std::string&, const std::string&, bool, int>(), py::arg("scenario_path"),
            py::arg("data_root"), py::arg("targets") = false, py::arg("seed") = 0)
+      .def(py::init<const std::string&, const std::string&, const py::dict&, const std::string&, const std::string&,
+                    int>(),
+           py::arg("config_path"), py::arg("data_root"), py::arg("plant"), py::arg("profile") = "combined",
+           py::arg("keyframe") = "home", py::arg("seed") = 0)
       .def("reset", &FrankSim::reset, py::arg("seed") = py::none(),
            "Rebuilds the run as run index `seed` (None: the next index): plant, controllers, loop.")
       .def("step", &FrankSim::step, py::arg("n") = 1,

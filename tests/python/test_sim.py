@@ -257,3 +257,16 @@ def test_render_gives_an_rgb_image(sim):
     assert img.std() > 5.0  # a scene, not a blank frame
     with pytest.raises(cc.RenderError, match="camera"):
         sim.render("no_such_camera", 320, 240)
+
+
+def test_frank_from_a_config_and_plant_options():
+    with pytest.raises(cc.InvalidArgument, match="plant: unknown option 'bogus'"):
+        cc.FrankSim(config="frank", plant={"bogus": 1})
+    with pytest.raises(cc.InvalidArgument, match="give a scenario or a config"):
+        cc.FrankSim("tracking", config="frank")
+    s = cc.FrankSim(config="frank", plant={"control_period": 0.002, "torque_noise_std": 0.0})
+    assert s.period == 0.002 and s.arm_names == ["left", "right"]
+    s.step(10)
+    o = s.observe()
+    assert o["time"] == pytest.approx(9 * 0.002)
+    assert o["arms"]["left"]["status"]["control_status"] == cc.ControlStatus.ok
