@@ -153,3 +153,15 @@ def test_set_gains_and_blend(frank_setup):
     c.set_blend(1.0, 0.0)
     c.update(q, z, z, q)
     np.testing.assert_allclose(c.active_gains.task_stiffness, arm.profile(arm.blend_task_profile).task_stiffness)
+
+
+def test_outputs_do_not_alias_the_controllers_storage(frank_setup):
+    c = cc.CompliantController(frank_setup.arm("left"))
+    q = np.array([0.0, 0.26, 3.14, -2.27, 0.0, 0.96, 1.57])
+    z = np.zeros(7)
+    first = c.update(q, z, z, q)
+    tau = first.tau.copy()
+    assert not first.tau.flags.writeable  # a read-only view into the output object
+    c.update(q + 0.05, z, z, q)  # the controller's own output changes ...
+    np.testing.assert_array_equal(first.tau, tau)  # ... the earlier output object does not
+    assert not np.array_equal(c.last_output.tau, tau)
