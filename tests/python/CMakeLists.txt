@@ -1,5 +1,13 @@
 # The Python package's pytest suite, one CTest test per file, label "python" (ctest -L python; ~1 min).
 # Run by hand: PYTHONPATH=build/python COMPLIANT_BUILD_DIR=build /usr/bin/python3 -m pytest tests/python
+#
+# And the C++ API the package drives (ScenarioRunOptions, PoseTargetSource, external forces), allocation-free
+# in the loop (own executable: allocation_counter.cpp replaces operator new and malloc).
+if(TARGET compliant_sim)
+  compliant_add_test(test_commanded_run
+    SOURCES test_commanded_run.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+    DEPS compliant::sim LABELS python)
+endif()
 if(NOT TARGET compliant_python_core)
   return()
 endif()
