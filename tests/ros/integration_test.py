@@ -535,6 +535,16 @@ def wait_terminal(client, timeout):
     return False
 
 
+def send_one_point_goal(client, names, q, t):
+    """Sends a goal of one point (q at time_from_start t, stamp 0) and waits for it to end; its result."""
+    goal = FollowJointTrajectoryGoal()
+    goal.trajectory.joint_names = names
+    goal.trajectory.points = [point(q, t)]
+    client.send_goal(goal)
+    wait_terminal(client, 3.0)
+    return client.get_result()
+
+
 def result_text(client):
     r = client.get_result()
     return "state %d, error_code %s: %s" % (client.get_state(), r.error_code if r else None,
@@ -558,12 +568,7 @@ def test_goal_lifecycle(mon):
     goal.goal_time_tolerance = rospy.Duration(2.0)
     first.send_goal(goal)
     time.sleep(0.3)
-    past = FollowJointTrajectoryGoal()
-    past.trajectory.joint_names = names
-    past.trajectory.points = [point(q0, 0.0)]
-    second.send_goal(past)
-    wait_terminal(second, 3.0)
-    r = second.get_result()
+    r = send_one_point_goal(second, names, q0, 0.0)
     check("goal with every point in the past REJECTED (INVALID_GOAL)",
           second.get_state() == GoalStatus.REJECTED and r and r.error_code == FollowJointTrajectoryResult.INVALID_GOAL,
           result_text(second))
@@ -634,12 +639,7 @@ def test_goal_lifecycle(mon):
     _, st = mon.wait_state(arm, lambda m: m.mode == "hold", timeout=5.0)
     q_far = list(st.desired.positions)
     q_far[0] -= math.copysign(0.5, q_far[0])  # towards the middle of the range
-    far = FollowJointTrajectoryGoal()
-    far.trajectory.joint_names = names
-    far.trajectory.points = [point(q_far, 0.001)]
-    second.send_goal(far)
-    wait_terminal(second, 3.0)
-    r = second.get_result()
+    r = send_one_point_goal(second, names, q_far, 0.001)
     check("goal whose first point is 0.5 rad away at 1 ms REJECTED (INVALID_GOAL) naming the join",
           second.get_state() == GoalStatus.REJECTED and r and r.error_code == FollowJointTrajectoryResult.INVALID_GOAL
           and "the join from the current desired state to points[0] of joint" in r.error_string, result_text(second))
