@@ -6,7 +6,8 @@
   1. FrankSim.step(1) called once per control period from Python: the real-time factor (simulated s per
      wall s), for Frank's two arms holding (no contact), for one controlled arm (a one-arm configuration
      of the same robot; the other arm's physics still runs, unactuated and resting on its joint friction),
-     and for Frank during the pin insertion's contact and spiral search;
+     for one Gen3 (Gen3Sim: the one-arm plant models/gen3.xml, streaming a sine to joint 4 from Python
+     each period), and for Frank during the pin insertion's contact and spiral search;
   2. the binding's overhead per step() call: step(0) (GIL release, mutex, no cycle), and step(1) x N
      against one step(N) over the same simulated interval;
   3. CompliantController.update() from Python per call, beside the C++ BM_Update/combined figure.
@@ -79,6 +80,26 @@ with tempfile.TemporaryDirectory() as tmp:
     one = cc.FrankSim(path)
     assert one.arm_names == ["right"]
     report_sim("one arm (right) controlled, the left unactuated", one)
+
+# 1b'. One Gen3 (models/gen3.xml, config/gen3.yaml), a setpoint streamed from Python every period.
+gen3 = cc.Gen3Sim()
+q_home = gen3.observe()["arms"]["arm"]["q"]
+
+
+def stream_gen3():
+    """Wall time of N periods of send_setpoint + step(1) from a fresh reset(seed=0)."""
+    gen3.reset(seed=0)
+    t0 = time.perf_counter()
+    for k in range(N):
+        gen3.send_setpoint("arm", q_home + 0.2 * np.sin(np.pi * k * gen3.period) * np.eye(7)[3])
+        gen3.step(1)
+    return time.perf_counter() - t0
+
+
+report_sim("one Gen3 (Gen3Sim, gen3.xml), holding", gen3)
+streamed = median(stream_gen3)
+print(f"{'one Gen3, send_setpoint + step(1) per period':52s} {streamed / N * 1e6:5.1f} us/cycle, "
+      f"real-time factor {N * gen3.period / streamed:5.1f}")
 
 # 1c. Frank during contact: the pin insertion routine (scenario targets), from t = 4 s (pin on the block).
 pin = cc.FrankSim("pin_insertion_search", targets=True)

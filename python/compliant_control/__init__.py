@@ -1,4 +1,5 @@
-"""compliant_control: the compliant controller for torque-controlled arms and the simulated Frank, in Python.
+"""compliant_control: the compliant controller for torque-controlled arms and the simulated Frank (and one
+Gen3), in Python.
 
 The objects are the C++ library's (the ``_core`` extension); this package adds path handling only.
 
@@ -48,7 +49,7 @@ __all__ = [
     "ArmSetup", "CompliantController", "CompliantError", "ConfigError", "ControllerOptions", "ControllerSetup",
     "ControlOutput", "ControlStatus", "GainSet", "InvalidArgument", "JointKind", "ModelError", "RenderError",
     "RobotModel", "RuntimeSetupError", "ScenarioError", "SimError", "TrajectoryError", "data_dir", "load_setup",
-    "scenario_path", "FrankSim", "run_scenario", "HAVE_SIM", "HAVE_RENDERER",
+    "scenario_path", "FrankSim", "Gen3Sim", "run_scenario", "HAVE_SIM", "HAVE_RENDERER",
 ]
 
 
@@ -126,6 +127,21 @@ if HAVE_SIM:
                     raise InvalidArgument("FrankSim: targets=True needs a scenario")
                 super().__init__(_resolve(config, "config"), data_dir(), dict(plant or {}), profile, keyframe,
                                  int(seed))
+
+    class Gen3Sim(FrankSim):
+        """One simulated Kinova Gen3 with its rigid 2F-85 on a fixed base: FrankSim's machinery (the same
+        ScenarioRun, runtime and methods) on the one-arm plant models/gen3.xml, with config/gen3.yaml's
+        controller (one arm, named "arm"; joints joint_1 .. joint_7; MuJoCo bodies and the tool site "tool"
+        unprefixed). The arm starts at the MJCF's "home" keyframe, the Kinova home pose.
+
+        Gen3Sim(config="gen3", plant={...}, profile="combined", keyframe="home", seed=0)
+          plant: FrankSim's plant options; "model" defaults to models/gen3.xml.
+        """
+
+        def __init__(self, config="gen3", plant=None, profile="combined", keyframe="home", seed=0):
+            options = {"model": "models/gen3.xml"}
+            options.update(plant or {})
+            super().__init__(config=config, plant=options, profile=profile, keyframe=keyframe, seed=seed)
 
     def run_scenario(scenario, out_dir=None):
         """The scenario as `compliant_sim run` runs it (every repetition and variant): {"metrics": {...},

@@ -349,7 +349,7 @@ class FrankSim {
     std::unique_ptr<PoseTargetSource> pose;
     std::unique_ptr<KinematicsData> kin;  // observe(): the tool pose of the measured q
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-    std::vector<int> bodies;  // MuJoCo bodies of this arm (name starts with "<arm>_")
+    std::vector<int> bodies;  // MuJoCo bodies of this arm (name starts with "<arm>_"; else the bodies its joints move)
     StreamSetpoint setpoint;
     bool pose_attached = false, scenario_source = false;
   };
@@ -379,6 +379,14 @@ class FrankSim {
       for (int b = 0; b < m->nbody; ++b) {
         const char* name = mj_id2name(m, mjOBJ_BODY, b);
         if (name != nullptr && std::string(name).rfind(prefix, 0) == 0) a.bodies.push_back(b);
+      }
+      if (a.bodies.empty()) {  // a one-arm MJCF (models/gen3.xml): unprefixed names, the arm is the subtree
+        const int first = m->jnt_bodyid[run_->plant().arm(i).joint_id.front()];  // of its first joint's body
+        for (int b = 1; b < m->nbody; ++b) {
+          int up = b;
+          while (up > 0 && up != first) up = m->body_parentid[up];
+          if (up == first) a.bodies.push_back(b);
+        }
       }
       const auto it = scenario_.targets.find(loop.arm(i).name());
       a.scenario_source = targets_ && it != scenario_.targets.end() && it->second.kind != TargetKind::kHold;

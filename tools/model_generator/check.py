@@ -1,8 +1,10 @@
 """Self-test of the written files (--check): reads them back with kinematics.Tree, not from the data
 tables, and compares against the fact sheet's derived numbers (gen3_parameters.md §2, §8) and the URDF
-against the MJCF (every link pose at q = 0 and at home, gravity torques at home).
+against the MJCF (every link pose at q = 0 and at home, gravity torques at home), for frank and for the one-arm
+gen3.xml against gen3_2f85.urdf.
 """
 import os
+import xml.etree.ElementTree as ET
 
 import numpy as np
 
@@ -93,10 +95,43 @@ def check_mjcf(d, folder, name, q_home, r):
                                                           " ".join("%.6f" % v for v in t[:3, 2])))
 
 
+def check_gen3_mjcf(d, folder, r):
+    """gen3.xml against gen3_2f85.urdf (the model config/gen3.yaml loads): every link pose at q = 0 and at
+    the Kinova home keyframe, the gravity torque at home, the keyframe itself."""
+    g = d["plant"]["gravity"]["value"]
+    urdf = Tree.from_urdf(os.path.join(folder, "gen3_2f85.urdf"))
+    mj = Tree.from_mjcf(os.path.join(folder, "gen3.xml"))
+    home = dict(zip(ARM_JOINTS, d["gen3"]["kinova_home"]["q"]))
+    print("gen3.xml (the MJCF read back as a tree vs gen3_2f85.urdf)")
+    worst_p = worst_r = 0.0
+    for q in ({}, home):
+        pu, pm = urdf.poses(q), mj.poses(q)
+        for link in urdf.links:
+            if link not in pm:
+                print("  body missing in MJCF:", link)
+                r.ok = False
+                continue
+            worst_p = max(worst_p, np.linalg.norm(pu[link][:3, 3] - pm[link][:3, 3]))
+            worst_r = max(worst_r, np.linalg.norm(spatial.rot_log(pu[link][:3, :3].T @ pm[link][:3, :3])))
+    print("  all %d URDF links as MJCF bodies, q = 0 and home: max position error %.2e m, rotation %.2e rad"
+          % (len(urdf.links), worst_p, worst_r))
+    r.ok = r.ok and worst_p < 1e-9 and worst_r < 1e-9
+    tau_u = urdf.gravity("tool_frame", home, g)
+    tau_m = mj.gravity("tool_frame", home, g, only=set(urdf.links) - {"base_link"})
+    err = max(abs(a - b) for a, b in zip(tau_u, tau_m))
+    r.ok = r.ok and err < 1e-9
+    print("  gravity torque at home (URDF): %s   max |URDF - MJCF| %.1e N m" % (" ".join("%.4f" % v for v in tau_u), err))
+    key = ET.parse(os.path.join(folder, "gen3.xml")).getroot().find("keyframe/key")
+    r.expect("home keyframe = Kinova home [rad]", [float(v) for v in key.get("qpos").split()],
+             d["gen3"]["kinova_home"]["q"], 0.0)
+    r.expect("tool site at home", mj.pose("tool_frame", home)[:3, 3], urdf.pose("tool_frame", home)[:3, 3], 1e-12)
+
+
 def run(d, folder, q_home):
     """All checks on the files in `folder`; True if every one passed."""
     r = Report()
     check_urdfs(d, folder, r)
     for name in ("frank.xml", "frank_flexible.xml"):
         check_mjcf(d, folder, name, q_home, r)
+    check_gen3_mjcf(d, folder, r)
     return r.ok

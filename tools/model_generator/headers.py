@@ -89,3 +89,24 @@ MJCF_HEADER = """<!--
     pointing straight down; the left arm is the mirror image (target reflected through y = 0).%(key_note)s
   - base_link is the world origin; the floor plane is at z = %(ground).4f (Ridgeback wheel radius below the axle [RB]).
 -->"""
+
+GEN3_MJCF_HEADER = """<!--
+  gen3.xml: MuJoCo 2.2 plant of one Kinova Gen3 with a rigid Robotiq 2F-85 on a fixed base. Written to match
+  models/gen3_2f85.urdf (the model config/gen3.yaml loads): body names = URDF link names, joint names = URDF
+  joint names, body pos/quat computed exactly from the URDF origins (quat from rpy), inertials = URDF tensors
+  (fullinertia), so FK and gravity of the two files agree. The arm is frank.xml's, without the left_/right_
+  prefix: joints joint_1 .. joint_7, motors <joint>_motor, tool site "tool" at tool_frame.
+  %(sources)s
+
+  Plant choices:
+  - Arm joints: armature 0.40 (J1-J4) / 0.22 (J5-J7) kg m^2 = reflected rotor inertia Ir*N^2 derived from
+    [MCK] (fact sheet 3.1); defaults the simulator may override per scenario. Rigid joints (there is no
+    flexible variant of this file; plant.elastic_joints adds the joint springs in the simulator).
+  - No damping / frictionloss on the joints: the simulator applies motor-side friction itself. One motor per
+    joint, gear 1, not ctrllimited (the sim layer saturates torques).
+  - Integrator "implicit" (the simulator switches to Euler), timestep %(dt_ms)g ms = 1 substep per 1 kHz cycle.
+  - base_link is the world origin, bolted to the floor (plane at z = %(floor)s); no platform, table, pin or hole.
+  - collision="predefined": the gripper's boxes against the floor are the only contacts (arm links never
+    collide). Gripper: rigid, fingers frozen at a 29 mm opening, as in frank.xml.
+  - Keyframe "home": the Kinova home pose (0, 15, 180, -130, 0, 55, 90 deg) [MM] = [MCK] (fact sheet 1.3).
+-->"""

@@ -1,6 +1,7 @@
-"""MJCF emission (MuJoCo 2.2): the plant, frank.xml (rigid joints) and frank_flexible.xml.
+"""MJCF emission (MuJoCo 2.2): the plant, frank.xml (rigid joints) and frank_flexible.xml; gen3.xml, the
+one-arm plant (gen3_2f85.urdf's tree on a fixed base, no task objects).
 
-The body tree is frank.urdf's: body names = link names, joint names = joint names, body pos/quat = the
+The body tree is frank.urdf's (gen3_2f85.urdf's in gen3.xml): body names = link names, joint names = joint names, body pos/quat = the
 URDF origin (quat from rpy), inertials = the URDF tensors as fullinertia, so FK and gravity of the two
 files agree (check.py verifies it). Lights, textures and the visual settings are display-only literals.
 """
@@ -37,21 +38,24 @@ def _header(d, name, is_flexible):
         hover=d["scene"]["hover"]["value"], key_note=key_note, ground=scene.ground_z(d))
 
 
-def _assets(d):
+def _assets(d, task=True):
+    """Textures and materials; task: also the pin's, block's and table's and the pin's chamfer mesh."""
     out = [IND + "<asset>",
            IND * 2 + '<texture name="sky" type="skybox" builtin="gradient" rgb1="0.6 0.7 0.8" rgb2="0.1 0.1 0.15" width="256" height="256"/>',
            IND * 2 + '<texture name="grid" type="2d" builtin="checker" rgb1="0.32 0.33 0.35" rgb2="0.26 0.27 0.29" width="512" height="512"/>',
            IND * 2 + '<material name="floor" texture="grid" texrepeat="8 8" reflectance="0.05"/>']
     out += [IND * 2 + '<material name="%s" rgba="%s"/>' % (n, fmtv(c)) for n, c in d["materials"].items() if n != "source"]
-    out += [IND * 2 + '<material name="pin" rgba="0.85 0.65 0.2 1" specular="0.8"/>',
-            IND * 2 + '<material name="block" rgba="0.2 0.45 0.8 1"/>',
-            IND * 2 + '<material name="table" rgba="0.55 0.42 0.3 1"/>',
-            IND * 2 + meshes.chamfer_mesh_xml(d["scene"]["pin"]),
-            IND + "</asset>"]
+    if task:
+        out += [IND * 2 + '<material name="pin" rgba="0.85 0.65 0.2 1" specular="0.8"/>',
+                IND * 2 + '<material name="block" rgba="0.2 0.45 0.8 1"/>',
+                IND * 2 + '<material name="table" rgba="0.55 0.42 0.3 1"/>',
+                IND * 2 + meshes.chamfer_mesh_xml(d["scene"]["pin"])]
+    out.append(IND + "</asset>")
     return out
 
 
-def _defaults(d, is_flexible):
+def _defaults(d, is_flexible, task=True):
+    """Geom, contact and joint classes; task: also the pin/hole classes and the collision-bit comment."""
     c = d["scene"]["contact"]
     env, ph = c["env"], c["pinhole"]
     out = [IND + "<default>",
@@ -60,7 +64,12 @@ def _defaults(d, is_flexible):
            IND * 2 + '<default class="env"><geom contype="1" conaffinity="1" friction="%s"/>' % fmtv(env["friction"]),
            IND * 3 + '<pair condim="3" friction="%s" solref="%s" solimp="%s"/>'
            % (fmtv(scene.pair_friction(env["friction"])), fmtv(env["solref"]), fmtv(env["solimp"])),
-           IND * 2 + '</default>',
+           IND * 2 + '</default>']
+    if not task:
+        out.append(IND * 2 + '<default class="gripper"><geom contype="1" conaffinity="1" friction="%s"/></default>'
+                   % fmtv(env["friction"]))
+    else:
+        out += [
            # Collision bits (contype/conaffinity): 1 = table, floor, grippers; 2 = the block's outer boxes (top face,
            # sides); 4 = the bore's wall boxes. The pin's shaft and tip collide with all three, its head and the
            # grippers only with 1 and 2, so the bore's boxes are never tested against anything but the shaft and tip.
@@ -194,6 +203,50 @@ def mjcf_text(d, robot, name, q_home, rotors=None):
     out += [IND + "<keyframe>",
             IND * 2 + "<!-- qpos order: %s -->" % " ".join(bodies.qpos_order),
             IND * 2 + '<key name="home" qpos="%s"/>' % " ".join(repr(key[j]) for j in bodies.qpos_order),
+            IND + "</keyframe>",
+            "</mujoco>"]
+    return "\n".join(out) + "\n"
+
+
+def gen3_mjcf_text(d, robot, q_home):
+    """models/gen3.xml: the rigid plant of one Gen3 with its 2F-85 (robot: gen3_2f85, base_link fixed at the
+    world origin), a floor and a camera; the same joint classes, actuators (<joint>_motor) and tool site
+    naming as frank.xml. q_home: the keyframe's angles by joint name."""
+    dt = d["plant"]["timestep"]["rigid"]
+    g3 = d["gen3_plant"]
+    out = ['<mujoco model="gen3">',
+           headers.GEN3_MJCF_HEADER % dict(sources="\n  ".join(headers.SOURCE_NOTE.split("\n")), dt_ms=dt * 1000,
+                                           floor=fmt(g3["floor"]["z"])),
+           IND + '<compiler angle="radian" inertiafromgeom="false"/>',
+           IND + '<option timestep="%s" integrator="implicit" gravity="0 0 %s" cone="elliptic" collision="predefined"/>'
+           % (fmt(dt), fmt(-d["plant"]["gravity"]["value"])),
+           # a few gripper-floor contacts at most: a small arena (frank.xml's njmax 4000 costs ~190 MB per reset)
+           IND + '<size njmax="500" nconmax="100"/>',
+           IND + "<visual>",
+           IND * 2 + '<global offwidth="1280" offheight="960"/>',
+           IND * 2 + '<headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>',
+           IND * 2 + '<map znear="0.01"/>',
+           IND + "</visual>"]
+    out += _assets(d, task=False)
+    out += _defaults(d, False, task=False)
+    w = IND * 2
+    out += ["", IND + "<worldbody>",
+            w + '<light name="sun" directional="true" pos="0 0 4" dir="-0.3 0.25 -1" diffuse="0.45 0.45 0.45" specular="0.2 0.2 0.2" castshadow="false"/>',
+            w + '<light name="key" pos="0.9 -0.5 2.6" dir="-0.3 0.05 -1" cutoff="50" exponent="2" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1" castshadow="false"/>',
+            w + '<geom name="floor" class="env" type="plane" size="2 2 0.05" pos="0 0 %s" material="floor"/>'
+            % fmt(g3["floor"]["z"]),
+            scene.camera_xml("overview", g3["cameras"]["overview"], w)]
+    bodies = _BodyWriter(d, robot, False)
+    bodies.body(robot.root(), None, 2)
+    out += bodies.out
+    out += [IND + "</worldbody>", ""] + scene.gen3_contact_xml(d, IND) + [""]
+    out.append(IND + "<actuator>")
+    out += [IND * 2 + '<motor name="%s_motor" joint="%s" gear="1" ctrllimited="false"/>' % (jn, jn)
+            for jn in bodies.qpos_order]
+    out += [IND + "</actuator>", "",
+            IND + "<keyframe>",
+            IND * 2 + "<!-- qpos order: %s -->" % " ".join(bodies.qpos_order),
+            IND * 2 + '<key name="home" qpos="%s"/>' % " ".join(repr(q_home[j]) for j in bodies.qpos_order),
             IND + "</keyframe>",
             "</mujoco>"]
     return "\n".join(out) + "\n"

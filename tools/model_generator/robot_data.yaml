@@ -76,7 +76,8 @@ gen3:
     bracelet_link: [0.040, dark]
 
   kinova_home:
-    source: "gen3_parameters.md §1.3 [MM] = [MCK] (0, 15, 180, -130, 0, 55, 90 deg); used by the self-test only"
+    source: "gen3_parameters.md §1.3 [MM] = [MCK] (0, 15, 180, -130, 0, 55, 90 deg); the self-test's pose and the
+      home keyframe of models/gen3.xml"
     q: [0.0, 0.26179939, 3.14159265, -2.26892803, 0.0, 0.95993109, 1.57079633]
 
 gripper:
@@ -224,6 +225,16 @@ scene:
       insertion: hole_block), vertical field of view in degrees"
     overview: {pos: [2.4, -0.9, 1.7], target: [0.15, -0.1, 0.75], fovy: 50}
     insertion: {pos: [0.22, 0.05, 0.07], target: [0.0, 0.0, 0.02], fovy: 30}
+
+gen3_plant:
+  # models/gen3.xml: one Gen3 with its rigid 2F-85 on a fixed base, no task objects (made up for this project).
+  floor:
+    source: "chosen: base_link (the bottom face of the arm's base) bolted to the floor at the world origin"
+    z: 0.0
+  cameras:
+    source: "chosen: a render viewpoint in front of and to the right of the arm, looking at the workspace at
+      the Kinova home pose; pos and look-at target in the world frame, vertical field of view in degrees"
+    overview: {pos: [1.5, -1.1, 1.0], target: [0.25, 0.0, 0.45], fovy: 50}
 
 keyframe:
   # Damped least-squares IK for the MJCF "home" keyframe.

@@ -139,3 +139,18 @@ def contact_xml(d, ind):
         out.append(ind * 2 + '<pair class="%s" geom1="%s" geom2="%s"/>' % (cls, g1, g2))
     out.append(ind + "</contact>")
     return out
+
+
+def gen3_contact_pairs(d):
+    """gen3.xml: the gripper's boxes against the floor (class env); arm links never collide."""
+    return [("env", "robotiq_2f85_" + b, "floor") for b in robot.gripper_box_names(d)]
+
+
+def gen3_contact_xml(d, ind):
+    out = [ind + "<contact>",
+           ind * 2 + "<!-- collision=\"predefined\": these are the only contacts: the gripper on the floor"
+                     " (MuJoCo's default solref/solimp) -->"]
+    for cls, g1, g2 in gen3_contact_pairs(d):
+        out.append(ind * 2 + '<pair class="%s" geom1="%s" geom2="%s"/>' % (cls, g1, g2))
+    out.append(ind + "</contact>")
+    return out
