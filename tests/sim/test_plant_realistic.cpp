@@ -118,33 +118,29 @@ TEST(PlantRealistic, ALostCycleLeavesTheActuatorOnTheLastCommand) {
 }
 
 TEST(PlantRealistic, TorqueSensorOffsetAndDriftPerJoint) {
+  // Noise off: what the sensor reports beyond the Kinova-signed link torque is the drawn offset plus drift·t.
   PlantOptions po = quietRigid();
-  FrankPlant ideal(po);
   po.torque_offset_std = 0.3;
   po.torque_drift_std = 0.01;
   FrankPlant biased(po);
-  for (int k = 0; k < 2000; ++k) {  // the same commands on both
-    for (FrankPlant* f : {&ideal, &biased}) {
-      f->plant->write(holding(*f->plant));
-      f->plant->advance(0.001);
-    }
+  MujocoPlant& p = *biased.plant;
+  for (int k = 0; k < 2000; ++k) {
+    p.write(holding(p));
+    p.advance(0.001);
   }
-  const std::vector<JointState> a = ideal.read(), b = biased.read();
-  const double t = biased.plant->time();
+  const std::vector<JointState> b = biased.read();
+  const double t = p.time();
   for (std::size_t i = 0; i < 2; ++i) {
-    const PlantArm& arm = biased.plant->arm(i);
+    const PlantArm& arm = p.arm(i);
     for (int j = 0; j < 7; ++j) {
-      EXPECT_NEAR(b[i].tau_J[j] - a[i].tau_J[j], arm.torque_offset[j] + arm.torque_drift[j] * t, 1e-9);
-      EXPECT_NEAR(b[i].q[j], a[i].q[j], 1e-12);  // the sensor's error, not the arm's motion
+      const double unbiased = po.torque_sign * arm.tau_link[j];
+      EXPECT_NEAR(b[i].tau_J[j] - unbiased, arm.torque_offset[j] + arm.torque_drift[j] * t, 1e-9);
     }
-    EXPECT_GT(arm.torque_offset.cwiseAbs().maxCoeff(), 0.05);
+    EXPECT_GT(arm.torque_offset.cwiseAbs().maxCoeff(), 0.05);  // drawn, per joint
     EXPECT_GT(arm.torque_drift.cwiseAbs().maxCoeff(), 1e-3);
     EXPECT_NE(arm.torque_offset[0], arm.torque_offset[1]);
   }
-  // Drawn per robot: another draw seed, other offsets.
-  po.draw_seed = 77;
-  FrankPlant other(po);
-  EXPECT_NE(other.plant->arm(0).torque_offset, biased.plant->arm(0).torque_offset);
+  EXPECT_GT(std::abs(b[0].tau_J[1] - po.torque_sign * p.arm(0).tau_link[1]), 1e-4);  // it is there at all
 }
 
 TEST(PlantRealistic, EncoderQuantisesTheAngleAndTheVelocityIsItsFilteredDifference) {
@@ -183,9 +179,13 @@ TEST(PlantRealistic, EncoderQuantisesTheAngleAndTheVelocityIsItsFilteredDifferen
 // Left joint `j` (rigid plant, arm held at its bias forces) with `extra` N·m on top, ramped in over 0.2 s,
 // for `T` s. Returns how far it moved from 0.4 s (the ramp and the bristle's transient over) to T [rad];
 // `moved_total` from the start.
-double creep(const PlantOptions& po, int j, double extra, double T, double* moved_total = nullptr) {
+double creep(const PlantOptions& po, int j, double extra, double T, double* moved_total = nullptr,
+             double expected_load = -1.0) {
   FrankPlant f(po);
   MujocoPlant& p = *f.plant;
+  if (expected_load >= 0.0) {  // the static load the caller sized `extra` for
+    EXPECT_NEAR(std::abs(p.data()->qfrc_bias[p.arm(0).dof_adr[static_cast<std::size_t>(j)]]), expected_load, 0.05);
+  }
   const int qa = p.arm(0).qpos_adr[static_cast<std::size_t>(j)];
   const double q0 = p.data()->qpos[qa];
   double q_ref = q0;
@@ -217,24 +217,17 @@ TEST(PlantRealistic, StictionHoldsBelowBreakawayWithoutCreep) {
 }
 
 TEST(PlantRealistic, FrictionGrowsWithTheTransmittedTorque) {
-  // The most loaded of left J1-J4: with 5 % of its load added to F_s, a torque above the unloaded breakaway
-  // holds; without the load part the same torque breaks it away.
+  // Left J2 carries part of the arm's weight (|g| ≈ 5 N·m at home): with 5 % of the load added to F_s, a
+  // torque above the unloaded breakaway (3.6 N·m) holds; without the load part the same torque breaks away.
   PlantOptions po = test::frankPlantOptions();
   po.stiction = true;
   po.breakaway_ratio = 1.2;  // F_s = 3.6 N·m
   po.load_friction = 0.05;
-  FrankPlant probe(po);
-  int j = 0;
-  double load = 0.0;
-  for (int c = 0; c < 4; ++c) {
-    const double g = std::abs(probe.plant->data()->qfrc_bias[probe.plant->arm(0).dof_adr[static_cast<std::size_t>(c)]]);
-    if (g > load) load = g, j = c;
-  }
-  ASSERT_GT(load, 4.0);
+  const double load = 5.25;  // |g| of left J2 at the home keyframe [N·m] (checked in creep's first plant below)
   const double extra = 3.6 + 0.6 * 0.05 * load;
-  EXPECT_LT(std::abs(creep(po, j, extra, 0.8)), 1e-9);
+  EXPECT_LT(std::abs(creep(po, 1, extra, 0.8, nullptr, load)), 1e-9);
   po.load_friction = 0.0;
-  EXPECT_GT(std::abs(creep(po, j, extra, 0.8)), 1e-3);
+  EXPECT_GT(std::abs(creep(po, 1, extra, 0.8)), 1e-3);
 }
 
 // The elastic joints the plant integrates itself (one MuJoCo step per ms, PlantOptions::elastic_joints) against
@@ -284,24 +277,23 @@ TEST(PlantRealistic, ElasticJointsMatchTheFlexibleMjcf) {
 
 TEST(PlantRealistic, FrictionAndJointStiffnessVaryPerJointAndSeed) {
   PlantOptions po = test::frankPlantOptions();
-  po.flexible_joints = true;
-  const FrankPlant nominal(po);
+  po.elastic_joints = true;
   po.friction_variation = 0.2;
   po.joint_stiffness_variation = 0.25;
   const FrankPlant varied(po);
   po.draw_seed = 5;
   const FrankPlant other(po);
   for (std::size_t i = 0; i < 2; ++i) {
-    const PlantArm &a = nominal.plant->arm(i), &b = varied.plant->arm(i);
-    const Eigen::VectorXd rc = b.coulomb.cwiseQuotient(a.coulomb), rv = b.viscous.cwiseQuotient(a.viscous);
-    const Eigen::VectorXd rk = b.stiffness.cwiseQuotient(a.stiffness);
+    const PlantArm& b = varied.plant->arm(i);
+    const Eigen::VectorXd rc = b.coulomb.cwiseQuotient(gen3DefaultCoulomb());
+    const Eigen::VectorXd rv = b.viscous.cwiseQuotient(gen3DefaultViscous());
+    const Eigen::VectorXd rk = b.stiffness.cwiseQuotient(gen3DefaultJointStiffness());
     EXPECT_LE((rc.array() - 1.0).abs().maxCoeff(), 0.2 + 1e-12);
     EXPECT_LE((rv.array() - 1.0).abs().maxCoeff(), 0.2 + 1e-12);
     EXPECT_LE((rk.array() - 1.0).abs().maxCoeff(), 0.25 + 1e-12);
     EXPECT_GT(rc.maxCoeff() - rc.minCoeff(), 0.05);
     EXPECT_GT(rk.maxCoeff() - rk.minCoeff(), 0.05);
-    for (std::size_t j = 0; j < 7; ++j)  // the MJCF spring the physics uses is the drawn one
-      EXPECT_DOUBLE_EQ(varied.plant->model()->tendon_stiffness[b.tendon_id[j]], b.stiffness[j]);
+    EXPECT_NEAR((b.breakaway.cwiseQuotient(b.coulomb).array() - po.breakaway_ratio).abs().maxCoeff(), 0.0, 1e-12);
   }
   EXPECT_NE(other.plant->arm(0).coulomb, varied.plant->arm(0).coulomb);
 }

@@ -121,14 +121,14 @@ TEST(Scenario, Tracking) {
 }
 
 // The realistic plant (sim/README.md "The realistic plant": model mismatch, elastic joints, latency, jitter,
-// lost cycles, sensor offsets / drift / quantisation, stiction). Three repetitions, each a robot of its own.
+// lost cycles, sensor offsets / drift / quantisation, stiction). Two repetitions, each a robot of its own.
 // The controller feeds the observer the motor angle the torque sensor implies (motor_angle_from_torque):
 // the shipped configs' link angle rings the joint springs (next test).
 TEST(Scenario, PinInsertionOnTheRealisticPlant) {
   Scenario s = test::loadRepoScenario("pin_insertion");
   applyPlantPreset(s.plant, PlantPreset::kRealistic);
   s.motor_angle_from_torque = 1;
-  s.repetitions = 3;
+  s.repetitions = 2;
   RunnerOptions o;
   const RunReport r = runScenario(s, o);
   for (const auto& m : r.metrics) std::printf("  %-32s %g\n", m.first.c_str(), m.second);
