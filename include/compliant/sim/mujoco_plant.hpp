@@ -31,6 +31,14 @@
 // The controller gets only q, q̇ and τ_J, once per control period; the physics runs `substeps` MuJoCo steps
 // per period with the friction recomputed each step. Mismatch knobs (plant only, never the controller):
 // friction scale, a payload on a named body, moved bodies (the hole block), rotor inertia, joint stiffness.
+//
+// The realistic plant (PlantOptions' second half, applyPlantPreset; sim/README.md "The realistic plant"):
+// inertial perturbation, cables and a distributed gripper in the mjModel at load; elastic joints integrated
+// here on the rigid MJCF (elastic_joints: rotor semi-implicit, spring backward-Euler on the link side); one
+// cycle of command latency, period jitter in time(), lost commands; τ_J offset + drift, encoder counts and a
+// filtered difference quotient for q̇; stick/slip friction with a bristle anchor (stuck: k_b(θ − θ_a) + c_b·θ̇
+// up to F_s; slipping: Coulomb + Stribeck + viscous), its Coulomb and breakaway growing with |τ_link|, and
+// per-joint variation. Every default is the ideal plant: with all of them the behaviour is the above, exactly.
 #pragma once
 
 #include "compliant/core/error.hpp"
