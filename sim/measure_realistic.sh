@@ -12,6 +12,7 @@ dir=${4:-scenarios}
 root=$(cd "$(dirname "$0")/.." && pwd)
 for f in "$dir"/*.yaml; do
   name=$(basename "$f" .yaml)
+  case "$name" in *_realistic) continue ;; esac  # a realistic variant of a scenario already in the list
   "$build/compliant_sim" run "$f" --out "$out/ideal/$name" --preset ideal --no-plots --quiet --data-dir "$root"
   "$build/compliant_sim" run "$f" --out "$out/realistic/$name" --preset realistic --seeds "$seeds" --no-plots --quiet \
     --data-dir "$root"

@@ -125,9 +125,9 @@ TEST(Scenario, Tracking) {
 // The controller feeds the observer the motor angle the torque sensor implies (motor_angle_from_torque):
 // the shipped configs' link angle rings the joint springs (next test).
 TEST(Scenario, PinInsertionOnTheRealisticPlant) {
-  Scenario s = test::loadRepoScenario("pin_insertion");
-  applyPlantPreset(s.plant, PlantPreset::kRealistic);
-  s.motor_angle_from_torque = 1;
+  Scenario s = test::loadRepoScenario("pin_insertion_realistic");  // preset realistic, motor angle
+  ASSERT_TRUE(s.plant.elastic_joints && s.plant.stiction && s.plant.latency_cycles == 1);
+  ASSERT_EQ(s.motor_angle_from_torque, 1);
   s.repetitions = 2;
   RunnerOptions o;
   const RunReport r = runScenario(s, o);
