@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "compliant/core/angles.hpp"
 
@@ -45,7 +46,7 @@ CompliantController::CompliantController(const RobotModel& model, ControllerOpti
       kin_des_(model),
       kin_gravity_(model) {
   const auto n = static_cast<Eigen::Index>(model.dof());
-  motor_torque_ = tau_link_ = previous_tau_link_ = last_valid_q_ = motor_q_ = motor_dq_ = link_fb_ =
+  motor_torque_ = tau_link_ = previous_tau_link_ = last_valid_q_ = motor_q_ = motor_dq_ = link_fb_ = joint_error_ =
       Eigen::VectorXd::Zero(n);
   out_.tau = out_.tau_joint = out_.tau_task = out_.tau_friction = out_.gravity = out_.tau_velocity =
       Eigen::VectorXd::Zero(n);
@@ -92,6 +93,8 @@ void CompliantController::start(const JointState& state) {
   motorAngle(state, options_.nominal_period);
   observer_.reset(motor_q_, motor_dq_);
   out_.tau_friction.setZero();
+  joint_error_.setZero();
+  task_error_.setZero();
   // The rate limiter continues from the command in force: gravity compensation, which a robot holds
   // while no controller runs (or the last command, after a fault).
   if (phase_ == Phase::kStopped) {
@@ -142,14 +145,23 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
   // 2. Friction observer, with the gains in force over the period that just ended.
   frictionCompensation(dt);
 
-  // 3. The gains of this command.
-  schedule_.advance(dt);
+  // 3. The gains of this command. A stiffness increase injects ½·eᵀ·ΔK·e into the springs' errors: the
+  // ramp's progress is bounded so that this stays within max_stiffening_power (last cycle's errors).
+  double max_step = std::numeric_limits<double>::infinity();
+  if (schedule_.ramping() && std::isfinite(options_.max_stiffening_power)) {
+    const double energy = schedule_.stiffeningEnergy(joint_error_, task_error_);
+    if (energy > 0.0) max_step = options_.max_stiffening_power * dt / (1.5 * energy);
+  }
+  schedule_.advance(dt, max_step);
   const GainSet& gains = schedule_.active();
 
   // 4. Kinematics.
   const Eigen::VectorXd& q_fb = plan_.nominal_feedback ? observer_.nominalPosition() : motor_q_;
   const Eigen::VectorXd& dq_fb = plan_.nominal_feedback ? observer_.nominalVelocity() : motor_dq_;
-  const bool task_active = (gains.task_stiffness.array() != 0.0).any() || (gains.task_damping.array() != 0.0).any();
+  // Also while ramping towards task gains: the stiffening bound needs the task error before the gains act.
+  const GainSet& target_gains = schedule_.target();
+  const bool task_active = (gains.task_stiffness.array() != 0.0).any() || (gains.task_damping.array() != 0.0).any() ||
+                           (target_gains.task_stiffness.array() != 0.0).any();
   const bool desired_jacobian = task_active && options_.velocity_feedforward;
   evaluateKinematics(state, target, q_fb, task_active, desired_jacobian);
 
@@ -160,6 +172,7 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
     taskImpedance(gains, dq_fb, target, desired_jacobian);
   } else {
     out_.tau_task.setZero();
+    task_error_.setZero();
   }
   out_.tau = out_.tau_joint + out_.tau_task + out_.tau_friction;
   if (options_.gravity_source == GravitySource::kController) out_.tau += gains.gravity_scale * out_.gravity;
@@ -233,8 +246,12 @@ void CompliantController::jointImpedance(const GainSet& gains, const Eigen::Vect
     if (options_.flexible_joint_offset) e -= gravity[i] / options_.joint_stiffness[i];
     const double dq_des = options_.velocity_feedforward ? target.dq[i] : 0.0;
     const double bound = options_.max_joint_damping_torque[i];
-    const double damping = std::clamp(gains.joint_damping[i] * (dq_fb[i] - dq_des), -bound, bound);
+    const double d =
+        std::max(gains.joint_damping[i],
+                 options_.min_damping_ratio * 2.0 * std::sqrt(gains.joint_stiffness[i] * options_.rotor_inertia[i]));
+    const double damping = std::clamp(d * (dq_fb[i] - dq_des), -bound, bound);
     out_.tau_joint[i] = -gains.joint_stiffness[i] * e - damping;
+    joint_error_[i] = e;
   }
 }
 
@@ -248,6 +265,7 @@ void CompliantController::taskImpedance(const GainSet& gains, const Eigen::Vecto
                                .cwiseMin(options_.max_task_damping_wrench)
                                .cwiseMax(-options_.max_task_damping_wrench);
   const Vector6d wrench = -gains.task_stiffness * e - damping;
+  task_error_ = e;
   out_.tau_task.noalias() = J.transpose().lazyProduct(wrench);
 }
 

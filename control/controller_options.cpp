@@ -81,6 +81,11 @@ ControllerOptions completeOptions(ControllerOptions o, const RobotModel& model) 
   if (!(o.observer_integral_clamp >= 0.0)) throw InvalidArgument("observer_integral_clamp: expected >= 0");
   if (!(o.null_space_regularization > 0.0)) throw InvalidArgument("null_space_regularization: expected > 0");
   if (!(o.ramp_time >= 0.0 && std::isfinite(o.ramp_time))) throw InvalidArgument("ramp_time: expected >= 0");
+  if (!(o.min_damping_ratio >= 0.0 && o.min_damping_ratio <= 10.0))
+    throw InvalidArgument("min_damping_ratio: expected 0..10, got " + std::to_string(o.min_damping_ratio));
+  if (!(o.max_stiffening_power > 0.0))
+    throw InvalidArgument("max_stiffening_power: expected > 0 (inf = off), got " +
+                          std::to_string(o.max_stiffening_power));
   for (int i = 0; i < 6; ++i) {
     if (!(o.max_task_damping_wrench[i] > 0.0)) throw InvalidArgument("max_task_damping_wrench: expected > 0");
   }

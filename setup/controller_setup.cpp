@@ -85,6 +85,10 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
   if (auto v = get("max_period"); v.IsDefined()) o.max_period = r.number(v, key("max_period"), o.nominal_period, 10);
   if (auto v = get("fault_damping"); v.IsDefined()) o.fault_damping = r.vector(v, key("fault_damping"), n, 0, 1e3);
   if (auto v = get("ramp_time"); v.IsDefined()) o.ramp_time = r.number(v, key("ramp_time"), 0, 60);
+  if (auto v = get("min_damping_ratio"); v.IsDefined())
+    o.min_damping_ratio = r.number(v, key("min_damping_ratio"), 0, 10);
+  if (auto v = get("max_stiffening_power"); v.IsDefined())
+    o.max_stiffening_power = r.number(v, key("max_stiffening_power"), 1e-3, kInf);
   std::set<std::string> known = {"rotor_inertia",
                                  "torque_sensor_sign",
                                  "torque_limit",
@@ -105,7 +109,9 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
                                  "nominal_period",
                                  "max_period",
                                  "fault_damping",
-                                 "ramp_time"};
+                                 "ramp_time",
+                                 "max_stiffening_power",
+                                 "min_damping_ratio"};
   for (const auto& entry : node) {
     const std::string name = entry.first.Scalar();
     if (!known.count(name)) r.fail(entry.first, key(name.c_str()), "unknown option");

@@ -48,7 +48,32 @@ TEST(GainSchedule, RejectsWrongShapeAndBadRamp) {
   EXPECT_FALSE(schedule.setTarget(uniform(2.0), -1.0));
   EXPECT_FALSE(schedule.setTarget(uniform(2.0), std::numeric_limits<double>::quiet_NaN()));
   EXPECT_TRUE(schedule.setTarget(uniform(2.0), 0.0));
+  schedule.advance(0.001);  // a 0 s ramp: all of it at the next advance
   EXPECT_DOUBLE_EQ(schedule.active().joint_stiffness[0], 2.0);
+}
+
+TEST(GainSchedule, MaxStepSlowsARampEvenOfZeroSeconds) {
+  GainSchedule schedule(uniform(0.0));
+  ASSERT_TRUE(schedule.setTarget(uniform(100.0), 0.0));
+  schedule.advance(0.001, 0.1);  // a tenth of the progress: smoothstep(0.1) = 0.028
+  EXPECT_NEAR(schedule.active().joint_stiffness[0], 100.0 * 0.028, 1e-9);
+  EXPECT_TRUE(schedule.ramping());
+  for (int k = 0; k < 9; ++k) schedule.advance(0.001, 0.1);
+  EXPECT_DOUBLE_EQ(schedule.active().joint_stiffness[0], 100.0);
+  EXPECT_FALSE(schedule.ramping());
+}
+
+TEST(GainSchedule, StiffeningEnergyCountsOnlyIncreasesAtTheGivenErrors) {
+  GainSchedule schedule(uniform(10.0));
+  GainSet target = uniform(10.0);
+  target.joint_stiffness << 110.0, 0.0, 10.0;  // +100, −10, unchanged
+  target.task_stiffness(0, 0) = 1010.0;        // +1000 along x
+  ASSERT_TRUE(schedule.setTarget(target, 1.0));
+  const Eigen::Vector3d e_q(0.1, 0.5, 0.5);
+  Vector6d e_x = Vector6d::Zero();
+  e_x[0] = 0.01;
+  // ½·100·0.1² + ½·1000·0.01² (the decrease on joint 1 adds nothing)
+  EXPECT_NEAR(schedule.stiffeningEnergy(e_q, e_x), 0.5 + 0.05, 1e-12);
 }
 
 TEST(PoseError, ConventionsAgreeForSmallAnglesAndDifferAsDocumented) {

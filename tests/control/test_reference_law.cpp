@@ -4,6 +4,8 @@
 // periods and every combination of the options that change the law; the two must agree to 1e-9 N·m.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <Eigen/Dense>
 #include <random>
 
@@ -130,6 +132,8 @@ TEST(ReferenceLaw, ControllerAgreesWithTheEquationsForEveryOptionCombination) {
     o.torque_sensor_sign = law.kinova_sign ? -1.0 : 1.0;
     o.observer_window = 10.0;  // longer than a sample's cycles: the window holds every one of them
     o.observer_integral_clamp = 1.0;
+    o.min_damping_ratio = 0.0;  // the paper's law has no damping floor and no bound on stiffening power
+    o.max_stiffening_power = std::numeric_limits<double>::infinity();
     Reference ref{law, o.rotor_inertia, o.joint_stiffness, V2::Constant(1e300)};
     if (law.clamp_damping) {
       o.max_joint_damping_torque = V2(0.5, 0.5);

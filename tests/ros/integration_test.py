@@ -527,9 +527,10 @@ TERMINAL = (GoalStatus.PREEMPTED, GoalStatus.SUCCEEDED, GoalStatus.ABORTED, Goal
 
 
 def wait_terminal(client, timeout):
+    """Waits until the goal is terminal and its result has arrived (the status can come first)."""
     t0 = time.time()
     while time.time() - t0 < timeout:
-        if client.get_state() in TERMINAL:
+        if client.get_state() in TERMINAL and client.get_result() is not None:
             return True
         time.sleep(0.01)
     return False
@@ -541,7 +542,7 @@ def send_one_point_goal(client, names, q, t):
     goal.trajectory.joint_names = names
     goal.trajectory.points = [point(q, t)]
     client.send_goal(goal)
-    wait_terminal(client, 3.0)
+    wait_terminal(client, 5.0)
     return client.get_result()
 
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -19,6 +20,15 @@ namespace {
 
 constexpr double kRestSpeed = 0.02;  // [rad/s] "at rest": every joint slower than this
 
+// A gain change sent while the stream runs: every joint's stiffness to `stiffness` at time `at`, over `ramp`.
+struct GainStep {
+  double at = -1.0;  // [s]; < 0: none
+  double stiffness = 0.0;
+  double ramp = 0.0;
+  double max_stiffening_power = ControllerOptions{}.max_stiffening_power;
+  double min_damping_ratio = ControllerOptions{}.min_damping_ratio;
+};
+
 struct StreamResult {
   double peak_ratio = 0.0;   // max over joints and time of |q̇| / v_lim while streaming
   double travel = 0.0;       // max joint travel after the last setpoint [rad]
@@ -26,7 +36,8 @@ struct StreamResult {
   double end_speed = 0.0;    // max |q̇| at the end [rad/s]
 };
 
-StreamResult streamSineThenStop(bool velocity_limiting, double stream_until = 4.0, double total = 9.0) {
+StreamResult streamSineThenStop(bool velocity_limiting, double stream_until = 4.0, double total = 9.0,
+                                GainStep step = {}) {
   test::FrankPlant frank;
   const ControllerSetup setup = loadControllerSetup(test::repoPath("config/frank.yaml"));
   std::vector<std::unique_ptr<CompliantController>> controllers;
@@ -36,6 +47,8 @@ StreamResult streamSineThenStop(bool velocity_limiting, double stream_until = 4.
     const ArmSetup& a = setup.arm(name);
     ControllerOptions o = a.options;
     o.velocity_limiting = velocity_limiting;
+    o.max_stiffening_power = step.max_stiffening_power;
+    o.min_damping_ratio = step.min_damping_ratio;
     controllers.push_back(std::make_unique<CompliantController>(a.model, o, a.profile("combined")));
     arms.push_back(std::make_unique<ArmRuntime>(name, *controllers.back(), followerConfigFor(a.model)));
     runtimes.push_back(arms.back().get());
@@ -57,6 +70,11 @@ StreamResult streamSineThenStop(bool velocity_limiting, double stream_until = 4.
       sp.positions = q0.array() + 0.3 * std::sin(2.0 * M_PI * 0.5 * t);
       arms[0]->sendSetpoint(sp);
     }
+    if (step.at >= 0.0 && k == static_cast<int>(std::lround(step.at / dt))) {
+      GainSet g = controllers[0]->activeGains();
+      g.joint_stiffness.setConstant(step.stiffness);
+      arms[0]->sendGains(g, step.ramp);
+    }
     EXPECT_TRUE(loop.cycle());
     const JointState s = frank.read()[0];
     if (k < n_stream) {
@@ -69,6 +87,7 @@ StreamResult streamSineThenStop(bool velocity_limiting, double stream_until = 4.
     r.end_speed = s.dq.cwiseAbs().maxCoeff();
   }
   r.rest_after = last_moving < total - 1.0 ? last_moving - stream_until : -1.0;
+  if (step.at >= 0.0) std::printf("stiffness step to %g N*m/rad over %g s: ", step.stiffness, step.ramp);
   std::printf(
       "velocity_limiting %d: peak %.0f %% of the URDF limit, travel after the stream %.3f rad, at rest "
       "after %.2f s, end speed %.4f rad/s\n",
@@ -90,5 +109,26 @@ TEST(VelocityLimits, StreamedSineStaysWithinTheUrdfLimit) {
   EXPECT_LE(on.rest_after, 2.5);
 }
 
+// Issue 9 item 8: the worst joint-gain change the ROS tuning allows (every joint stiffness to the range's top,
+// 2000 N·m/rad, with ramp 0 and the soft profile's damping) while the arm streams at full speed. Each of the
+// controller's two guards is needed: the stiffening-power bound (a step on the tracking lag asks for hundreds
+// of N·m at once) and the damping floor (K 2000 with D 1.8 is a ζ 0.05 spring on the rotor that rings into the
+// torque-rate limit while the arm moves).
+TEST(GainSteps, TheWorstStiffnessStepTheRangesAllowStaysWithinTheVelocityLimit) {
+  const double inf = std::numeric_limits<double>::infinity();
+  auto peak = [](double max_power, double min_zeta) {
+    GainStep step;
+    step.at = 1.5;
+    step.stiffness = 2000.0;
+    step.max_stiffening_power = max_power;
+    step.min_damping_ratio = min_zeta;
+    return streamSineThenStop(true, 4.0, 4.0, step).peak_ratio;
+  };
+  const ControllerOptions defaults;
+  EXPECT_GT(peak(inf, 0.0), 1.5);                            // neither guard: violent
+  EXPECT_GT(peak(defaults.max_stiffening_power, 0.0), 1.0);  // the power bound alone
+  EXPECT_GT(peak(inf, defaults.min_damping_ratio), 1.0);     // the damping floor alone
+  EXPECT_LE(peak(defaults.max_stiffening_power, defaults.min_damping_ratio), 1.0);
+}
 }  // namespace
 }  // namespace compliant

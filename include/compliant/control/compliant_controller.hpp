@@ -137,6 +137,9 @@ class CompliantController {
   Eigen::VectorXd previous_tau_link_;   // τ_link of the last cycle, for the motor-velocity estimate (n)
   Eigen::VectorXd motor_q_, motor_dq_;  // motor-side angle and velocity the observer sees (n)
   Eigen::VectorXd link_fb_;             // link angle implied by q_fb, for the task term (n)
+  // The spring errors of the last command (joint, task), for the bound on stiffening power.
+  Eigen::VectorXd joint_error_;  // (n) [rad]
+  Vector6d task_error_ = Vector6d::Zero();
   ControlOutput out_;
   Phase phase_ = Phase::kStopped;
   std::uint64_t fault_count_ = 0;

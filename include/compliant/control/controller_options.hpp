@@ -69,6 +69,17 @@ struct ControllerOptions {
   double max_period = 0.05;       // a larger dt restarts the observer instead of integrating it [s]
   Eigen::VectorXd fault_damping;  // D of the safe command g − D·q̇ (n) [N·m·s/rad]; default 2
   double ramp_time = 0.5;         // default ramp for gain and blend changes [s]
+  // The elastic power [W] a stiffness increase may inject into the errors it acts on, ½·eᵀ·K̇·e (joint and task
+  // springs, at the last cycle's errors): a gain, blend or profile change that would inject more is slowed
+  // down, whatever its ramp. Without it, a stiffness step of 2000 N·m/rad on a streaming arm lagging 0.17 rad
+  // asks for 340 N·m at once and flings the arm to 5× its velocity limit (tests/sim/test_gain_steps.cpp);
+  // the scenarios' own ramps inject far less and are not slowed. inf = off (the paper's law).
+  double max_stiffening_power = 20.0;
+  // Smallest damping ratio of each joint's spring on its rotor, ζ = D / (2·√(K·B)): the joint damping used
+  // is at least 2·ζ_min·√(K·B). A stiff joint with the soft profiles' damping (K 2000, D 1.8 on a wrist:
+  // ζ 0.05 at 16 Hz) rings into the 1 N·m-per-cycle torque-rate limit and bangs at the torque limit while the
+  // arm moves; the paper's profiles have ζ ≥ 0.8 and are unchanged. 0 = off (the paper's law).
+  double min_damping_ratio = 0.3;
 };
 
 // Fills the defaults for `model` (torque limits from the URDF, fault damping 2, no damping clamp) and checks
