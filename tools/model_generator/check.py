@@ -55,13 +55,10 @@ def check_urdfs(d, folder, r):
              (0.0, -0.0264 - 1.18738, 0.9914 - 0.02486), 1e-5)
 
 
-def check_mjcf(d, folder, name, q_home, r):
-    g = d["plant"]["gravity"]["value"]
-    urdf = Tree.from_urdf(os.path.join(folder, "frank.urdf"))
-    mj = Tree.from_mjcf(os.path.join(folder, name))
-    print("%s (the MJCF read back as a tree vs frank.urdf)" % name)
+def compare_link_poses(urdf, mj, configurations, r):
+    """Every URDF link as an MJCF body at each configuration: prints the worst pose errors, fails above 1e-9."""
     worst_p = worst_r = 0.0
-    for q in ({}, q_home):
+    for q in configurations:
         pu, pm = urdf.poses(q), mj.poses(q)
         for link in urdf.links:
             if link not in pm:
@@ -73,6 +70,14 @@ def check_mjcf(d, folder, name, q_home, r):
     print("  all %d URDF links as MJCF bodies, q = 0 and home: max position error %.2e m, rotation %.2e rad"
           % (len(urdf.links), worst_p, worst_r))
     r.ok = r.ok and worst_p < 1e-9 and worst_r < 1e-9
+
+
+def check_mjcf(d, folder, name, q_home, r):
+    g = d["plant"]["gravity"]["value"]
+    urdf = Tree.from_urdf(os.path.join(folder, "frank.urdf"))
+    mj = Tree.from_mjcf(os.path.join(folder, name))
+    print("%s (the MJCF read back as a tree vs frank.urdf)" % name)
+    compare_link_poses(urdf, mj, ({}, q_home), r)
     for side in ("right_", "left_"):
         tau_u = urdf.gravity(side + "tool_frame", q_home, g)
         # the MJCF's own masses and joint frames, over the URDF's links (the flexible rotors' 1e-9 kg left out)
@@ -103,19 +108,7 @@ def check_gen3_mjcf(d, folder, r):
     mj = Tree.from_mjcf(os.path.join(folder, "gen3.xml"))
     home = dict(zip(ARM_JOINTS, d["gen3"]["kinova_home"]["q"]))
     print("gen3.xml (the MJCF read back as a tree vs gen3_2f85.urdf)")
-    worst_p = worst_r = 0.0
-    for q in ({}, home):
-        pu, pm = urdf.poses(q), mj.poses(q)
-        for link in urdf.links:
-            if link not in pm:
-                print("  body missing in MJCF:", link)
-                r.ok = False
-                continue
-            worst_p = max(worst_p, np.linalg.norm(pu[link][:3, 3] - pm[link][:3, 3]))
-            worst_r = max(worst_r, np.linalg.norm(spatial.rot_log(pu[link][:3, :3].T @ pm[link][:3, :3])))
-    print("  all %d URDF links as MJCF bodies, q = 0 and home: max position error %.2e m, rotation %.2e rad"
-          % (len(urdf.links), worst_p, worst_r))
-    r.ok = r.ok and worst_p < 1e-9 and worst_r < 1e-9
+    compare_link_poses(urdf, mj, ({}, home), r)
     tau_u = urdf.gravity("tool_frame", home, g)
     tau_m = mj.gravity("tool_frame", home, g, only=set(urdf.links) - {"base_link"})
     err = max(abs(a - b) for a, b in zip(tau_u, tau_m))

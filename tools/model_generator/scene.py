@@ -131,14 +131,18 @@ def contact_pairs(d):
     return pairs
 
 
-def contact_xml(d, ind):
-    out = [ind + "<contact>",
-           ind * 2 + "<!-- collision=\"predefined\": these are the only contacts. pinhole: the pin/hole parameters;"
-                     " env: table, floor, grippers (MuJoCo's default solref/solimp) -->"]
-    for cls, g1, g2 in contact_pairs(d):
+def pairs_xml(pairs, comment, ind):
+    """A <contact> block of the given (class, geom1, geom2) pairs, with `comment` first."""
+    out = [ind + "<contact>", ind * 2 + "<!-- " + comment + " -->"]
+    for cls, g1, g2 in pairs:
         out.append(ind * 2 + '<pair class="%s" geom1="%s" geom2="%s"/>' % (cls, g1, g2))
     out.append(ind + "</contact>")
     return out
+
+
+def contact_xml(d, ind):
+    return pairs_xml(contact_pairs(d), 'collision="predefined": these are the only contacts. pinhole: the pin/hole'
+                     " parameters; env: table, floor, grippers (MuJoCo's default solref/solimp)", ind)
 
 
 def gen3_contact_pairs(d):
@@ -147,10 +151,5 @@ def gen3_contact_pairs(d):
 
 
 def gen3_contact_xml(d, ind):
-    out = [ind + "<contact>",
-           ind * 2 + "<!-- collision=\"predefined\": these are the only contacts: the gripper on the floor"
-                     " (MuJoCo's default solref/solimp) -->"]
-    for cls, g1, g2 in gen3_contact_pairs(d):
-        out.append(ind * 2 + '<pair class="%s" geom1="%s" geom2="%s"/>' % (cls, g1, g2))
-    out.append(ind + "</contact>")
-    return out
+    return pairs_xml(gen3_contact_pairs(d), 'collision="predefined": these are the only contacts: the gripper on'
+                     " the floor (MuJoCo's default solref/solimp)", ind)
