@@ -6,7 +6,7 @@ if(NOT TARGET compliant::runtime)
   message(FATAL_ERROR "sim/ needs the runtime layer (runtime/, trajectory/)")
 endif()
 compliant_add_library(sim
-  SOURCES mujoco_plant.cpp scenario.cpp scenario_targets.cpp scenario_run.cpp scenario_runner.cpp
+  SOURCES mujoco_plant.cpp plant_options.cpp plant_model_edits.cpp scenario.cpp scenario_targets.cpp scenario_run.cpp scenario_runner.cpp
           run_output.cpp metrics/metric_set.cpp metrics/tracking.cpp metrics/pin_insertion.cpp
           metrics/pushes.cpp metrics/blending.cpp metrics/timing.cpp metrics/vibration.cpp
   DEPS compliant::setup compliant::runtime mujoco::mujoco)

@@ -1,35 +1,13 @@
 #include "compliant/sim/mujoco_plant.hpp"
 
+#include "plant_model_edits.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
 namespace compliant {
-
-Eigen::VectorXd gen3DefaultCoulomb() {
-  Eigen::VectorXd v(7);
-  v << 3.0, 3.0, 3.0, 3.0, 1.25, 1.25, 1.25;
-  return v;
-}
-
-Eigen::VectorXd gen3DefaultViscous() {
-  Eigen::VectorXd v(7);
-  v << 2.416, 2.416, 2.416, 2.416, 1.1, 1.1, 1.1;
-  return v;
-}
-
-Eigen::VectorXd gen3DefaultJointStiffness() {
-  Eigen::VectorXd v(7);
-  v << 4000, 4000, 4000, 4000, 3500, 3500, 3500;
-  return v;
-}
-
-Eigen::VectorXd gen3DefaultSpringDamping() {
-  Eigen::VectorXd v(7);
-  v << 1.6, 1.6, 1.6, 1.6, 1.11, 1.11, 1.11;
-  return v;
-}
 
 namespace {
 
@@ -41,35 +19,6 @@ Eigen::VectorXd perJoint(const Eigen::VectorXd& given, const Eigen::VectorXd& fa
                    std::to_string(v.size()));
   }
   return v;
-}
-
-// Adds a point mass to a body's inertial (mass, COM, principal inertia and its frame).
-void addPointMass(mjModel* m, int b, double mass, const Eigen::Vector3d& com) {
-  const double m1 = m->body_mass[b];
-  const Eigen::Vector3d c1(m->body_ipos + 3 * b);
-  const double total = m1 + mass;
-  const Eigen::Vector3d c = (m1 * c1 + mass * com) / total;
-  const Eigen::Quaterniond q1(m->body_iquat[4 * b], m->body_iquat[4 * b + 1], m->body_iquat[4 * b + 2],
-                              m->body_iquat[4 * b + 3]);
-  const Eigen::Matrix3d R1 = q1.normalized().toRotationMatrix();
-  const Eigen::Vector3d d1 = c1 - c, d2 = com - c;
-  const Eigen::Matrix3d I3 = Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d I = R1 * Eigen::Vector3d(m->body_inertia + 3 * b).asDiagonal() * R1.transpose() +
-                      m1 * (d1.squaredNorm() * I3 - d1 * d1.transpose()) +
-                      mass * (d2.squaredNorm() * I3 - d2 * d2.transpose());
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
-  Eigen::Matrix3d V = eig.eigenvectors();
-  if (V.determinant() < 0) V.col(2) = -V.col(2);
-  const Eigen::Quaterniond q(V);
-  m->body_mass[b] = total;
-  for (int k = 0; k < 3; ++k) {
-    m->body_ipos[3 * b + k] = c[k];
-    m->body_inertia[3 * b + k] = std::max(eig.eigenvalues()[k], 1e-9);
-  }
-  m->body_iquat[4 * b] = q.w();
-  m->body_iquat[4 * b + 1] = q.x();
-  m->body_iquat[4 * b + 2] = q.y();
-  m->body_iquat[4 * b + 3] = q.z();
 }
 
 // The actuator driving joint `jid` (throws if none or more than one).
@@ -104,69 +53,6 @@ int springTendon(const mjModel* m, const std::string& joint, int rotor, int link
 }
 
 }  // namespace
-
-PlantPreset plantPresetFromString(const std::string& name) {
-  if (name == "ideal") return PlantPreset::kIdeal;
-  if (name == "realistic") return PlantPreset::kRealistic;
-  throw SimError("plant.preset: expected ideal or realistic, got '" + name + "'");
-}
-
-void applyPlantPreset(PlantOptions& o, PlantPreset preset) {
-  const PlantOptions ideal;
-  o.flexible_joints = false;
-  o.elastic_joints = false;
-  o.mass_variation = ideal.mass_variation;
-  o.com_offset = ideal.com_offset;
-  o.inertia_variation = ideal.inertia_variation;
-  o.cable_mass = ideal.cable_mass;
-  o.distributed_gripper = ideal.distributed_gripper;
-  o.joint_stiffness_variation = ideal.joint_stiffness_variation;
-  o.latency_cycles = ideal.latency_cycles;
-  o.period_jitter = ideal.period_jitter;
-  o.lost_cycle_rate = ideal.lost_cycle_rate;
-  o.torque_offset_std = ideal.torque_offset_std;
-  o.torque_drift_std = ideal.torque_drift_std;
-  o.encoder_resolution = ideal.encoder_resolution;
-  o.velocity_filter_hz = ideal.velocity_filter_hz;
-  o.stiction = ideal.stiction;
-  o.breakaway_ratio = ideal.breakaway_ratio;
-  o.stribeck_decay_velocity = ideal.stribeck_decay_velocity;
-  o.presliding = ideal.presliding;
-  o.stick_velocity = ideal.stick_velocity;
-  o.load_friction = ideal.load_friction;
-  o.friction_variation = ideal.friction_variation;
-  if (preset == PlantPreset::kIdeal) return;
-  // The realistic defaults; the source or the reasoning of each is in sim/README.md ("The realistic plant").
-  o.elastic_joints = true;  // the flexible plant's rotor + spring, integrated here at one step per period
-  o.mass_variation = 0.10;
-  o.com_offset = 0.010;
-  o.inertia_variation = 0.20;
-  o.cable_mass = 0.03;
-  o.distributed_gripper = true;
-  o.joint_stiffness_variation = 0.25;
-  o.latency_cycles = 1;
-  o.period_jitter = 50e-6;
-  o.lost_cycle_rate = 1e-3;
-  o.torque_offset_std = 0.3;
-  o.torque_drift_std = 0.002;
-  o.encoder_resolution = 2.0 * M_PI / 262144.0;  // 18 bit per turn
-  o.velocity_filter_hz = 100.0;
-  o.stiction = true;
-  o.breakaway_ratio = 1.2;
-  o.stribeck_decay_velocity = 0.02;
-  o.presliding = 5e-5;
-  o.stick_velocity = 1e-3;
-  o.load_friction = 0.05;
-  o.friction_variation = 0.20;
-}
-
-std::string plantModelPath(const PlantOptions& options) {
-  if (!options.flexible_joints) return options.model_path;
-  if (!options.flexible_model_path.empty()) return options.flexible_model_path;
-  const std::string& p = options.model_path;
-  if (p.size() > 4 && p.compare(p.size() - 4, 4, ".xml") == 0) return p.substr(0, p.size() - 4) + "_flexible.xml";
-  return p + "_flexible.xml";
-}
 
 MujocoPlant::MujocoPlant(const PlantOptions& options, std::vector<ArmDescription> arms)
     : options_(options), descriptions_(std::move(arms)), rng_(options.seed), loop_rng_(options.seed ^ 0x9e3779b9u) {
@@ -340,93 +226,6 @@ void MujocoPlant::configure() {
   body_pos0_.assign(model_->body_pos, model_->body_pos + 3 * model_->nbody);
   data_ = mj_makeData(model_);
   reset("", {});
-}
-
-// The draws that make one robot: model mismatch, joint-stiffness and friction variation, sensor offsets and
-// drift rates, in a fixed order from draw_seed (0: seed). With every knob at 0 nothing is drawn or changed.
-void MujocoPlant::perturbModel() {
-  const PlantOptions& o = options_;
-  std::mt19937 rng(o.draw_seed != 0 ? o.draw_seed : o.seed);
-  std::uniform_real_distribution<double> sym(-1.0, 1.0), unit(0.0, 1.0);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  const auto ballPoint = [&](double radius) {  // uniform in a ball
-    Eigen::Vector3d d(normal(rng), normal(rng), normal(rng));
-    d.normalize();
-    return Eigen::Vector3d(radius * std::cbrt(unit(rng)) * d);
-  };
-  // The distributed gripper: the 2F-85's 0.9 kg as its base plus two finger linkages of 0.0612 kg each
-  // (driver + coupler + spring link + follower + pad, [MM] 2f85.xml, fact sheet §6.2), each lumped midway
-  // between the knuckle pivots (z 0.055 m) and the pads (z 0.130 m), 40 mm either side of the axis (§6.3).
-  if (o.distributed_gripper) {
-    constexpr double kFinger = 0.0612;
-    for (const std::string& name : o.gripper_bodies) {
-      const int b = bodyId(name);
-      const double m = model_->body_mass[b];
-      if (!(m > 2.0 * kFinger)) throw SimError("plant.distributed_gripper: body '" + name + "' is too light");
-      const double base = m - 2.0 * kFinger;
-      for (int k = 0; k < 3; ++k) model_->body_inertia[3 * b + k] *= base / m;
-      model_->body_mass[b] = base;
-      addPointMass(model_, b, kFinger, Eigen::Vector3d(0.0, 0.04, 0.095));
-      addPointMass(model_, b, kFinger, Eigen::Vector3d(0.0, -0.04, 0.095));
-    }
-  }
-  // Per moving link (and gripper): mass, COM, principal inertia; then the cable mass.
-  std::vector<int> bodies;
-  for (const PlantArm& a : arms_)
-    for (int jid : a.joint_id) bodies.push_back(model_->jnt_bodyid[jid]);
-  if (o.distributed_gripper || o.mass_variation > 0.0 || o.inertia_variation > 0.0 || o.com_offset > 0.0) {
-    for (const std::string& name : o.gripper_bodies) {
-      const int b = mj_name2id(model_, mjOBJ_BODY, name.c_str());
-      if (b >= 0) bodies.push_back(b);
-    }
-  }
-  if (o.mass_variation > 0.0 || o.com_offset > 0.0 || o.inertia_variation > 0.0) {
-    for (int b : bodies) {
-      const double fm = 1.0 + o.mass_variation * sym(rng);
-      model_->body_mass[b] *= fm;
-      const Eigen::Vector3d dc = ballPoint(o.com_offset);
-      Eigen::Vector3d I;
-      for (int k = 0; k < 3; ++k) I[k] = model_->body_inertia[3 * b + k] * fm * (1.0 + o.inertia_variation * sym(rng));
-      // A physical inertia obeys the triangle inequality: shrink a moment that the draw pushed beyond it.
-      for (int k = 0; k < 3; ++k) I[k] = std::min(I[k], I[(k + 1) % 3] + I[(k + 2) % 3]);
-      for (int k = 0; k < 3; ++k) {
-        model_->body_ipos[3 * b + k] += dc[k];
-        model_->body_inertia[3 * b + k] = I[k];
-      }
-    }
-  }
-  if (o.cable_mass > 0.0) {
-    for (const PlantArm& a : arms_) {
-      for (int jid : a.joint_id) {
-        const int b = model_->jnt_bodyid[jid];
-        const double mass = 2.0 * o.cable_mass * unit(rng);
-        const Eigen::Vector3d at = Eigen::Vector3d(model_->body_ipos + 3 * b) + ballPoint(0.04);
-        if (mass > 0.0) addPointMass(model_, b, mass, at);
-      }
-    }
-  }
-  for (PlantArm& a : arms_) {
-    const std::size_t n = a.joint_id.size();
-    if ((!a.tendon_id.empty() || elastic_) && o.joint_stiffness_variation > 0.0) {
-      for (std::size_t j = 0; j < n; ++j) {
-        a.stiffness[j] *= 1.0 + o.joint_stiffness_variation * sym(rng);
-        if (!a.tendon_id.empty()) model_->tendon_stiffness[a.tendon_id[j]] = a.stiffness[j];
-      }
-    }
-    if (o.friction_variation > 0.0) {
-      for (std::size_t j = 0; j < n; ++j) {
-        const double fc = 1.0 + o.friction_variation * sym(rng);
-        a.coulomb[j] *= fc;
-        a.breakaway[j] *= fc;
-        a.viscous[j] *= 1.0 + o.friction_variation * sym(rng);
-      }
-    }
-    for (std::size_t j = 0; j < n; ++j) {
-      if (o.torque_offset_std > 0.0) a.torque_offset[j] = o.torque_offset_std * normal(rng);
-      if (o.torque_drift_std > 0.0) a.torque_drift[j] = o.torque_drift_std * normal(rng);
-      a.bristle_k[j] = a.breakaway[j] / o.presliding;  // the damper is set in reset(), at the configuration
-    }
-  }
 }
 
 MujocoPlant::~MujocoPlant() {
