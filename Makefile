@@ -70,10 +70,13 @@ test: deps
 bench: build
 	./$(BUILD)/compliant_bench --benchmark_counters_tabular=true
 
-# The main job: the simulated Frank inserts the pin ten times; prints the RMSE table beside the paper's.
+# The main job: the simulated Frank inserts the pin ten times on each of DEMO_SEEDS realistic robots, with our
+# controller and with the paper's (config/paper_code.yaml), and once on the ideal plant; prints the RMSE table
+# beside the paper's real-robot figures. Plots of one run: compliant_sim run pin_insertion --out DIR.
+DEMO_SEEDS ?= 8
 demo: deps build
-	./$(BUILD)/compliant_sim run scenarios/pin_insertion.yaml --out out/pin_insertion
-	/usr/bin/python3 tools/demo_table.py out/pin_insertion
+	sim/compare.sh $(BUILD) out/demo $(DEMO_SEEDS) pin_insertion
+	/usr/bin/python3 tools/demo_table.py out/demo
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD)

@@ -1,12 +1,14 @@
 // compliant_sim: runs the simulated Frank scenarios.
 //   compliant_sim list [--dir DIR] [--data-dir DIR]
-//   compliant_sim run SCENARIO.yaml --out DIR [--seeds N] [--preset ideal|realistic] [--render] [--no-plots]
-//                 [--quiet] [--data-dir DIR]
+//   compliant_sim run SCENARIO.yaml --out DIR [--seeds N] [--preset ideal|realistic] [--config FILE] [--render]
+//                 [--no-plots] [--quiet] [--data-dir DIR]
 //
 // --seeds N: N plant draws (seed 1..N), DIR/seed_<k>/ each one run's files, DIR/metrics.json the mean,
 // NAME_p95 and NAME_worst of every metric over the seeds (scenario_runner.hpp: runSeeds). Plots and
 // snapshots are of seed 1. --preset: the plant preset for this run, replacing the file's (every
-// realistic-effect key of the file is reset to the preset's value; sim/README.md).
+// realistic-effect key of the file is reset to the preset's value; sim/README.md). --config: the controller
+// configuration instead of the scenario's (a path; else relative to the data directory, e.g.
+// config/paper_code.yaml, the paper's published controller as a baseline).
 //
 // Data (models/, config/, scenarios/, tools/plot_run.py): --data-dir, else $COMPLIANT_DATA_DIR, else
 // <dir of this executable>/../share/compliant_control (installed), else <dir of this executable>/share/
@@ -240,9 +242,10 @@ std::string plot(const fs::path& data, const std::string& dir, const std::string
 }
 
 int usage() {
-  std::cerr << "usage: compliant_sim list [--dir DIR] [--data-dir DIR]\n"
-               "       compliant_sim run SCENARIO.yaml --out DIR [--seeds N] [--preset ideal|realistic] [--render]\n"
-               "                         [--no-plots] [--quiet] [--data-dir DIR]\n";
+  std::cerr
+      << "usage: compliant_sim list [--dir DIR] [--data-dir DIR]\n"
+         "       compliant_sim run SCENARIO.yaml --out DIR [--seeds N] [--preset ideal|realistic] [--config FILE]\n"
+         "                         [--render] [--no-plots] [--quiet] [--data-dir DIR]\n";
   return 2;
 }
 
@@ -279,7 +282,7 @@ int main(int argc, char** argv) {
   std::string data_option, list_dir, path;
   bool quiet = false, render = false, plots = true;
   int seeds = 0;
-  std::string preset;
+  std::string preset, config;
   for (int i = cmd == "run" ? 3 : 2; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -297,6 +300,8 @@ int main(int argc, char** argv) {
       }
     } else if (cmd == "run" && a == "--preset" && has_value) {
       preset = argv[++i];
+    } else if (cmd == "run" && a == "--config" && has_value) {
+      config = argv[++i];
     } else if (cmd == "run" && a == "--render") {
       render = true;  // done here, after the run (see the top of this file), not by the runner
     } else if (cmd == "run" && a == "--no-plots") {
@@ -320,6 +325,7 @@ int main(int argc, char** argv) {
       compliant::applyPlantPreset(s.plant, compliant::plantPresetFromString(preset));
       s.plant.preset = preset;
     }
+    if (!config.empty()) s.controller_config = fs::exists(config) ? config : (data / config).string();
     ProgressBar bar;
     if (!quiet && isatty(STDERR_FILENO)) opt.progress = [&bar](const compliant::RunProgress& p) { bar(p); };
     compliant::RunReport rep = seeds > 0 ? compliant::runSeeds(s, seeds, opt) : compliant::runScenario(s, opt);

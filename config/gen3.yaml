@@ -16,9 +16,14 @@ options:
   # friction, it hunts at rest after a fast motion (a 1-2 Hz wobble of 0.03-0.1 rad/s that never dies out,
   # tests/sim/test_velocity_limits); 0.5 s comes to rest within 1.5 s and keeps the pin insertion's precision.
   observer: {enabled: true, window: 0.5, integral_clamp: 0.005}
-  flexible_joint_offset: false
-  motor_angle_from_torque: false  # true (with the offset) on flexible joints: θ = q + K_s⁻¹·τ_J feeds the observer
-  joint_stiffness: [4000, 4000, 4000, 4000, 3500, 3500, 3500]   # K_s, used when flexible_joint_offset is true
+  # A Gen3's joints are elastic (a harmonic drive and a strain-gauge torque sensor between motor and link) and
+  # it reports the link angle. Fed the link angle, the friction observer closes its loop around the joint
+  # springs and rings them at 20-26 Hz (sim/README.md "What the realistic plant shows"); fed the motor angle
+  # the torque sensor implies, θ = q + K_s⁻¹·τ_J, it does not. The K_s⁻¹·g offset makes the motor-side
+  # equilibrium the one that puts the link at q*. The simulator's rigid (ideal) plant switches both off.
+  flexible_joint_offset: true
+  motor_angle_from_torque: true
+  joint_stiffness: [4000, 4000, 4000, 4000, 3500, 3500, 3500]   # K_s [N·m/rad] ([CC] defaults, gen3_parameters.md §3.1)
   orientation_error: rotation_vector
   velocity_feedforward: true
   null_space_projection: false

@@ -13,6 +13,7 @@ controller:
   profile: combined
   gains: {task_stiffness: [4000, 4000, 2600, 22.5, 12.5, 12.5]}
 plant:
+  preset: realistic       # model mismatch, elastic joints, latency, sensor errors, stiction (sim/README.md)
   model: models/frank.xml
   torque_noise_std: 0.02
 initial: {keyframe: home}

@@ -9,6 +9,7 @@ controller:
   config: config/frank.yaml
   profile: combined
 plant:
+  preset: realistic       # model mismatch, elastic joints, latency, sensor errors, stiction (sim/README.md)
   model: models/frank.xml
   torque_noise_std: 0.02
 initial: {keyframe: home}
@@ -18,5 +19,5 @@ arms:
 disturbances:
   # world −x: towards the platform (horizontal, so gravity plays no part in the deflection)
   - {body: left_tool_frame, force: [-30, 0, 0], start: 1.0, end: 4.0}
-metrics: [left_peak_deflection_mm, expected_deflection_mm, left_return_error_mm, right_follow_rmse_mm]
+metrics: [left_peak_deflection_mm, expected_deflection_mm, left_return_error_mm, left_static_error_mm, right_follow_rmse_mm]
 metric_options: {return_delay: 2.0}

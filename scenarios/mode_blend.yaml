@@ -7,6 +7,7 @@ controller:
   config: config/frank.yaml
   profile: joint
 plant:
+  preset: realistic       # model mismatch, elastic joints, latency, sensor errors, stiction (sim/README.md)
   model: models/frank.xml
   torque_noise_std: 0.02
 initial: {keyframe: home}

@@ -11,6 +11,7 @@ controller:
   config: config/frank.yaml
   profile: combined
 plant:
+  preset: realistic       # model mismatch, elastic joints, latency, sensor errors, stiction (sim/README.md)
   model: models/frank.xml
   friction_scale: 1.0
   torque_noise_std: 0.02  # N·m, joint torque sensor noise

@@ -84,4 +84,11 @@ std::string plantModelPath(const PlantOptions& options) {
   return p + "_flexible.xml";
 }
 
+bool matchJointModel(ControllerOptions& controller, const PlantOptions& plant) {
+  if (hasJointSprings(plant) || !controller.motor_angle_from_torque) return false;
+  controller.motor_angle_from_torque = false;
+  controller.flexible_joint_offset = false;
+  return true;
+}
+
 }  // namespace compliant

@@ -312,6 +312,9 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
   Scenario s;
   s.source = path;
   s.plant.model_path = "models/frank.xml";
+  // A scenario runs on the realistic plant unless its file says `plant.preset: ideal` (issue 10).
+  // PlantOptions' own default stays the ideal plant, the plain MuJoCo model that unit tests build on.
+  s.plant.preset = "realistic";
   c.allowKeys(doc, "",
               {"name", "description", "duration", "repetitions", "log_decimation", "controller", "plant", "initial",
                "arms", "pin_insertion", "disturbances", "schedule", "variants", "metrics", "metric_options"});
@@ -349,7 +352,11 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
       }
     }
   }
-  if (doc["plant"]) parsePlant(c, doc["plant"], s.plant);
+  if (doc["plant"]) {
+    parsePlant(c, doc["plant"], s.plant);
+  } else {
+    applyPlantPreset(s.plant, plantPresetFromString(s.plant.preset));
+  }
   s.plant.model_path = resolve(s.plant.model_path, root);
   s.controller_config = resolve(s.controller_config, root);
 

@@ -103,6 +103,11 @@ void ScenarioRun::Impl::buildArms() {
     if (s.null_space_set) opt.null_space_projection = s.null_space_projection;
     if (s.motor_angle_from_torque >= 0) opt.motor_angle_from_torque = s.motor_angle_from_torque == 1;
     if (s.motor_angle_from_torque == 1) opt.flexible_joint_offset = true;  // the option needs the K_s⁻¹·g offset
+    // The configuration's flexible-joint options follow the plant's joints, unless the scenario sets them.
+    if (s.motor_angle_from_torque < 0 && matchJointModel(opt, s.plant) && i == 0)
+      notes.push_back(
+          "rigid plant: the controllers run with motor_angle_from_torque and flexible_joint_offset off "
+          "(no joint spring to estimate the motor angle across)");
     GainSet g = forObserverMode(a.setup->profile(s.profile));
     for (const auto& kv : s.gains.values) {
       const Eigen::Map<const Eigen::VectorXd> val(kv.second.data(), static_cast<Eigen::Index>(kv.second.size()));

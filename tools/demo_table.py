@@ -1,7 +1,10 @@
 #!/usr/bin/python3
-"""Prints the pin-insertion RMSE table of a compliant_sim run next to the paper's (Mitchell et al. 2025, Table I).
+"""Prints the pin-insertion table of `make demo` next to the paper's (Mitchell et al. 2025, Table I).
 
-usage: demo_table.py DIR        (DIR holds metrics.json from `compliant_sim run scenarios/pin_insertion.yaml`)
+usage: demo_table.py DIR      (DIR as sim/compare.sh writes it: ours/, paper/, ideal/pin_insertion/metrics.json)
+ours: the shipped config on the realistic plant (mean / worst over the seeds); paper: the paper's published
+controller (config/paper_code.yaml) on the same robots; ideal: ours on the controller's own model.
+Exit status 0 when ours meets the targets: every pin in, RMSE mean <= half the paper's on every axis.
 """
 import json
 import os
@@ -10,42 +13,51 @@ import sys
 PAPER_CM = {"x": 0.41, "y": 0.53, "z": 1.20}
 
 
+def load(out, column):
+    try:
+        with open(os.path.join(out, column, "pin_insertion", "metrics.json")) as f:
+            return json.load(f)
+    except OSError:
+        return None
+
+
+def cell(m, key, fmt="%.3f"):
+    if m is None or key not in m:
+        return "-"
+    if key + "_worst" in m:
+        return (fmt + " / " + fmt) % (m[key], m[key + "_worst"])
+    return fmt % m[key]
+
+
 def main():
     if len(sys.argv) != 2:
         print(__doc__)
         return 2
     out = sys.argv[1]
-    with open(os.path.join(out, "metrics.json")) as f:
-        m = json.load(f)
+    ours, paper, ideal = load(out, "ours"), load(out, "paper"), load(out, "ideal")
+    if ours is None:
+        print("no %s/ours/pin_insertion/metrics.json" % out)
+        return 1
+    seeds = int(ours.get("seeds", 1))
     print()
-    print("Pin insertion, RMSE of the commanded vs actual tool position [cm]")
-    print("  %-6s %10s %12s %14s" % ("axis", "paper", "simulation", "target (<= 1/2)"))
-    ok = True
+    print("Pin insertion, 10 repetitions per robot; realistic plant: mean / worst over %d simulated robots" % seeds)
+    row = "  %-26s %-12s %-22s %-22s %-10s"
+    print(row % ("", "paper, real", "paper's ctrl, realistic", "ours, realistic", "ours, ideal"))
+    ok = ours.get("success_rate_worst", ours.get("success_rate")) == 1.0
     for axis in "xyz":
-        sim = m.get("rmse_cm_" + axis)
-        goal = PAPER_CM[axis] / 2
-        good = sim is not None and sim <= goal
-        ok = ok and good
-        print("  %-6s %10.2f %12s %11.3f %s" % (axis, PAPER_CM[axis], "%.3f" % sim if sim is not None else "-", goal,
-                                                "ok" if good else "MISSED"))
-    runs = int(m.get("runs", 0))
-    rate = m.get("success_rate")
-    if rate is not None:
-        print("  insertions: %d/%d (paper: 10/10)" % (round(rate * runs), runs))
-    for key, label in (("insertion_depth_mm", "mean insertion depth [mm]"),
-                       ("max_contact_force_n", "max contact force [N]"),
-                       ("searches", "repetitions that needed the spiral search"),
-                       ("realtime_factor", "simulated s per wall s"),
-                       ("controller_us_p99", "controller time p99 [us]")):
-        if key in m:
-            print("  %-42s %g" % (label, m[key]))
-    plots = [p for p in ("tool_error.png", "joint_torques.png", "forces.png") if os.path.exists(os.path.join(out, p))]
-    if plots:
-        print("Plots: " + ", ".join(os.path.join(out, p) for p in plots))
-    else:
-        print("Plots: none (python3-matplotlib missing?)")
-    print("Log: %s, metrics: %s" % (os.path.join(out, "log.csv"), os.path.join(out, "metrics.json")))
-    return 0 if ok and rate == 1.0 else 1
+        key = "rmse_cm_" + axis
+        ok = ok and ours.get(key, 1e9) <= PAPER_CM[axis] / 2
+        print(row % ("RMSE %s [cm]" % axis, "%.2f" % PAPER_CM[axis], cell(paper, key), cell(ours, key),
+                     cell(ideal, key)))
+    print(row % ("success rate", "1.0", cell(paper, "success_rate", "%.2f"), cell(ours, "success_rate", "%.2f"),
+                 cell(ideal, "success_rate", "%.2f")))
+    for key, label in (("max_contact_force_n", "max contact force [N]"), ("searches", "spiral searches"),
+                       ("fast_torque_rms_nm", "τ_J RMS above 10 Hz [N·m]"), ("realtime_factor", "× real time")):
+        print(row % (label, "-", cell(paper, key, "%.3g"), cell(ours, key, "%.3g"), cell(ideal, key, "%.3g")))
+    print("  target (ours): every pin in on every robot, RMSE mean <= half the paper's (0.205 / 0.265 / 0.60 cm): %s"
+          % ("met" if ok else "MISSED"))
+    print("Per-robot files: %s/ours/pin_insertion/seed_<k>/ (metrics.json, log.csv, notes.txt)" % out)
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":

@@ -59,6 +59,7 @@ telemetry:
   decimation: 1
 
 sim:                         # the sim backend (sim/MujocoPlant); sim/model is set by the launch file
+  preset: realistic          # or ideal (rigid joints, the controller's own model; sim/README.md)
   keyframe: home
   friction_scale: 1.0
   torque_noise_std: 0.0      # [N*m]

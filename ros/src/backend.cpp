@@ -42,8 +42,21 @@ class SimBackend final : public HardwareInterface {
   MujocoPlant plant_;
 };
 
-std::unique_ptr<HardwareInterface> makeSim(const ros::NodeHandle& p, const std::vector<ArmDescription>& arms) {
+// ~sim/preset: realistic (default, as every scenario) or ideal (sim/README.md).
+PlantOptions simPreset(const ros::NodeHandle& p) {
   PlantOptions o;
+  o.preset = param<std::string>(p, "preset", "realistic");
+  try {
+    applyPlantPreset(o, plantPresetFromString(o.preset));
+  } catch (const SimError& e) {
+    throw BackendError("sim backend: " + p.resolveName("preset") + ": expected ideal or realistic, got '" + o.preset +
+                       "'");
+  }
+  return o;
+}
+
+std::unique_ptr<HardwareInterface> makeSim(const ros::NodeHandle& p, const std::vector<ArmDescription>& arms) {
+  PlantOptions o = simPreset(p);
   // Typed reads (params.hpp): a parameter of the wrong type stops the node naming it.
   o.model_path = param<std::string>(p, "model", "");
   if (o.model_path.empty())
@@ -126,6 +139,17 @@ std::unique_ptr<HardwareInterface> makeBackend(const std::string& name, const ro
   if (hw->clockKind() != ClockKind::kWall)
     throw BackendError("backend '" + name + "' must run on the wall clock (ClockKind::kWall)");
   return hw;
+}
+
+bool matchBackendJointModel(const std::string& name, const ros::NodeHandle& params, ControllerOptions& options) {
+#ifdef COMPLIANT_ROS_HAVE_SIM
+  if (name == "sim") return matchJointModel(options, simPreset(params));
+#else
+  (void)name;
+  (void)params;
+  (void)options;
+#endif
+  return false;
 }
 
 }  // namespace compliant::ros_bridge

@@ -172,6 +172,7 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   iface.cartesian.posture_gain = nonNegativeParam(pnh_, "cartesian/posture_gain", iface.cartesian.posture_gain);
 
   // 3. Per arm: model from robot_description, controller from the configuration, runtime.
+  backend_name_ = param<std::string>(pnh_, "backend", "sim");
   std::vector<ArmDescription> descriptions;
   std::vector<double> torque_sign;  // per arm: link-side torque = sign · tau_J
   std::vector<ArmContext> contexts;
@@ -192,6 +193,9 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
     s.profile(profile);  // throws naming the known profiles
     ControllerOptions o = s.options;
     o.nominal_period = period;
+    if (matchBackendJointModel(backend_name_, ros::NodeHandle(pnh_, backend_name_), o))
+      ROS_INFO_STREAM("arm '" << p.name << "': the " << backend_name_
+                              << " backend's joints are rigid: motor_angle_from_torque and flexible_joint_offset off");
     controllers_.push_back(std::make_unique<CompliantController>(model, o, s.profile(profile)));
     controllers_.back()->setBlendProfiles(s.profile(s.blend_joint_profile), s.profile(s.blend_task_profile));
     FollowerConfig fc =
@@ -220,7 +224,6 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   }
 
   // 4. Backend and loop.
-  backend_name_ = param<std::string>(pnh_, "backend", "sim");
   for (std::size_t i = 0; i < arm_params.size(); ++i)
     checkInitialPositions(ros::NodeHandle(pnh_, backend_name_), arm_params[i].name, *models_[i]);
   hardware_ = makeBackend(backend_name_, ros::NodeHandle(pnh_, backend_name_), descriptions);

@@ -1,6 +1,9 @@
 // Pushes: the pushed arm's response to the first disturbance — the tool's peak deflection while the force
 // acts, the peak tool deviation and push-point displacement until return_delay after it, the tool and joint
 // errors left then — against the spring the controller's gains predict, and a mirroring arm's follow error.
+// Deflections and returns are measured from where the arm rested when the push began, not from its target:
+// on a plant that is not the controller's model the arm rests a few millimetres off its target before any
+// push (gravity-model error over the task spring), which `<arm>_static_error_mm` reports on its own.
 #include <algorithm>
 #include <limits>
 
@@ -17,16 +20,20 @@ void pushMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes&) {
   const double t_return = ds.end + s.return_delay;      // [s]
   double peak = 0, deviation_peak = 0, point_peak = 0;  // [m]
   bool have_start = false;
-  Eigen::Vector3d point0 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d point0 = Eigen::Vector3d::Zero(), tool0 = Eigen::Vector3d::Zero();
+  double static_error = 0;  // [m]
   SimArmVector q_start = SimArmVector::Zero();
   const Sample* at_return = nullptr;
   for (const Sample& r : run.samples) {
     if (!have_start && r.t >= ds.start) {
       point0 = r.dist_point;
+      tool0 = r.arm[ai].p;
+      static_error = (r.arm[ai].p - r.arm[ai].p_des).norm();
       q_start = r.arm[ai].q;
       have_start = true;
     }
-    const double e = (r.arm[ai].p - r.arm[ai].p_des).norm();
+    if (!have_start) continue;
+    const double e = (r.arm[ai].p - tool0).norm();
     if (r.t >= ds.start && r.t <= ds.end) peak = std::max(peak, e);
     if (r.t >= ds.start && r.t <= t_return) {
       deviation_peak = std::max(deviation_peak, e);
@@ -36,12 +43,13 @@ void pushMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes&) {
   }
   double return_error = 0, joint_return = 0;  // [m], [rad]
   if (at_return) {
-    return_error = (at_return->arm[ai].p - at_return->arm[ai].p_des).norm();
+    return_error = (at_return->arm[ai].p - tool0).norm();
     joint_return = (at_return->arm[ai].q - q_start).cwiseAbs().maxCoeff();
   }
   const ScenarioRun::Impl::Arm& arm = run.arms[static_cast<std::size_t>(ai)];
   out.add(arm.name + "_peak_deflection_mm", OverRuns::kMax, peak * 1e3);
   out.add(arm.name + "_return_error_mm", OverRuns::kMax, return_error * 1e3);
+  out.add(arm.name + "_static_error_mm", OverRuns::kMax, static_error * 1e3);
   out.add("tool_peak_deviation_mm", OverRuns::kMax, deviation_peak * 1e3);
   out.add("elbow_peak_displacement_mm", OverRuns::kMax, point_peak * 1e3);
   out.add("joint_return_error_rad", OverRuns::kMax, joint_return);

@@ -13,6 +13,7 @@
 #include "compliant/control/compliant_controller.hpp"
 #include "compliant/setup/controller_setup.hpp"
 #include "support/frank_plant.hpp"
+#include "support/rigid_joints.hpp"
 
 namespace compliant {
 namespace {
@@ -158,10 +159,13 @@ struct Hold {
 };
 
 // Frank in the (flexible or rigid) plant at its home keyframe, with one controller per arm from
-// config/frank.yaml in `profile`, `options` changed by `tweak`; `s` holds the state read at the start.
+// config/frank.yaml in `profile`, without its flexible-joint options (the link angle fed back, no offset) and
+// `options` changed by `tweak`, which turns on what a test compares; `s` holds the state read at the start.
 struct ControlledFrank {
   ControlledFrank(bool flexible, const std::string& profile, void (*tweak)(ControllerOptions&, bool), bool flag)
-      : f(plantOptions(flexible)), setup(loadControllerSetup(test::repoPath("config/frank.yaml"))), s(f.read()) {
+      : f(plantOptions(flexible)),
+        setup(test::forRigidJoints(loadControllerSetup(test::repoPath("config/frank.yaml")))),
+        s(f.read()) {
     for (std::size_t i = 0; i < 2; ++i) {
       const ArmSetup& arm = setup.arm(f.plant->arms()[i].name);
       options.push_back(arm.options);

@@ -1,7 +1,11 @@
-// Every scenario in scenarios/ runs through the simulator and meets its targets (issue 4). Some are
-// shortened (fewer repetitions) to keep the suite within a few minutes on one core; the full runs are
-// `build/compliant_sim run scenarios/NAME.yaml --out DIR`.
+// Every scenario in scenarios/ runs through the simulator and meets its targets (issues 4, 10), on the plant
+// the files name: the realistic one (model mismatch, elastic joints, latency, jitter, lost cycles, sensor
+// offsets / drift / quantisation, stiction; sim/README.md), one robot (seed 1) each. Some are shortened (fewer
+// repetitions) to keep the suite within a few minutes on one core; the full runs, over many robots, are
+// `build/compliant_sim run scenarios/NAME.yaml --seeds N --out DIR`.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "compliant/sim/scenario_runner.hpp"
 #include "support/frank_plant.hpp"
@@ -9,15 +13,22 @@
 namespace compliant {
 namespace {
 
-RunReport run(const std::string& name, int repetitions = 0) {
-  Scenario s = test::loadRepoScenario(name);
-  if (repetitions > 0) s.repetitions = repetitions;
+RunReport run(const Scenario& s) {
   RunnerOptions o;  // no files, no progress
   RunReport r = runScenario(s, o);
   for (const auto& m : r.metrics) std::printf("  %-32s %g\n", m.first.c_str(), m.second);
   EXPECT_EQ(r.value("controller_faults"), 0.0);
   EXPECT_EQ(r.value("plant_warnings"), 0.0);
+  EXPECT_LE(r.value("fast_torque_rms_nm"), 0.5);  // no sustained oscillation (τ_J above 10 Hz)
   return r;
+}
+
+RunReport run(const std::string& name, int repetitions = 0) {
+  Scenario s = test::loadRepoScenario(name);
+  EXPECT_EQ(s.plant.preset, "realistic");
+  EXPECT_TRUE(s.plant.elastic_joints && s.plant.stiction && s.plant.latency_cycles == 1);
+  if (repetitions > 0) s.repetitions = repetitions;
+  return run(s);
 }
 
 // Every repetition put the pin in, at least 5 mm deep.
@@ -120,35 +131,27 @@ TEST(Scenario, Tracking) {
   EXPECT_LT(r.value("tool_rmse_mm"), 20.0);
 }
 
-// The realistic plant (sim/README.md "The realistic plant": model mismatch, elastic joints, latency, jitter,
-// lost cycles, sensor offsets / drift / quantisation, stiction). Two repetitions, each a robot of its own.
-// The controller feeds the observer the motor angle the torque sensor implies (motor_angle_from_torque):
-// the shipped configs' link angle rings the joint springs (next test).
-TEST(Scenario, PinInsertionOnTheRealisticPlant) {
-  Scenario s = test::loadRepoScenario("pin_insertion_realistic");  // preset realistic, motor angle
-  ASSERT_TRUE(s.plant.elastic_joints && s.plant.stiction && s.plant.latency_cycles == 1);
-  ASSERT_EQ(s.motor_angle_from_torque, 1);
-  s.repetitions = 2;
-  RunnerOptions o;
-  const RunReport r = runScenario(s, o);
-  for (const auto& m : r.metrics) std::printf("  %-32s %g\n", m.first.c_str(), m.second);
-  EXPECT_EQ(r.value("controller_faults"), 0.0);
-  EXPECT_EQ(r.value("plant_warnings"), 0.0);
+// The ideal plant (`plant.preset: ideal`: the controller's own model, rigid joints, exact gravity, no latency,
+// white sensor noise): the controllers run without the motor-angle estimate, which needs a joint spring.
+TEST(Scenario, PinInsertionOnTheIdealPlant) {
+  Scenario s = test::loadRepoScenario("pin_insertion");
+  applyPlantPreset(s.plant, PlantPreset::kIdeal);
+  s.plant.preset = "ideal";
+  s.repetitions = 3;
+  const RunReport r = run(s);
+  EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(),
+                          [](const std::string& n) { return n.find("rigid plant") != std::string::npos; }));
   expectEveryPinInserted(r);
-  EXPECT_LE(r.value("rmse_cm_x"), 0.41 / 2);
-  EXPECT_LE(r.value("rmse_cm_y"), 0.53 / 2);
   EXPECT_LE(r.value("rmse_cm_z"), 1.20 / 2);
   EXPECT_LT(r.value("max_contact_force_n"), 60.0);
-  EXPECT_LE(r.value("fast_torque_rms_nm"), 0.5);
 }
 
-// On the elastic joints the shipped configs (the observer fed the link angle) ring at 20-26 Hz; the motor
-// angle from the torque sensor does not (issue 10; 3 s of the 0.5 Hz sweep).
+// On the elastic joints the observer fed the link angle (the paper's configuration, and the shipped configs
+// before issue 10) rings at 20-26 Hz; the motor angle from the torque sensor does not (3 s of the sweep).
 TEST(Scenario, TheLinkAngleRingsTheRealisticPlantsSpringsTheMotorAngleDoesNot) {
   double fast[2] = {0.0, 0.0};
   for (int motor = 0; motor < 2; ++motor) {
     Scenario s = test::loadRepoScenario("tracking");
-    applyPlantPreset(s.plant, PlantPreset::kRealistic);
     s.motor_angle_from_torque = motor;
     s.duration = 3.0;
     RunnerOptions o;

@@ -52,6 +52,7 @@
 #include <string>
 #include <vector>
 
+#include "compliant/control/controller_options.hpp"
 #include "compliant/runtime/hardware_interface.hpp"
 
 namespace compliant {
@@ -148,6 +149,16 @@ PlantPreset plantPresetFromString(const std::string& name);
 // Leaves model paths, period, seeds, noise σ and the mismatch knobs of the ideal plant (payloads,
 // friction_scale, coulomb, viscous, rotor_inertia, joint_stiffness overrides) alone.
 void applyPlantPreset(PlantOptions& options, PlantPreset preset);
+
+// Whether the plant's joints have springs between motor and link (elastic_joints or flexible_joints).
+inline bool hasJointSprings(const PlantOptions& o) { return o.elastic_joints || o.flexible_joints; }
+
+// The controller options that match the plant's joints. `motor_angle_from_torque` estimates the motor angle
+// across the joint spring, θ = q + K_s⁻¹·τ_J: right for a Gen3 (the shipped configs use it) and for every
+// plant with springs, wrong for a rigid one, where τ_J answers the command within the same period and the
+// estimate feeds the command's own derivative back (the pin insertion fails, sim/README.md). On a rigid plant
+// it is switched off, with the K_s⁻¹·g offset that belongs to it; returns whether anything changed.
+bool matchJointModel(ControllerOptions& controller, const PlantOptions& plant);
 
 // The MJCF a PlantOptions loads: model_path, or its flexible variant when flexible_joints is set.
 std::string plantModelPath(const PlantOptions& options);

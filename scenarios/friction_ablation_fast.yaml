@@ -1,0 +1,22 @@
+# friction_ablation on a faster, larger sweep: 0.5 Hz, 0.2 rad on every joint (peak 0.63 rad/s), where the
+# impedance's own lag, not friction, dominates the tracking error (issue 10 asks for it to be reported).
+name: friction_ablation_fast
+description: the ablation on a faster, larger sweep (0.5 Hz, 0.2 rad on every joint)
+duration: 11.0
+controller:
+  config: config/frank.yaml
+  profile: combined
+plant:
+  preset: realistic       # model mismatch, elastic joints, latency, sensor errors, stiction (sim/README.md)
+  model: models/frank.xml
+  torque_noise_std: 0.02
+initial: {keyframe: home}
+arms:
+  left:  {target: sine, amplitude: 0.2, frequency: 0.5, fade_in: 1.0}
+  right: {target: sine, amplitude: 0.2, frequency: 0.5, fade_in: 1.0}
+variants:
+  - {name: observer_off, observer: "off"}
+  - {name: observer_pd, observer: pd}
+  - {name: observer_pid, observer: pid}
+metrics: [rmse_mm_observer_off, rmse_mm_observer_pd, rmse_mm_observer_pid, observer_rmse_ratio_pd, observer_rmse_ratio_pid]
+metric_options: {settle_time: 1.0}

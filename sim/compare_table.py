@@ -1,0 +1,73 @@
+#!/usr/bin/python3
+"""The comparison tables of the README from the folders sim/compare.sh writes.
+
+usage: compare_table.py OUT        (OUT holds ours/, paper/, ideal/, one folder per scenario in each)
+One markdown table per experiment: the paper's real-robot figure where it has one (Mitchell et al. 2025,
+Table I), the paper's controller (config/paper_code.yaml) on the realistic plant, ours on the realistic
+plant (mean / worst over the seeds), ours on the ideal plant; plus fast_torque_rms_nm and the faults.
+"""
+import json
+import os
+import sys
+
+# The metrics each experiment is judged by, with the paper's real-robot figure where it reports one.
+EXPERIMENTS = [
+    ("pin_insertion", [("success_rate", "1.0 (10/10)"), ("rmse_cm_x", "0.41"), ("rmse_cm_y", "0.53"),
+                       ("rmse_cm_z", "1.20"), ("max_contact_force_n", None), ("min_insertion_depth_mm", None)]),
+    ("pin_insertion_search", [("success_rate", None), ("searches", None), ("max_contact_force_n", None)]),
+    ("human_push", [("left_peak_deflection_mm", None), ("expected_deflection_mm", None),
+                    ("left_return_error_mm", None), ("left_static_error_mm", None), ("right_follow_rmse_mm", None)]),
+    ("elbow_push", [("tool_peak_deviation_mm", None), ("expected_tool_deviation_mm", None),
+                    ("elbow_peak_displacement_mm", None), ("joint_return_error_rad", None)]),
+    ("elbow_push_stiff_hand", [("tool_peak_deviation_mm", None), ("elbow_peak_displacement_mm", None),
+                               ("joint_return_error_rad", None)]),
+    ("friction_ablation", [("rmse_mm_observer_off", None), ("rmse_mm_observer_pd", None),
+                           ("rmse_mm_observer_pid", None), ("observer_rmse_ratio_pid", None)]),
+    ("friction_ablation_fast", [("rmse_mm_observer_off", None), ("rmse_mm_observer_pd", None),
+                                ("rmse_mm_observer_pid", None), ("observer_rmse_ratio_pid", None)]),
+    ("tracking", [("joint_rmse_rad", None), ("tool_rmse_mm", None)]),
+    ("mode_blend", [("max_torque_step_nm", None), ("max_tool_jump_mm", None), ("max_tool_error_change_mm", None)]),
+]
+ALWAYS = ["fast_torque_rms_nm", "controller_faults", "plant_warnings"]
+
+
+def load(out, column, name):
+    try:
+        with open(os.path.join(out, column, name, "metrics.json")) as f:
+            return json.load(f)
+    except OSError:
+        return None
+
+
+def fmt(v):
+    return "-" if v is None else "%.3g" % v
+
+
+def seeded(m, key):
+    if m is None or key not in m:
+        return "-"
+    worst = m.get(key + "_worst")
+    return fmt(m[key]) if worst is None else "%s / %s" % (fmt(m[key]), fmt(worst))
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__)
+        return 2
+    out = sys.argv[1]
+    for name, keys in EXPERIMENTS:
+        ours, paper, ideal = (load(out, c, name) for c in ("ours", "paper", "ideal"))
+        if ours is None and paper is None and ideal is None:
+            continue
+        seeds = int((ours or paper or {}).get("seeds", 0))
+        print("\n**%s** (realistic: mean / worst of %d robots)\n" % (name, seeds))
+        print("| metric | paper, real Frank | paper's controller, realistic | ours, realistic | ours, ideal |")
+        print("|---|---|---|---|---|")
+        for key, real_robot in keys + [(k, None) for k in ALWAYS]:
+            print("| %s | %s | %s | %s | %s |" % (key, real_robot or "-", seeded(paper, key), seeded(ours, key),
+                                                  fmt(ideal.get(key) if ideal else None)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
