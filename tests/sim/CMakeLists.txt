@@ -3,6 +3,9 @@
 compliant_add_test(test_sim_consistency
   SOURCES test_model_consistency.cpp
   DEPS compliant::sim LABELS unit)
+compliant_add_test(test_dynamics_mujoco
+  SOURCES test_dynamics_mujoco.cpp
+  DEPS compliant::sim LABELS unit)
 compliant_add_test(test_sim_scenarios
   SOURCES test_scenarios.cpp
   DEPS compliant::sim LABELS scenario)
