@@ -137,13 +137,16 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
     start(state);
     out_.status = ControlStatus::kRestarted;
   }
+  // The period the observer and the motor-velocity estimate use: the measured one, or the paper's fixed Δt.
+  const double dt_observer = options_.fixed_period ? options_.nominal_period : dt;
+  const bool paper_order = options_.cycle_order == CycleOrder::kPaperCode;
   last_valid_q_ = state.q;
   tau_link_ = options_.torque_sensor_sign * state.tau_J;
-  motorAngle(state, dt);
+  motorAngle(state, dt_observer);
   previous_tau_link_ = tau_link_;
 
-  // 2. Friction observer, with the gains in force over the period that just ended.
-  frictionCompensation(dt);
+  // 2. Friction observer (our order), with the gains in force over the period that just ended.
+  if (!paper_order) frictionCompensation(schedule_.active(), dt_observer);
 
   // 3. The gains of this command. A stiffness increase injects ½·eᵀ·ΔK·e into the springs' errors: the
   // ramp's progress is bounded so that this stays within max_stiffening_power (last cycle's errors).
@@ -155,14 +158,15 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
   schedule_.advance(dt, max_step);
   const GainSet& gains = schedule_.active();
 
-  // 4. Kinematics.
+  // 4. Kinematics. In the paper's order θn is still θn,prev here.
   const Eigen::VectorXd& q_fb = plan_.nominal_feedback ? observer_.nominalPosition() : motor_q_;
   const Eigen::VectorXd& dq_fb = plan_.nominal_feedback ? observer_.nominalVelocity() : motor_dq_;
   // Also while ramping towards task gains: the stiffening bound needs the task error before the gains act.
   const GainSet& target_gains = schedule_.target();
   const bool task_active = (gains.task_stiffness.array() != 0.0).any() || (gains.task_damping.array() != 0.0).any() ||
                            (target_gains.task_stiffness.array() != 0.0).any();
-  const bool desired_jacobian = task_active && options_.velocity_feedforward;
+  const bool desired_jacobian = task_active && options_.velocity_feedforward &&
+                                options_.desired_tip_velocity == DesiredTipVelocity::kDesiredJacobian;
   evaluateKinematics(state, target, q_fb, task_active, desired_jacobian);
 
   // 5. The law: τ = τ_q + τ_x + τ̂f + g.
@@ -174,8 +178,15 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
     out_.tau_task.setZero();
     task_error_.setZero();
   }
+  const double motor_gravity = options_.gravity_source == GravitySource::kController ? gains.gravity_scale : 1.0;
+  if (paper_order) {
+    // The paper's order: the nominal motor is driven by this cycle's unsaturated command (g as the motor
+    // receives it, also when the driver adds it), then τ̂f at the updated θn.
+    motor_torque_ = out_.tau_joint + out_.tau_task + motor_gravity * out_.gravity;
+    frictionCompensation(gains, out_.status == ControlStatus::kRestarted ? options_.nominal_period : dt_observer);
+  }
   out_.tau = out_.tau_joint + out_.tau_task + out_.tau_friction;
-  if (options_.gravity_source == GravitySource::kController) out_.tau += gains.gravity_scale * out_.gravity;
+  if (options_.gravity_source == GravitySource::kController) out_.tau += motor_gravity * out_.gravity;
   limitVelocity(state);
 
   // 6. Safety pipeline.
@@ -198,12 +209,16 @@ void CompliantController::motorAngle(const JointState& state, double dt) {
   motor_dq_ = state.dq + (tau_link_ - previous_tau_link_).cwiseQuotient(options_.joint_stiffness) / dt;
 }
 
-void CompliantController::frictionCompensation(double dt) {
+void CompliantController::frictionCompensation(const GainSet& gains, double dt) {
   if (!options_.observer_enabled) {
     out_.tau_friction.setZero();
   } else {
-    if (phase_ == Phase::kRunning) observer_.integrate(motor_torque_, tau_link_, dt);
-    out_.tau_friction = observer_.update(motor_q_, motor_dq_, schedule_.active(), dt);
+    // Our order integrates over the period that just ended, which a (re)start has not seen; the paper's
+    // integrates this cycle's command forward, which it has.
+    if (phase_ == Phase::kRunning || options_.cycle_order == CycleOrder::kPaperCode) {
+      observer_.integrate(motor_torque_, tau_link_, dt);
+    }
+    out_.tau_friction = observer_.update(motor_q_, motor_dq_, gains, dt);
   }
   phase_ = Phase::kRunning;
 }
@@ -259,8 +274,13 @@ void CompliantController::taskImpedance(const GainSet& gains, const Eigen::Vecto
                                         bool desired_jacobian) {
   const Jacobian& J = kin_fb_.jacobian();
   const Vector6d e = poseError(kin_fb_.tipPose(), kin_des_.tipPose(), options_.orientation_error);
+  // J q̇_fb − ẋ*, with ẋ* = J(q*) q̇* or (desired_tip_velocity = feedback_jacobian, the paper's code) J q̇*.
   Vector6d velocity_error = J.lazyProduct(dq_fb);
-  if (desired_jacobian) velocity_error -= kin_des_.jacobian().lazyProduct(target.dq);
+  if (desired_jacobian) {
+    velocity_error -= kin_des_.jacobian().lazyProduct(target.dq);
+  } else if (options_.velocity_feedforward) {
+    velocity_error -= J.lazyProduct(target.dq);
+  }
   const Vector6d damping = (gains.task_damping * velocity_error)
                                .cwiseMin(options_.max_task_damping_wrench)
                                .cwiseMax(-options_.max_task_damping_wrench);
@@ -309,7 +329,8 @@ void CompliantController::finish(double dt) {
   const LimiterReport report = limiter_.apply(out_.tau, dt);
   out_.saturated = report.saturated;
   out_.rate_limited = report.rate_limited;
-  // What the motor actually received, minus the friction compensation: the nominal plant's input.
+  // What the motor actually received, minus the friction compensation: the nominal plant's input over the
+  // next period (our order; the paper's order replaces it by the next cycle's unsaturated command).
   motor_torque_ = out_.tau - out_.tau_friction;
   if (options_.gravity_source == GravitySource::kDriver) motor_torque_ += out_.gravity;
 }

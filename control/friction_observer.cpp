@@ -21,6 +21,7 @@ void FrictionObserver::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& dq
   dtheta_n_ = dq;
   error_.setZero();
   tau_f_.setZero();
+  clamped_integral_.setZero();
   integral_.reset();
 }
 
@@ -38,8 +39,10 @@ const Eigen::VectorXd& FrictionObserver::update(const Eigen::VectorXd& q, const 
     error_[i] = wrapToPi(error_[i]);
     theta_n_[i] = q[i] + error_[i];
   }
-  integral_.push(error_, dt);
-  clamped_integral_ = integral_.value().cwiseMin(integral_clamp_).cwiseMax(-integral_clamp_);
+  if (integral_clamp_ > 0.0) {  // a clamp of 0 holds the integral at 0: nothing to accumulate
+    integral_.push(error_, dt);
+    clamped_integral_ = integral_.value().cwiseMin(integral_clamp_).cwiseMax(-integral_clamp_);
+  }
   tau_f_ = (rotor_inertia_.array() * gains.observer_gain.array() *
             ((dtheta_n_ - dq).array() + gains.observer_proportional.array() * error_.array() +
              gains.observer_integral.array() * clamped_integral_.array()))

@@ -46,6 +46,7 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
   }
   if (auto obs = get("observer"); obs.IsDefined()) {
     const std::string ok = key("observer");
+    r.allowKeys(obs, ok, {"enabled", "window", "integral_clamp"});
     if (auto v = r.child(obs, ok, "enabled", false); v.IsDefined()) o.observer_enabled = r.boolean(v, ok + ".enabled");
     if (auto v = r.child(obs, ok, "window", false); v.IsDefined())
       o.observer_window = r.number(v, ok + ".window", 0, 60);
@@ -64,9 +65,10 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
     r.fail(node, key("joint_stiffness"), "required when flexible_joint_offset or motor_angle_from_torque is true");
   }
   if (auto v = get("orientation_error"); v.IsDefined()) {
-    o.orientation_error = r.choice<OrientationError>(
-        v, key("orientation_error"),
-        {{"rotation_vector", OrientationError::kRotationVector}, {"quaternion", OrientationError::kQuaternion}});
+    o.orientation_error = r.choice<OrientationError>(v, key("orientation_error"),
+                                                     {{"rotation_vector", OrientationError::kRotationVector},
+                                                      {"quaternion", OrientationError::kQuaternion},
+                                                      {"quaternion_vector", OrientationError::kQuaternionVector}});
   }
   if (auto v = get("velocity_feedforward"); v.IsDefined())
     o.velocity_feedforward = r.boolean(v, key("velocity_feedforward"));
@@ -89,6 +91,19 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
     o.min_damping_ratio = r.number(v, key("min_damping_ratio"), 0, 10);
   if (auto v = get("max_stiffening_power"); v.IsDefined())
     o.max_stiffening_power = r.number(v, key("max_stiffening_power"), 1e-3, kInf);
+  if (auto v = get("velocity_limiting"); v.IsDefined()) o.velocity_limiting = r.boolean(v, key("velocity_limiting"));
+  // The paper's published implementation as a baseline (config/paper_code.yaml, ControllerOptions).
+  if (auto v = get("cycle_order"); v.IsDefined()) {
+    o.cycle_order = r.choice<CycleOrder>(v, key("cycle_order"),
+                                         {{"ours", CycleOrder::kOurs}, {"paper_code", CycleOrder::kPaperCode}});
+  }
+  if (auto v = get("desired_tip_velocity"); v.IsDefined()) {
+    o.desired_tip_velocity =
+        r.choice<DesiredTipVelocity>(v, key("desired_tip_velocity"),
+                                     {{"desired_jacobian", DesiredTipVelocity::kDesiredJacobian},
+                                      {"feedback_jacobian", DesiredTipVelocity::kFeedbackJacobian}});
+  }
+  if (auto v = get("fixed_period"); v.IsDefined()) o.fixed_period = r.boolean(v, key("fixed_period"));
   std::set<std::string> known = {"rotor_inertia",
                                  "torque_sensor_sign",
                                  "torque_limit",
@@ -111,7 +126,11 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
                                  "fault_damping",
                                  "ramp_time",
                                  "max_stiffening_power",
-                                 "min_damping_ratio"};
+                                 "min_damping_ratio",
+                                 "velocity_limiting",
+                                 "cycle_order",
+                                 "desired_tip_velocity",
+                                 "fixed_period"};
   for (const auto& entry : node) {
     const std::string name = entry.first.Scalar();
     if (!known.count(name)) r.fail(entry.first, key(name.c_str()), "unknown option");

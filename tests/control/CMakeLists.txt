@@ -1,4 +1,4 @@
 compliant_add_test(test_control
-  SOURCES test_friction_observer.cpp test_controller.cpp test_gains.cpp test_reference_law.cpp
+  SOURCES test_friction_observer.cpp test_controller.cpp test_gains.cpp test_reference_law.cpp test_paper_code.cpp
           ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   DEPS compliant::setup ${orocos_kdl_LIBRARIES} LABELS unit)

@@ -1,12 +1,13 @@
 // CompliantController: the law of Mitchell et al. 2025 for one arm,
 //     τ = τ_q + τ_x + τ̂f + g                     (the paper's τ_m = τ_q + τ_x − τ̂f + g, sign of τ̂f flipped)
 //     τ_q = −K_q (q_fb − q* [− K_s⁻¹ g]) − D_q (q̇_fb − q̇*)
-//     τ_x = J(q_fb)ᵀ (−K_x e(FK(q_fb), FK(q*)) − D_x (J(q_fb) q̇_fb − J(q*) q̇*))
+//     τ_x = J(q_fb)ᵀ (−K_x e(FK(q_fb), FK(q*)) − D_x (J(q_fb) q̇_fb − J(q*) q̇*))   (J(q_fb) q̇* instead of
+//           J(q*) q̇* with desired_tip_velocity = feedback_jacobian, as the paper's code does)
 // with q_fb the friction observer's nominal motor state (or the measured state), all n joints controlled,
 // the gains in force ramped towards any new target (GainSchedule), and every command passed through
 // saturation, a rate limit and a finite check.
 //
-// One cycle (update) in order:
+// One cycle (update) in order (cycle_order = ours, the default):
 //   1. validate the inputs; on a fault output the safe command g(q) − D·q̇ and restart later
 //   2. integrate the nominal motor over the last period with the torque actually applied then, and
 //      compute τ̂f from θn − θ with the gains that were in force over that period
@@ -14,6 +15,12 @@
 //   4. evaluate the kinematics the plan (fixed at construction) asks for: q_fb, q*, gravity
 //   5. τ_q, τ_x (optionally τ_q projected into the task null space), sum with τ̂f and g
 //   6. finite check → saturate → rate limit; remember the applied motor torque for step 2
+// With cycle_order = paper_code (the paper's published code, ControllerOptions) step 2 moves into step 5:
+// the law is evaluated at the previous nominal state θn,prev, then the nominal motor is integrated with
+// that law's unsaturated τ_q + τ_x + g, then τ̂f is taken at the updated θn with this cycle's gains, then
+// the sum and step 6 as above.
+// The observer's period (integration, window integral, motor-velocity estimate) is the measured dt, or
+// nominal_period with fixed_period.
 #pragma once
 
 #include <cstdint>
@@ -111,7 +118,7 @@ class CompliantController {
 
   bool inputsValid(const JointState& state, const JointTarget& target, double dt);
   void motorAngle(const JointState& state, double dt);
-  void frictionCompensation(double dt);
+  void frictionCompensation(const GainSet& gains, double dt);
   void evaluateKinematics(const JointState& state, const JointTarget& target, const Eigen::VectorXd& q_fb,
                           bool task_active, bool desired_jacobian);
   void jointImpedance(const GainSet& gains, const Eigen::VectorXd& q_fb, const Eigen::VectorXd& dq_fb,
@@ -131,7 +138,8 @@ class CompliantController {
   TorqueLimiter limiter_;
   GainSet joint_profile_, task_profile_, blend_scratch_;
   KinematicsData kin_fb_, kin_des_, kin_gravity_;
-  Eigen::VectorXd motor_torque_;        // u applied over the last period, without friction compensation (n)
+  Eigen::VectorXd motor_torque_;        // u of the nominal motor, without friction compensation (n): the
+                                        // torque applied over the last period, or (paper_code) this cycle's law
   Eigen::VectorXd tau_link_;            // link-side joint torque, sensor sign applied (n)
   Eigen::VectorXd last_valid_q_;        // for the safe command when the state is unusable (n)
   Eigen::VectorXd previous_tau_link_;   // τ_link of the last cycle, for the motor-velocity estimate (n)

@@ -21,6 +21,10 @@ enum class GravitySource {
 };
 enum class GravityConfiguration { kMeasured, kDesired };  // g(q) (default) or g(q*) as the paper writes it
 enum class Feedback { kNominal, kMeasured };              // q_fb = θn (default, Kim et al.) or q
+// When the nominal motor is integrated relative to the law (the cycle_order option below).
+enum class CycleOrder { kOurs, kPaperCode };
+// What ẋ* is in the task damping term (the desired_tip_velocity option below).
+enum class DesiredTipVelocity { kDesiredJacobian, kFeedbackJacobian };
 
 struct ControllerOptions {
   // The robot.
@@ -80,6 +84,34 @@ struct ControllerOptions {
   // ζ 0.05 at 16 Hz) rings into the 1 N·m-per-cycle torque-rate limit and bangs at the torque limit while the
   // arm moves; the paper's profiles have ζ ≥ 0.8 and are unchanged. 0 = off (the paper's law).
   double min_damping_ratio = 0.3;
+
+  // The paper's published implementation as a baseline (config/paper_code.yaml; prior_art.md §1 "Control law
+  // as coded"). The defaults are our law; each option reproduces one thing the paper's code does differently.
+  //
+  // cycle_order. kOurs: integrate the nominal motor over the period that just ended with the torque actually
+  // applied then (after saturation and rate limiting), then τ̂f and the law at the new θn — the nominal plant
+  // sees what the real motor saw (zero-order hold), so saturation cannot wind the observer up.
+  // kPaperCode (the paper's computeEffort): the law τ_q + τ_x is evaluated at the previous nominal state
+  // θn,prev, θ̇n,prev; the nominal motor is then integrated with this cycle's unsaturated command,
+  // B·θ̈n = τ_q + τ_x + g − τ_link (g as the motor receives it, counted even when the driver adds it; the
+  // velocity-limiting torque and the limiter's cuts are not seen); τ̂f is taken at the updated θn and the
+  // command is τ_q + τ_x + τ̂f (+ g). The safety pipeline runs after the law in both orders.
+  CycleOrder cycle_order = CycleOrder::kOurs;
+  // desired_tip_velocity. kDesiredJacobian: ẋ* = J(q*)·q̇*, the tip velocity of the desired motion.
+  // kFeedbackJacobian (the paper's code): ẋ* = J(q_fb)·q̇*, the desired joint velocity mapped through the
+  // Jacobian at θn — wrong by (J(q_fb) − J(q*))·q̇* away from the target, but it saves the Jacobian pass at
+  // q* (which is then skipped).
+  DesiredTipVelocity desired_tip_velocity = DesiredTipVelocity::kDesiredJacobian;
+  // fixed_period. false: the measured dt in the observer integration, the window integral and the motor
+  // velocity's difference quotient (a late cycle integrates over the time that really passed). true (the
+  // paper's code, Δt = 0.001 hard-coded): nominal_period there instead. The gain ramp, the rate limit and the
+  // max_period check use the measured dt either way.
+  bool fixed_period = false;
+  // Not options of their own: the paper's integral clamp e_max stays 0 (its setter always fails), so its
+  // integral never acts — observer_integral_clamp = 0 gives τ̂f without the integral term; its K_s⁻¹g offset
+  // is flexible_joint_offset; it feeds the measured link angle (motor_angle_from_torque = false); and it has
+  // none of the guards (max_stiffening_power inf, min_damping_ratio 0, velocity_limiting false,
+  // torque_rate_limit inf).
 };
 
 // Fills the defaults for `model` (torque limits from the URDF, fault damping 2, no damping clamp) and checks

@@ -20,7 +20,8 @@ namespace compliant {
 class FrictionObserver {
  public:
   // rotor_inertia: B (n) [kg·m²]; continuous: per joint, whether its angle wraps (θn then follows the
-  // measured angle's branch); window: T [s]; integral_clamp: bound on |∫(θn − θ)dt| [rad·s];
+  // measured angle's branch); window: T [s]; integral_clamp: bound on |∫(θn − θ)dt| [rad·s], 0 = no
+  // integral term at all (the paper's code, whose clamp e_max stays 0, prior_art.md §1);
   // nominal_dt: expected period [s] (sizes the window buffer).
   FrictionObserver(const Eigen::VectorXd& rotor_inertia, const std::vector<bool>& continuous, double window,
                    double integral_clamp, double nominal_dt);
