@@ -34,6 +34,8 @@ ScenarioRun::Impl::Impl(const Scenario& scenario, int run, const VariantSpec* v,
 
   PlantOptions po = s.plant;
   if (variant && variant->friction_scale >= 0.0) po.friction_scale = variant->friction_scale;
+  // Each repetition gets fresh noise but the same robot: draw_seed 0 means the scenario's seed, not the run's.
+  if (po.draw_seed == 0) po.draw_seed = s.plant.seed;
   po.seed = s.plant.seed + static_cast<std::uint32_t>(run);
   std::vector<ArmDescription> descs;
   for (const auto& a : setup.arms) descs.push_back({a.name, a.model.jointNames()});

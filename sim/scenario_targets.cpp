@@ -282,8 +282,11 @@ void PinInsertionSource::reference(double t_loop, const JointState& measured, De
       if (elapsed < 0.3) break;  // let the press force settle before judging
       searched_ = true;
       const double ts = elapsed - 0.3;
-      const int k = static_cast<int>(ts / p.spiral_step_time);
-      if (k >= p.spiral_steps) {
+      // After the last step the reference dwells there for kSearchDwell: the tip lags its reference (the task
+      // spring against friction) and may reach the hole, and drop in, only then.
+      constexpr double kSearchDwell = 0.5;  // [s]
+      const int k = std::min(static_cast<int>(ts / p.spiral_step_time), p.spiral_steps - 1);
+      if (ts >= p.spiral_steps * p.spiral_step_time + kSearchDwell) {
         enter(kFailed, t);
         break;
       }
@@ -292,7 +295,7 @@ void PinInsertionSource::reference(double t_loop, const JointState& measured, De
         const double r = p.spiral_r0_mm * 1e-3 * std::exp(p.spiral_growth * th);
         return Eigen::Vector2d(est_hole_.x() + r * std::cos(th), est_hole_.y() + r * std::sin(th));
       };
-      const double frac = (ts - k * p.spiral_step_time) / p.spiral_step_time;
+      const double frac = std::min(1.0, (ts - k * p.spiral_step_time) / p.spiral_step_time);
       const Eigen::Vector2d a0 = (k == 0) ? Eigen::Vector2d(from_.x(), from_.y()) : point(k - 1);
       const Eigen::Vector2d xy = a0 + frac * (point(k) - a0);
       tip_des_.x() = xy.x();
