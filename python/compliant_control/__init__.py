@@ -99,16 +99,19 @@ if HAVE_SIM:
         """The simulated Frank of a scenario: MuJoCo plant, one CompliantController + ArmRuntime per arm, the
         ControlLoop on the simulated clock (sim/scenario_run.hpp), stepped from Python.
 
-        FrankSim(scenario, targets=False, seed=0)
+        FrankSim(scenario, targets=False, seed=0, preset=None)
           scenario  a scenario file or a name in scenarios/ (its controller, plant, initial configuration,
-                    schedule and disturbances are used)
+                    schedule and disturbances are used; the plant is the realistic one unless the file says
+                    otherwise)
           targets   False: the arms hold their start and take commands from Python (send_setpoint,
                     send_trajectory, send_target_pose); True: the scenario's own targets drive them
           seed      the run index: sensor-noise seed (plant.seed + seed), as compliant_sim's repetitions
+          preset    "ideal" or "realistic" replaces the file's plant preset (compliant_sim run --preset)
         FrankSim(config="frank", plant={...}, profile="combined", keyframe="home", seed=0)
           a controller configuration (a file or a name in config/) and plant options (model,
           control_period, substeps, torque_noise_std, friction_scale, seed, flexible_joints) instead of a
-          scenario; the arms hold their start in the MJCF keyframe.
+          scenario, on the ideal (rigid) plant, where the controllers run without the motor-angle estimate;
+          the arms hold their start in the MJCF keyframe.
 
         step(n) runs n control periods with the GIL released; observe() reports the last cycle: per arm q,
         dq, tau_J (what the controller read), q_d, dq_d, the command tau and its terms, the tool pose
@@ -117,11 +120,11 @@ if HAVE_SIM:
         """
 
         def __init__(self, scenario=None, targets=False, seed=0, *, config=None, plant=None, profile="combined",
-                     keyframe="home"):
+                     keyframe="home", preset=None):
             if (scenario is None) == (config is None):
                 raise InvalidArgument("FrankSim: give a scenario or a config (with plant options), not both")
             if scenario is not None:
-                super().__init__(scenario_path(scenario), data_dir(), bool(targets), int(seed))
+                super().__init__(scenario_path(scenario), data_dir(), bool(targets), int(seed), preset or "")
             else:
                 if targets:
                     raise InvalidArgument("FrankSim: targets=True needs a scenario")

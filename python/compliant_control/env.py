@@ -55,8 +55,8 @@ Box = _Box
 class _FrankEnv(_Env):
     metadata = {"render_modes": ["rgb_array"]}
 
-    def __init__(self, scenario, arm, control_steps, max_episode_steps, render_mode):
-        self.sim = FrankSim(scenario, targets=False)
+    def __init__(self, scenario, arm, control_steps, max_episode_steps, render_mode, preset=None):
+        self.sim = FrankSim(scenario, targets=False, preset=preset)
         self.arm = arm
         self.control_steps = int(control_steps)
         self.max_episode_steps = int(max_episode_steps)
@@ -96,8 +96,8 @@ class FrankReachEnv(_FrankEnv):
     Reward: -|tool - goal| [m]; terminated within `tolerance`; truncated after max_episode_steps."""
 
     def __init__(self, scenario="tracking", arm="left", control_steps=20, max_episode_steps=200, max_step=0.01,
-                 goal_range=0.08, tolerance=0.01, render_mode=None):
-        super().__init__(scenario, arm, control_steps, max_episode_steps, render_mode)
+                 goal_range=0.08, tolerance=0.01, render_mode=None, preset=None):
+        super().__init__(scenario, arm, control_steps, max_episode_steps, render_mode, preset)
         self.max_step = float(max_step)
         self.goal_range = float(goal_range)
         self.tolerance = float(tolerance)
@@ -140,8 +140,8 @@ class PinInsertionEnv(_FrankEnv):
     below the hole top (info["success"]); truncated after max_episode_steps."""
 
     def __init__(self, scenario="pin_insertion", arm="right", control_steps=20, max_episode_steps=400,
-                 max_step=0.002, hole_error=0.001, hover=0.005, success_depth=0.005, render_mode=None):
-        super().__init__(scenario, arm, control_steps, max_episode_steps, render_mode)
+                 max_step=0.002, hole_error=0.001, hover=0.005, success_depth=0.005, render_mode=None, preset=None):
+        super().__init__(scenario, arm, control_steps, max_episode_steps, render_mode, preset)
         self.max_step = float(max_step)
         self.hole_error = float(hole_error)
         self.hover = float(hover)

@@ -78,9 +78,15 @@ Scenario configScenario(const std::string& config_path, const std::string& data_
 
 class FrankSim {
  public:
-  // Non-real-time: loads the scenario (paths relative to `data_root`) and builds run `seed`.
-  FrankSim(const std::string& scenario_path, const std::string& data_root, bool targets, int seed)
+  // Non-real-time: loads the scenario (paths relative to `data_root`) and builds run `seed`; a non-empty
+  // `preset` (ideal | realistic) replaces the file's plant preset, as compliant_sim's --preset does.
+  FrankSim(const std::string& scenario_path, const std::string& data_root, bool targets, int seed,
+           const std::string& preset)
       : scenario_(loadScenario(scenario_path, data_root)), targets_(targets) {
+    if (!preset.empty()) {
+      applyPlantPreset(scenario_.plant, plantPresetFromString(preset));
+      scenario_.plant.preset = preset;
+    }
     build(seed);
   }
   // From a controller configuration and plant options instead of a scenario file: no targets, schedule
@@ -465,8 +471,8 @@ py::dict runScenarioDict(const std::string& path, const std::string& data_root, 
 
 void bindSim(py::module_& m) {
   py::class_<FrankSim>(m, "FrankSim")
-      .def(py::init<const std::string&, const std::string&, bool, int>(), py::arg("scenario_path"),
-           py::arg("data_root"), py::arg("targets") = false, py::arg("seed") = 0)
+      .def(py::init<const std::string&, const std::string&, bool, int, const std::string&>(), py::arg("scenario_path"),
+           py::arg("data_root"), py::arg("targets") = false, py::arg("seed") = 0, py::arg("preset") = "")
       .def(py::init<const std::string&, const std::string&, const py::dict&, const std::string&, const std::string&,
                     int>(),
            py::arg("config_path"), py::arg("data_root"), py::arg("plant"), py::arg("profile") = "combined",

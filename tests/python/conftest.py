@@ -27,5 +27,7 @@ def frank_setup():
 
 @pytest.fixture(scope="module")
 def sim():
-    """One commanded Frank (no scenario targets) per test module; tests reset() it as they need."""
-    return cc.FrankSim("tracking", targets=False)
+    """One commanded Frank (no scenario targets) per test module; tests reset() it as they need. On the ideal
+    plant: these tests check what the binding does (periods, commands reaching the arm) to tight bounds, which
+    the realistic plant's period jitter and model error would blur (test_realistic_plant_by_default checks it)."""
+    return cc.FrankSim("tracking", targets=False, preset="ideal")

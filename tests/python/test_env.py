@@ -53,7 +53,9 @@ def test_pin_insertion_env_goes_in_when_the_hole_is_where_believed():
 
 
 def test_pin_insertion_env_the_same_policy_fails_on_a_misplaced_hole():
-    env = PinInsertionEnv(hole_error=0.003, max_episode_steps=40)
+    # The ideal plant: on the realistic one the tip rests ~2 mm off where the model puts it, so whether a hole
+    # 2.5 mm away is reached depends on the robot drawn.
+    env = PinInsertionEnv(hole_error=0.003, max_episode_steps=40, preset="ideal")
     for seed in range(20):  # the first episode whose hole is beyond the chamfer's reach (~1.75 mm)
         obs, info = env.reset(seed=seed)
         if info["lateral_error"] > 2.5e-3:

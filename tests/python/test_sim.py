@@ -270,3 +270,13 @@ def test_frank_from_a_config_and_plant_options():
     o = s.observe()
     assert o["time"] == pytest.approx(9 * 0.002)
     assert o["arms"]["left"]["status"]["control_status"] == cc.ControlStatus.ok
+
+
+def test_realistic_plant_by_default():
+    # A scenario's plant is the realistic one (period jitter: the cycles' times are not multiples of 1 ms);
+    # preset="ideal" gives the controller's own model back.
+    real = cc.FrankSim("tracking")
+    real.step(5)
+    assert real.observe()["time"] != pytest.approx(4 * real.period, abs=1e-9)
+    with pytest.raises(cc.CompliantError):
+        cc.FrankSim("tracking", preset="perfect")

@@ -665,7 +665,10 @@ def test_goal_lifecycle(mon):
     _, st = mon.wait_state(arm, lambda m: m.mode == "hold", timeout=5.0)
     q3 = list(st.desired.positions)
     running = make_goal(names, q3, [q - math.copysign(0.2, q) for q in q3], 2.0)  # towards the middle
-    running.path_tolerance = [JointTolerance(name=n, position=0.0005) for n in names]  # above the holding error, below the moving one
+    # Per joint 2 mrad above the error the arm holds with (on the realistic plant the null space of the
+    # combined profile's soft joint springs holds tens of mrad off q*), below the error while it moves.
+    hold = [a - b for a, b in zip(st.actual.positions, st.desired.positions)]
+    running.path_tolerance = [JointTolerance(name=n, position=abs(e) + 0.002) for n, e in zip(names, hold)]
     queued = make_goal(names, q3, q3, 1.0)
     queued.trajectory.header.stamp = rospy.Time.now() + rospy.Duration(3.0)
     first.send_goal(running)
