@@ -28,6 +28,19 @@ void checkSet(const std::string& name, const CollisionThresholds& t, Eigen::Inde
 
 }  // namespace
 
+CollisionDetectorOptions gen3CollisionDefaults() {
+  CollisionDetectorOptions o;
+  o.rest.joint = (Eigen::VectorXd(7) << 2.0, 2.0, 2.0, 2.0, 1.5, 1.5, 1.5).finished();
+  o.rest.force = 6.0;
+  o.rest.torque = 2.0;
+  o.moving.joint = (Eigen::VectorXd(7) << 3.0, 3.0, 3.0, 3.0, 2.0, 2.0, 2.0).finished();
+  o.moving.force = 10.0;
+  o.moving.torque = 3.0;
+  o.moving_speed = 0.05;
+  o.moving_hold = 0.2;
+  return o;
+}
+
 const char* toString(CollisionKind kind) {
   switch (kind) {
     case CollisionKind::kNone: return "none";
@@ -91,7 +104,8 @@ bool CollisionDetector::check(double time, const Eigen::VectorXd& residual, cons
   if (!std::isfinite(time) || !residual.allFinite() || !dq.allFinite() || !dq_desired.allFinite()) return detected();
   if (wrench != nullptr && !wrench->allFinite()) return detected();
 
-  const double speed = std::max(dq.cwiseAbs().maxCoeff(), dq_desired.cwiseAbs().maxCoeff());
+  const double desired = dq_desired.cwiseAbs().maxCoeff();
+  const double speed = options_.measured_speed ? std::max(dq.cwiseAbs().maxCoeff(), desired) : desired;
   if (speed > options_.moving_speed) {
     last_moving_time_ = time;
     seen_motion_ = true;

@@ -256,6 +256,13 @@ TEST(CollisionDetector, LatchesTheRightJointOrAxisAndRespectsMotionAndScale) {
   EXPECT_TRUE(d.event().moving);
   EXPECT_DOUBLE_EQ(d.event().threshold, 5.0);
   d.reset();
+  // measured_speed = false: only the commanded motion selects the moving set.
+  CollisionDetectorOptions desired_only = detectorOptions(7);
+  desired_only.measured_speed = false;
+  CollisionDetector dd(7, desired_only);
+  r[3] = 4.0;
+  EXPECT_TRUE(dd.update(3.0, r, w, fast, still));
+  EXPECT_FALSE(dd.event().moving);
 
   // Intentional contact: thresholds × k; ∞ disables; invalid scales are refused.
   r.setConstant(0.5);

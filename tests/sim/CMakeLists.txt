@@ -17,6 +17,9 @@ compliant_add_test(test_plant_pinhole
 compliant_add_test(test_sim_allocations
   SOURCES test_sim_allocations.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   DEPS compliant::sim LABELS unit)
+compliant_add_test(test_collision_estimation
+  SOURCES test_collision_estimation.cpp
+  DEPS compliant::sim LABELS unit)
 compliant_add_test(test_plant_flexible
   SOURCES test_plant_flexible.cpp
   DEPS compliant::sim LABELS unit)

@@ -36,7 +36,18 @@ struct CollisionDetectorOptions {
   CollisionThresholds moving;  // while moving (normally ≥ rest)
   double moving_speed = 0.05;  // [rad/s] above it in any joint (measured or desired) the arm is moving
   double moving_hold = 0.2;    // [s] the moving set stays this long after the speed fell below moving_speed
+  // Whether the measured q̇ counts. A compliant arm pushed aside moves without being commanded to, which
+  // switches to the (less sensitive) moving set during the contact itself; false: only q̇* decides.
+  bool measured_speed = true;
 };
+
+// The proposed defaults for a 7-joint Gen3 with K_O = 50 1/s (J1–4 / J5–7): rest 2.0 / 1.5 N·m, 6 N, 2 N·m;
+// moving 3.0 / 2.0 N·m, 10 N, 3 N·m; moving above 0.05 rad/s, held 0.2 s. Chosen from the realistic plant's
+// residual band (3 robots: at rest ≤ 1.14 N·m per joint, ≤ 3.1 N and 1.3 N·m at the tool — torque offsets and
+// 10 % mass mismatch; in a 0.5 Hz, 1.2 rad/s swing ≤ 1.26 N·m, 3.4 N, 1.6 N·m; tests/sim/
+// test_collision_estimation.cpp) with a margin of ~1.7–2.4; the ideal plant's band is < 0.02 N·m. The torque
+// sensors' drift (0.002 N·m/s there) eats the rest margin in minutes: re-zero or re-start the observer at rest.
+CollisionDetectorOptions gen3CollisionDefaults();
 
 enum class CollisionKind : std::uint8_t { kNone, kJoint, kToolForce, kToolTorque };
 const char* toString(CollisionKind kind);
