@@ -44,8 +44,11 @@ CompliantController::CompliantController(const RobotModel& model, ControllerOpti
       blend_scratch_(initial_gains),
       kin_fb_(model),
       kin_des_(model),
-      kin_gravity_(model) {
+      kin_gravity_(model),
+      resume_gains_(initial_gains) {
   const auto n = static_cast<Eigen::Index>(model.dof());
+  if (options_.collision.enabled) collision_.emplace(model, options_.collision, options_.max_period);
+  out_.external_torque = Eigen::VectorXd::Zero(n);
   motor_torque_ = tau_link_ = previous_tau_link_ = last_valid_q_ = motor_q_ = motor_dq_ = link_fb_ = joint_error_ =
       Eigen::VectorXd::Zero(n);
   out_.tau = out_.tau_joint = out_.tau_task = out_.tau_friction = out_.gravity = out_.tau_velocity =
@@ -67,6 +70,29 @@ bool CompliantController::setBlend(double blend, double ramp_time) {
   interpolate(joint_profile_, task_profile_, std::clamp(blend, 0.0, 1.0), blend_scratch_);
   return setGains(blend_scratch_, ramp_time);
 }
+
+bool CompliantController::resetCollision(double ramp_time) {
+  if (!collision_) return false;
+  const double ramp = ramp_time >= 0.0 && std::isfinite(ramp_time) ? ramp_time : options_.ramp_time;
+  if (collision_->reset(ramp)) {
+    // The law comes back from zero impedance gains: τ_law(0) = g + τ̂f, the reaction's own g and τ̂f, so
+    // w·τ_reaction + τ_law(K(t)) starts where the reaction is and ends at the law with the gains asked for.
+    resume_gains_ = schedule_.target();
+    blend_scratch_ = resume_gains_;  // scratch: setBlend fills it afresh before each use
+    blend_scratch_.joint_stiffness.setZero();
+    blend_scratch_.joint_damping.setZero();
+    blend_scratch_.task_stiffness.setZero();
+    blend_scratch_.task_damping.setZero();
+    schedule_.setTarget(blend_scratch_, 0.0);
+    schedule_.advance(0.0);
+    schedule_.setTarget(resume_gains_, ramp);
+  }
+  out_.collision = false;
+  out_.collision_event = CollisionEvent{};
+  return true;
+}
+
+bool CompliantController::setContactScale(double k) { return collision_ && collision_->setContactScale(k); }
 
 CompliantController::CyclePlan CompliantController::makePlan(const ControllerOptions& o) {
   CyclePlan plan{};
@@ -95,6 +121,10 @@ void CompliantController::start(const JointState& state) {
   out_.tau_friction.setZero();
   joint_error_.setZero();
   task_error_.setZero();
+  if (collision_) {
+    collision_->restart(state.q, state.dq);  // r = 0
+    collision_->rehold(motor_q_);            // a held arm may have been moved meanwhile
+  }
   // The rate limiter continues from the command in force: gravity compensation, which a robot holds
   // while no controller runs (or the last command, after a fault).
   if (phase_ == Phase::kStopped) {
@@ -137,6 +167,8 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
     start(state);
     out_.status = ControlStatus::kRestarted;
   }
+  const bool fresh = phase_ == Phase::kStarting;  // nothing to integrate over the last period
+  time_ += dt;
   // The period the observer and the motor-velocity estimate use: the measured one, or the paper's fixed Δt.
   const double dt_observer = options_.fixed_period ? options_.nominal_period : dt;
   const bool paper_order = options_.cycle_order == CycleOrder::kPaperCode;
@@ -147,6 +179,11 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
 
   // 2. Friction observer (our order), with the gains in force over the period that just ended.
   if (!paper_order) frictionCompensation(schedule_.active(), dt_observer);
+
+  // 2b. Collision monitoring, before the law: a reaction applies from the cycle that detects.
+  gravity_at_q_ready_ = false;
+  if (collision_) monitorCollision(state, target, dt, fresh);
+  const bool react = collision_ && collision_->reacting();
 
   // 3. The gains of this command. A stiffness increase injects ½·eᵀ·ΔK·e into the springs' errors: the
   // ramp's progress is bounded so that this stays within max_stiffening_power (last cycle's errors).
@@ -161,22 +198,29 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
   // 4. Kinematics. In the paper's order θn is still θn,prev here.
   const Eigen::VectorXd& q_fb = plan_.nominal_feedback ? observer_.nominalPosition() : motor_q_;
   const Eigen::VectorXd& dq_fb = plan_.nominal_feedback ? observer_.nominalVelocity() : motor_dq_;
-  // Also while ramping towards task gains: the stiffening bound needs the task error before the gains act.
-  const GainSet& target_gains = schedule_.target();
-  const bool task_active = (gains.task_stiffness.array() != 0.0).any() || (gains.task_damping.array() != 0.0).any() ||
-                           (target_gains.task_stiffness.array() != 0.0).any();
-  const bool desired_jacobian = task_active && options_.velocity_feedforward &&
-                                options_.desired_tip_velocity == DesiredTipVelocity::kDesiredJacobian;
-  evaluateKinematics(state, target, q_fb, task_active, desired_jacobian);
-
-  // 5. The law: τ = τ_q + τ_x + τ̂f + g.
-  jointImpedance(gains, q_fb, dq_fb, target, out_.gravity);
-  if (options_.null_space_projection) projectIntoNullSpace();
-  if (task_active) {
-    taskImpedance(gains, dq_fb, target, desired_jacobian);
+  if (react) {
+    reaction(state, q_fb, dq_fb);  // 4-5 replaced: τ_q = the reaction torque, τ_x = 0, g at q
   } else {
-    out_.tau_task.setZero();
-    task_error_.setZero();
+    // Also while ramping towards task gains: the stiffening bound needs the task error before the gains act.
+    const GainSet& target_gains = schedule_.target();
+    const bool task_active = (gains.task_stiffness.array() != 0.0).any() || (gains.task_damping.array() != 0.0).any() ||
+                             (target_gains.task_stiffness.array() != 0.0).any();
+    const bool desired_jacobian = task_active && options_.velocity_feedforward &&
+                                  options_.desired_tip_velocity == DesiredTipVelocity::kDesiredJacobian;
+    evaluateKinematics(state, target, q_fb, task_active, desired_jacobian);
+
+    // 5. The law: τ = τ_q + τ_x + τ̂f + g.
+    jointImpedance(gains, q_fb, dq_fb, target, out_.gravity);
+    if (options_.null_space_projection) projectIntoNullSpace();
+    if (task_active) {
+      taskImpedance(gains, dq_fb, target, desired_jacobian);
+    } else {
+      out_.tau_task.setZero();
+      task_error_.setZero();
+    }
+    // After resetCollision(): the reaction fading out while the gains ramp up (CollisionMonitor).
+    if (collision_ && collision_->resuming())
+      out_.tau_joint += collision_->weight() * collision_->reactionTorque(q_fb, dq_fb);
   }
   const double motor_gravity = options_.gravity_source == GravitySource::kController ? gains.gravity_scale : 1.0;
   if (paper_order) {
@@ -190,6 +234,10 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
   limitVelocity(state);
 
   // 6. Safety pipeline.
+  if (collision_) {
+    out_.collision_reacting = collision_->weight() > 0.0;
+    collision_->advance(dt);
+  }
   if (!out_.tau.allFinite()) {
     out_.status = ControlStatus::kNonFiniteOutput;
     safeCommand(state, true, dt);
@@ -197,6 +245,38 @@ const ControlOutput& CompliantController::update(const JointState& state, const 
   }
   finish(dt);
   return out_;
+}
+
+void CompliantController::monitorCollision(const JointState& state, const JointTarget& target, double dt, bool fresh) {
+  // J at the measured q, on the pass that also yields g(q) for step 4 when g is taken at q (which then skips
+  // its own gravity pass): the stage costs a Jacobian on top of a pass the cycle makes anyway, the observer's
+  // dynamics pass (p, Cᵀq̇, g), a 6 × 6 LDLT for F̂ and the thresholds.
+  using Gravity = CyclePlan::Gravity;
+  const bool gravity_at_q = plan_.gravity == Gravity::kOwnPass || plan_.gravity == Gravity::kFeedbackPass;
+  kin_gravity_.compute(state.q, KinematicsData::kJacobian | (gravity_at_q ? KinematicsData::kGravity : 0u));
+  gravity_at_q_ready_ = gravity_at_q;
+  // After a (re)start r = 0 and there is no period to integrate over yet.
+  if (!fresh) {
+    collision_->update(time_, state.q, state.dq, tau_link_, kin_gravity_.jacobian(), target.dq, motor_q_, dt);
+  }
+  out_.collision = collision_->detected();
+  out_.collision_event = collision_->event();
+  out_.external_torque = collision_->residual();
+  out_.external_wrench = collision_->wrench();
+}
+
+void CompliantController::reaction(const JointState& state, const Eigen::VectorXd& q_fb, const Eigen::VectorXd& dq_fb) {
+  // τ = reaction + τ̂f + g(q): g at the measured q whatever gravity_at says (q* may run away from a held arm).
+  if (options_.gravity_source == GravitySource::kNone) {
+    out_.gravity.setZero();
+  } else {
+    if (!gravity_at_q_ready_) kin_gravity_.compute(state.q, KinematicsData::kGravity);
+    out_.gravity = kin_gravity_.gravityTorque();
+  }
+  out_.tau_joint = collision_->reactionTorque(q_fb, dq_fb);
+  out_.tau_task.setZero();
+  joint_error_.setZero();  // no spring of the law acts: nothing for the stiffening bound
+  task_error_.setZero();
 }
 
 void CompliantController::motorAngle(const JointState& state, double dt) {
@@ -247,7 +327,9 @@ void CompliantController::evaluateKinematics(const JointState& state, const Join
   } else if (gravity_on_desired) {
     out_.gravity = kin_des_.gravityTorque();
   } else {
-    kin_gravity_.compute(plan_.gravity == Gravity::kDesiredPass ? target.q : state.q, KinematicsData::kGravity);
+    const bool at_desired = plan_.gravity == Gravity::kDesiredPass;
+    if (at_desired || !gravity_at_q_ready_)
+      kin_gravity_.compute(at_desired ? target.q : state.q, KinematicsData::kGravity);
     out_.gravity = kin_gravity_.gravityTorque();
   }
 }

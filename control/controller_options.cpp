@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "compliant/core/error.hpp"
 
@@ -28,6 +29,27 @@ void requirePositive(const Eigen::VectorXd& v, const std::string& name, bool all
 
 void fillDefault(Eigen::VectorXd& v, Eigen::Index n, double value) {
   if (v.size() == 0) v = Eigen::VectorXd::Constant(n, value);
+}
+
+void completeCollision(CollisionOptions& c, const Eigen::VectorXd& torque_limit, Eigen::Index n) {
+  fillDefault(c.observer_gain, n, 50.0);
+  requireSize(c.observer_gain, n, "collision.observer_gain");
+  requirePositive(c.observer_gain, "collision.observer_gain");
+  if (!c.observer_gain.allFinite()) throw InvalidArgument("collision.observer_gain: expected finite values");
+  if (!(c.wrench_damping >= 0.0 && std::isfinite(c.wrench_damping)))
+    throw InvalidArgument("collision.wrench_damping: expected a finite value >= 0, got " +
+                          std::to_string(c.wrench_damping));
+  if (c.stop_stiffness.size() == 0) c.stop_stiffness = 2.5 * torque_limit;
+  if (c.stop_damping.size() == 0) c.stop_damping = 0.5 * torque_limit;
+  fillDefault(c.float_damping, n, 2.0);
+  for (const auto& [v, name] : {std::pair<const Eigen::VectorXd*, const char*>{&c.stop_stiffness, "stop_stiffness"},
+                                {&c.stop_damping, "stop_damping"},
+                                {&c.float_damping, "float_damping"}}) {
+    requireSize(*v, n, std::string("collision.") + name);
+    requirePositive(*v, std::string("collision.") + name, true);
+    if (!v->allFinite()) throw InvalidArgument(std::string("collision.") + name + ": expected finite values");
+  }
+  // The thresholds' sizes and signs are checked by CollisionDetector's constructor (InvalidArgument).
 }
 
 }  // namespace
@@ -89,6 +111,7 @@ ControllerOptions completeOptions(ControllerOptions o, const RobotModel& model) 
   for (int i = 0; i < 6; ++i) {
     if (!(o.max_task_damping_wrench[i] > 0.0)) throw InvalidArgument("max_task_damping_wrench: expected > 0");
   }
+  if (o.collision.enabled) completeCollision(o.collision, o.torque_limit, n);
   return o;
 }
 

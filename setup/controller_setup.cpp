@@ -13,6 +13,69 @@ using Reader = YamlReader;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+CollisionThresholds readThresholdSet(const Reader& r, const YAML::Node& node, const std::string& k, Eigen::Index n,
+                                     CollisionThresholds t) {
+  r.allowKeys(node, k, {"joint", "force", "torque"});
+  if (auto v = r.child(node, k, "joint", false); v.IsDefined()) t.joint = r.vector(v, k + ".joint", n, 1e-6, kInf);
+  if (auto v = r.child(node, k, "force", false); v.IsDefined()) t.force = r.number(v, k + ".force", 1e-6, kInf);
+  if (auto v = r.child(node, k, "torque", false); v.IsDefined()) t.torque = r.number(v, k + ".torque", 1e-6, kInf);
+  if (t.joint.size() != n) {
+    r.fail(node, k + ".joint", "required for an arm of " + std::to_string(n) + " joints (the default is the Gen3's 7)");
+  }
+  return t;
+}
+
+// options.collision: {enabled, observer_gain, wrench_damping, thresholds: {rest: {joint, force, torque},
+// moving: {...}, moving_speed, moving_hold, measured_speed}, reaction, stop_stiffness, stop_damping, float_damping}.
+CollisionOptions readCollision(const Reader& r, const YAML::Node& node, const std::string& k, Eigen::Index n) {
+  CollisionOptions c;
+  r.allowKeys(node, k,
+              {"enabled", "observer_gain", "wrench_damping", "thresholds", "reaction", "stop_stiffness", "stop_damping",
+               "float_damping"});
+  auto get = [&](const char* name) { return r.child(node, k, name, false); };
+  auto key = [&](const char* name) { return Reader::join(k, name); };
+  if (auto v = get("enabled"); v.IsDefined()) c.enabled = r.boolean(v, key("enabled"));
+  if (auto v = get("observer_gain"); v.IsDefined()) c.observer_gain = r.vector(v, key("observer_gain"), n, 1e-3, 1e4);
+  if (auto v = get("wrench_damping"); v.IsDefined()) c.wrench_damping = r.number(v, key("wrench_damping"), 0, 1);
+  // retract (back along the path) is not implemented yet.
+  if (auto v = get("reaction"); v.IsDefined()) {
+    c.reaction = r.choice<CollisionReaction>(v, key("reaction"),
+                                             {{"ignore", CollisionReaction::kIgnore},
+                                              {"stop", CollisionReaction::kStop},
+                                              {"float", CollisionReaction::kFloat}});
+  }
+  if (auto v = get("stop_stiffness"); v.IsDefined()) c.stop_stiffness = r.vector(v, key("stop_stiffness"), n, 0, 1e5);
+  if (auto v = get("stop_damping"); v.IsDefined()) c.stop_damping = r.vector(v, key("stop_damping"), n, 0, 1e4);
+  if (auto v = get("float_damping"); v.IsDefined()) c.float_damping = r.vector(v, key("float_damping"), n, 0, 1e4);
+  const YAML::Node t = get("thresholds");
+  const std::string tk = key("thresholds");
+  CollisionDetectorOptions& d = c.thresholds;
+  if (t.IsDefined()) {
+    r.allowKeys(t, tk, {"rest", "moving", "moving_speed", "moving_hold", "measured_speed"});
+    if (auto v = r.child(t, tk, "moving_speed", false); v.IsDefined())
+      d.moving_speed = r.number(v, tk + ".moving_speed", 0, 100);
+    if (auto v = r.child(t, tk, "moving_hold", false); v.IsDefined())
+      d.moving_hold = r.number(v, tk + ".moving_hold", 0, 60);
+    if (auto v = r.child(t, tk, "measured_speed", false); v.IsDefined())
+      d.measured_speed = r.boolean(v, tk + ".measured_speed");
+  }
+  const YAML::Node rest = t.IsDefined() ? r.child(t, tk, "rest", false) : YAML::Node();
+  const YAML::Node moving = t.IsDefined() ? r.child(t, tk, "moving", false) : YAML::Node();
+  if (rest.IsDefined()) {
+    d.rest = readThresholdSet(r, rest, tk + ".rest", n, d.rest);
+  } else if (c.enabled && d.rest.joint.size() != n) {
+    r.fail(node, tk + ".rest.joint",
+           "required for an arm of " + std::to_string(n) + " joints (the default is the Gen3's 7)");
+  }
+  if (moving.IsDefined()) {
+    d.moving = readThresholdSet(r, moving, tk + ".moving", n, d.moving);
+  } else if (c.enabled && d.moving.joint.size() != n) {
+    r.fail(node, tk + ".moving.joint",
+           "required for an arm of " + std::to_string(n) + " joints (the default is the Gen3's 7)");
+  }
+  return c;
+}
+
 ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::Index n) {
   ControllerOptions o;
   const std::string k = "options";
@@ -104,6 +167,7 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
                                       {"feedback_jacobian", DesiredTipVelocity::kFeedbackJacobian}});
   }
   if (auto v = get("fixed_period"); v.IsDefined()) o.fixed_period = r.boolean(v, key("fixed_period"));
+  if (auto v = get("collision"); v.IsDefined()) o.collision = readCollision(r, v, key("collision"), n);
   std::set<std::string> known = {"rotor_inertia",
                                  "torque_sensor_sign",
                                  "torque_limit",
@@ -130,7 +194,8 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
                                  "velocity_limiting",
                                  "cycle_order",
                                  "desired_tip_velocity",
-                                 "fixed_period"};
+                                 "fixed_period",
+                                 "collision"};
   for (const auto& entry : node) {
     const std::string name = entry.first.Scalar();
     if (!known.count(name)) r.fail(entry.first, key(name.c_str()), "unknown option");

@@ -21,10 +21,18 @@
 // the sum and step 6 as above.
 // The observer's period (integration, window integral, motor-velocity estimate) is the measured dt, or
 // nominal_period with fixed_period.
+//
+// With collision.enabled (collision_options.hpp) a step 2b runs after the friction observer: the momentum
+// observer at the measured q, q̇, τ_J, F̂ from the Jacobian at the measured q (taken on the gravity pass at q,
+// which step 4 then reuses), and the detector. From the cycle that latches, stop or float replace steps 4-5
+// by the reaction (τ_q = the hold or damping torque, τ_x = 0, g at the measured q, τ̂f kept); step 6 as ever.
+// resetCollision() fades the reaction out while the law's gains ramp up from zero (GainSchedule).
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
+#include "compliant/control/collision_monitor.hpp"
 #include "compliant/control/controller_options.hpp"
 #include "compliant/control/friction_observer.hpp"
 #include "compliant/control/gain_schedule.hpp"
@@ -59,6 +67,12 @@ struct ControlOutput {
   bool saturated = false;         // a joint hit its torque limit this cycle
   bool rate_limited = false;      // a joint hit the torque-rate limit this cycle
   bool velocity_limited = false;  // a joint was above the velocity-limiting onset this cycle
+  // Collision monitoring (options.collision.enabled; otherwise false, kNone and zeros).
+  bool collision = false;                       // an event is latched (until resetCollision())
+  bool collision_reacting = false;              // the reaction (stop, float) is in the command, fully or fading out
+  CollisionEvent collision_event;               // the latched event (time in the controller's clock, time())
+  Eigen::VectorXd external_torque;              // r, the momentum observer's estimate of τ_ext (n) [N·m]
+  Vector6d external_wrench = Vector6d::Zero();  // F̂ (6) [N; N·m], base-aligned, at the tip
 };
 
 class CompliantController {
@@ -85,6 +99,13 @@ class CompliantController {
   bool setGains(const GainSet& gains, double ramp_time = -1.0);
   // Ramps to interpolate(joint_profile, task_profile, blend), blend clamped to [0, 1].
   bool setBlend(double blend, double ramp_time = -1.0);
+  // Clears the collision latch. A reaction in force fades out over ramp_time [s] (negative: the configured
+  // ramp_time) while the law's gains ramp from zero back to the gains asked for (bumpless: the law resumes
+  // towards the current target). Returns false when collision monitoring is off.
+  bool resetCollision(double ramp_time = -1.0);
+  // Scales every collision threshold by k in (0, ∞] (∞: detection off) for intentional contact. Returns
+  // false (nothing changes) when monitoring is off or k is not > 0.
+  bool setContactScale(double k);
 
   // ---- Inspection ----
   const RobotModel& model() const { return *model_; }
@@ -97,6 +118,9 @@ class CompliantController {
   bool started() const { return phase_ == Phase::kStarting || phase_ == Phase::kRunning; }
   // Kinematics evaluated at q_fb during the last cycle (tip pose and Jacobian when the task term ran).
   const KinematicsData& feedbackKinematics() const { return kin_fb_; }
+  // The collision stage, or nullptr when options.collision.enabled is false.
+  const CollisionMonitor* collisionMonitor() const { return collision_ ? &*collision_ : nullptr; }
+  double time() const { return time_; }  // Σ dt of the valid cycles since construction [s]
 
  private:
   // Where a cycle's configurations come from and which kinematics pass yields g. Decided once from the
@@ -126,6 +150,8 @@ class CompliantController {
   void taskImpedance(const GainSet& gains, const Eigen::VectorXd& dq_fb, const JointTarget& target,
                      bool desired_jacobian);
   void projectIntoNullSpace();
+  void monitorCollision(const JointState& state, const JointTarget& target, double dt, bool fresh);
+  void reaction(const JointState& state, const Eigen::VectorXd& q_fb, const Eigen::VectorXd& dq_fb);
   void limitVelocity(const JointState& state);
   void finish(double dt);
   void safeCommand(const JointState& state, bool state_usable, double dt);
@@ -148,6 +174,10 @@ class CompliantController {
   // The spring errors of the last command (joint, task), for the bound on stiffening power.
   Eigen::VectorXd joint_error_;  // (n) [rad]
   Vector6d task_error_ = Vector6d::Zero();
+  std::optional<CollisionMonitor> collision_;  // options_.collision.enabled
+  GainSet resume_gains_;                       // what resetCollision() ramps back to (preallocated)
+  bool gravity_at_q_ready_ = false;            // kin_gravity_ holds g at this cycle's measured q
+  double time_ = 0.0;                          // [s]
   ControlOutput out_;
   Phase phase_ = Phase::kStopped;
   std::uint64_t fault_count_ = 0;

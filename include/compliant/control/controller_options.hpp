@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <limits>
 
+#include "compliant/control/collision_options.hpp"
 #include "compliant/control/gains.hpp"
 #include "compliant/core/pose_error.hpp"
 #include "compliant/model/robot_model.hpp"
@@ -84,6 +85,10 @@ struct ControllerOptions {
   // ζ 0.05 at 16 Hz) rings into the 1 N·m-per-cycle torque-rate limit and bangs at the torque limit while the
   // arm moves; the paper's profiles have ζ ≥ 0.8 and are unchanged. 0 = off (the paper's law).
   double min_damping_ratio = 0.3;
+
+  // Collision detection (momentum observer + thresholds) and reaction (ignore, stop, float), off by default;
+  // see collision_options.hpp.
+  CollisionOptions collision;
 
   // The paper's published implementation as a baseline (config/paper_code.yaml; prior_art.md §1 "Control law
   // as coded"). The defaults are our law; each option reproduces one thing the paper's code does differently.
