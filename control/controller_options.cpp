@@ -41,7 +41,7 @@ void completeCollision(CollisionOptions& c, const Eigen::VectorXd& torque_limit,
                           std::to_string(c.wrench_damping));
   if (c.stop_stiffness.size() == 0) c.stop_stiffness = 2.5 * torque_limit;
   if (c.stop_damping.size() == 0) c.stop_damping = 0.5 * torque_limit;
-  fillDefault(c.float_damping, n, 2.0);
+  if (c.float_damping.size() == 0) c.float_damping = 0.1 * torque_limit;
   for (const auto& [v, name] : {std::pair<const Eigen::VectorXd*, const char*>{&c.stop_stiffness, "stop_stiffness"},
                                 {&c.stop_damping, "stop_damping"},
                                 {&c.float_damping, "float_damping"}}) {

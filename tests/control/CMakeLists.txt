@@ -6,3 +6,7 @@ compliant_add_test(test_control
 compliant_add_test(test_momentum_observer
   SOURCES test_momentum_observer.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   DEPS compliant::control ${orocos_kdl_LIBRARIES} LABELS unit)
+# Own executable: collision detection and reaction inside the controller, on the rigid Gen3 plant.
+compliant_add_test(test_collision_reaction
+  SOURCES test_collision_reaction.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+  DEPS compliant::setup ${orocos_kdl_LIBRARIES} LABELS unit)

@@ -36,7 +36,8 @@ struct CollisionOptions {
   // nominal rotors (B 0.3 / 0.18 kg·m²).
   Eigen::VectorXd stop_stiffness;  // K_stop (n) [N·m/rad], ≥ 0
   Eigen::VectorXd stop_damping;    // D_stop (n) [N·m·s/rad], ≥ 0
-  Eigen::VectorXd float_damping;   // D_float (n) [N·m·s/rad], ≥ 0; default 2
+  // D_float (n) [N·m·s/rad], ≥ 0; default 0.1 s/rad · τ_max (Gen3 3.9 / 0.9): 6 N·m on J2 moves it at 1.5 rad/s.
+  Eigen::VectorXd float_damping;
 };
 
 }  // namespace compliant
