@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "compliant/control/compliant_controller.hpp"
 #include "compliant/setup/controller_setup.hpp"
 #include "support/planar_arm.hpp"
@@ -93,6 +95,53 @@ TEST(ConfigLoader, ErrorsNameTheKeyAndTheLine) {
   for (const Case& c : cases) {
     const std::string error = errorOf(c.yaml);
     EXPECT_NE(error.find(c.expected), std::string::npos) << "expected '" << c.expected << "' in '" << error << "'";
+  }
+}
+
+TEST(ConfigLoader, CollisionBlock) {
+  const std::string with = replaced(kValid, "  torque_sensor_sign: -1\n", R"(  torque_sensor_sign: -1
+  collision:
+    enabled: true
+    observer_gain: 40
+    reaction: float
+    stop_stiffness: 80
+    thresholds:
+      rest: {joint: [2, 2, 2, 2, 1, 1, 1], force: 5}
+      moving: {torque: .inf}
+      moving_hold: 0.3
+)");
+  const ControllerSetup setup = loadControllerSetupFromString(with, configDir(), "test.yaml");
+  const CollisionOptions& c = setup.arm("arm").options.collision;
+  EXPECT_TRUE(c.enabled);
+  EXPECT_EQ(c.reaction, CollisionReaction::kFloat);
+  EXPECT_DOUBLE_EQ(c.observer_gain[6], 40.0);
+  EXPECT_DOUBLE_EQ(c.stop_stiffness[0], 80.0);
+  EXPECT_DOUBLE_EQ(c.thresholds.rest.joint[4], 1.0);
+  EXPECT_DOUBLE_EQ(c.thresholds.rest.force, 5.0);
+  EXPECT_DOUBLE_EQ(c.thresholds.rest.torque, gen3CollisionDefaults().rest.torque);  // unset keys keep the default
+  EXPECT_TRUE(std::isinf(c.thresholds.moving.torque));
+  EXPECT_DOUBLE_EQ(c.thresholds.moving_hold, 0.3);
+  const ArmSetup& arm = setup.arm("arm");
+  CompliantController controller(arm.model, arm.options, arm.profile("soft"));
+  ASSERT_NE(controller.collisionMonitor(), nullptr);
+  EXPECT_DOUBLE_EQ(controller.options().collision.stop_damping[0], 0.5 * 39.0);  // default from the torque limit
+  EXPECT_FALSE(loadControllerSetupFromString(kValid, configDir(), "test.yaml").arm("arm").options.collision.enabled);
+
+  const std::string block = "  torque_sensor_sign: -1\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"  collision: {enabled: yes, reaction: retract}\n",
+       "options.collision.reaction: expected one of float, ignore, stop, got 'retract'"},
+      {"  collision: {enable: true}\n", "options.collision.enable: unknown key"},
+      {"  collision: {observer_gain: [1, 2]}\n", "options.collision.observer_gain: expected 7 values, got 2"},
+      {"  collision: {thresholds: {rest: {joint: 0}}}\n", "options.collision.thresholds.rest.joint"},
+      {"  collision: {thresholds: {still: {}}}\n", "options.collision.thresholds.still: unknown key"},
+      {"  collision: {thresholds: {moving: {force: -1}}}\n", "options.collision.thresholds.moving.force"},
+      {"  collision: true\n", "options.collision: expected a map"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    const std::string error = errorOf(replaced(kValid, block, block + yaml));
+    EXPECT_NE(error.find(expected), std::string::npos) << "expected '" << expected << "' in '" << error << "'";
+    EXPECT_EQ(error.rfind("test.yaml:", 0), 0u) << error;
   }
 }
 
