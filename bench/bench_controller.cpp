@@ -2,6 +2,8 @@
 // a cycle needs — our fused pass beside KDL's separate solvers (the baseline it replaces).
 #include <benchmark/benchmark.h>
 
+#include <limits>
+
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
@@ -32,10 +34,16 @@ void reportAllocations(benchmark::State& state, std::size_t allocations) {
       benchmark::Counter(static_cast<double>(allocations) / static_cast<double>(state.iterations()));
 }
 
-void BM_Update(benchmark::State& bench, const std::string& profile) {
+void BM_Update(benchmark::State& bench, const std::string& profile, bool collision = false) {
   const ControllerSetup setup = loadControllerSetup(kRoot + "/config/gen3.yaml");
   const ArmSetup& arm = setup.arm("arm");
-  CompliantController controller(arm.model, arm.options, arm.profile(profile));
+  ControllerOptions options = arm.options;
+  // collision: the momentum observer, F̂ and the detector every cycle. The wiggle's τ_J is not the arm's
+  // dynamics (r is large), so the contact scale is ∞: every check still runs but nothing latches, and this is
+  // the monitoring cost the law pays in free motion (a latched stop skips the law and is cheaper).
+  options.collision.enabled = collision;
+  CompliantController controller(arm.model, options, arm.profile(profile));
+  if (collision) controller.setContactScale(std::numeric_limits<double>::infinity());
   JointState state(7);
   JointTarget target(7);
   std::int64_t k = 0;
@@ -47,10 +55,12 @@ void BM_Update(benchmark::State& bench, const std::string& profile) {
     benchmark::DoNotOptimize(controller.update(state, target, 0.001).tau.data());
   }
   reportAllocations(bench, count.count());
+  if (controller.lastOutput().collision) bench.SkipWithError("a collision latched: the law did not run");
 }
 BENCHMARK_CAPTURE(BM_Update, joint, std::string("joint"));
 BENCHMARK_CAPTURE(BM_Update, task, std::string("task"));
 BENCHMARK_CAPTURE(BM_Update, combined, std::string("combined"));
+BENCHMARK_CAPTURE(BM_Update, combined_safety, std::string("combined"), true);
 
 void BM_FrankCycle(benchmark::State& bench) {
   const ControllerSetup setup = loadControllerSetup(kRoot + "/config/frank.yaml");
