@@ -55,7 +55,7 @@
 -->
   <compiler angle="radian" inertiafromgeom="false"/>
   <option timestep="0.001" integrator="implicit" gravity="0 0 -9.81" cone="elliptic" collision="predefined"/>
-  <size njmax="4000" nconmax="1000"/>
+  <size njmax="1000" nconmax="200"/>
   <visual>
     <global offwidth="1280" offheight="960"/>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>

@@ -1,8 +1,7 @@
 # FrankSim: shapes and dtypes of observe(), the C++ errors for bad commands, that commands reach the
 # runtime (setpoint, trajectory, target pose, blend, force), determinism of reset(seed), the GIL released
-# during step(), memory flat over many steps. Building a FrankSim (or reset()) costs ~2 s here (MuJoCo
-# zeroes the ~190 MB arena models/frank.xml asks for), so most tests continue the module's sim where the
-# previous one left it, and send their own commands.
+# during step(), memory flat over many steps. Most tests continue the module's sim where the previous one
+# left it, and send their own commands.
 import threading
 import time
 

@@ -171,7 +171,9 @@ def mjcf_text(d, robot, name, q_home, rotors=None):
            IND + '<compiler angle="radian" inertiafromgeom="false"/>',
            IND + '<option timestep="%s" integrator="implicit" gravity="0 0 %s" cone="elliptic" collision="predefined"/>'
            % (fmt(dt), fmt(-d["plant"]["gravity"]["value"])),
-           IND + '<size njmax="4000" nconmax="1000"/>',
+           # The pin in the 12-box bore is the most contact there is (the search runs give the same numbers to
+           # the last digit with 1000 / 200 as with 4000 / 1000); MuJoCo zeroes the whole arena on every reset.
+           IND + '<size njmax="1000" nconmax="200"/>',
            IND + "<visual>",
            IND * 2 + '<global offwidth="1280" offheight="960"/>',
            IND * 2 + '<headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>',
@@ -220,7 +222,7 @@ def gen3_mjcf_text(d, robot, q_home):
            IND + '<compiler angle="radian" inertiafromgeom="false"/>',
            IND + '<option timestep="%s" integrator="implicit" gravity="0 0 %s" cone="elliptic" collision="predefined"/>'
            % (fmt(dt), fmt(-d["plant"]["gravity"]["value"])),
-           # a few gripper-floor contacts at most: a small arena (frank.xml's njmax 4000 costs ~190 MB per reset)
+           # a few gripper-floor contacts at most: a small arena
            IND + '<size njmax="500" nconmax="100"/>',
            IND + "<visual>",
            IND * 2 + '<global offwidth="1280" offheight="960"/>',
