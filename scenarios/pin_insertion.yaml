@@ -27,7 +27,8 @@ pin_insertion:
   descend_speed_mm_s: 5.0
   force_threshold_n: 4.0
   press_mm: 3.0           # while searching, z* sits 3 mm below the contact height (about 2 N on the block)
-  entry_drop_mm: 2.0
+  entry_drop_mm: 1.2       # in the chamfer once the tip drops this far below contact: stop the spiral there
+                           # (with 2 mm, 2 of 200 realistic insertions lagged out of the chamfer as the spiral moved on)
   success_depth_mm: 5.0
   insert_depth_mm: 20.0
   hold_time: 1.0

@@ -220,7 +220,7 @@ void PinInsertionSource::begin(double t, const JointState&, const DesiredJointSt
   tip_des_ = from_ = start_tip_;
   phase_ = kApproach;
   phase_t0_ = t;
-  z_contact_ = f_filt_ = 0.0;
+  z_contact_ = f_filt_ = f_tare_ = 0.0;
   searched_ = false;
 }
 
@@ -258,11 +258,14 @@ void PinInsertionSource::reference(double t_loop, const JointState& measured, De
     }
     case kSettle:
       tip_des_ = hover;
-      if (elapsed >= p.settle_time) enter(kDescend, t);
+      if (elapsed >= p.settle_time) {
+        f_tare_ = f_filt_;
+        enter(kDescend, t);
+      }
       break;
     case kDescend:
       tip_des_.z() -= v * dt;
-      if (std::abs(f_filt_) > p.force_threshold_n) {
+      if (std::abs(f_filt_ - f_tare_) > p.force_threshold_n) {
         z_contact_ = tip.z();
         enter(kSearch, t);
         tip_des_.z() = z_contact_ - p.press_mm * 1e-3;

@@ -130,7 +130,7 @@ class PinInsertionSource final : public ReferenceSource {
 
   // Inspection (loop thread, e.g. the recorder in the cycle hook).
   Phase phase() const { return phase_; }
-  double forceEstimateZ() const { return f_filt_; }  // F̂z, world, low-passed [N]
+  double forceEstimateZ() const { return f_filt_ - f_tare_; }  // F̂z, world, low-passed, tared at the hover [N]
   bool searched() const { return searched_; }
   double contactHeight() const { return z_contact_; }  // tip z at contact, world [m]
   const Eigen::Vector3d& tipDesired() const { return tip_des_; }
@@ -148,6 +148,10 @@ class PinInsertionSource final : public ReferenceSource {
                   from_ = Eigen::Vector3d::Zero();
   Phase phase_ = kApproach;
   double t0_ = 0.0, t_prev_ = 0.0, phase_t0_ = 0.0, z_contact_ = 0.0, f_filt_ = 0.0;
+  // F̂z at the end of the hover, in free air, subtracted before the contact threshold, as a robot program
+  // zeroes its force estimate before contact: torque-sensor offsets and the gravity-model error make the
+  // estimate read up to ~4 N with nothing touching on the realistic plant [N].
+  double f_tare_ = 0.0;
   bool searched_ = false;
   Eigen::Matrix<double, 6, 6> A_ = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> w6_ = Eigen::Matrix<double, 6, 1>::Zero();
