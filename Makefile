@@ -12,7 +12,9 @@ BUILD ?= build
 ASAN_BUILD ?= build-asan
 TSAN_BUILD ?= build-tsan
 JOBS ?= 2
-CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
+# Ninja when it is there (make deps installs it): it schedules the two cores better than make's recursion.
+GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo -G Ninja)
+CMAKE_FLAGS ?= $(GENERATOR) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DCOMPLIANT_BUILD_TESTS=ON -DCOMPLIANT_BUILD_BENCH=ON -DCOMPLIANT_BUILD_SIM=ON -DCOMPLIANT_WERROR=ON
 
 # Debian packages the build, the tests and the demo need: one list per layer in deps/*.txt
@@ -43,7 +45,7 @@ unit-test: build
 # ASan + UBSan build of the unit tests (label "unit") and of the ROS adapter's tests (label "ros": the
 # adapter tests and the integration test, whose node runs instrumented); no benchmarks, no simulator scenarios.
 asan-test:
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOMPLIANT_SANITIZE=ON \
+	cmake -S . -B $(ASAN_BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOMPLIANT_SANITIZE=ON \
 	  -DCOMPLIANT_BUILD_BENCH=OFF -DPython3_EXECUTABLE=/usr/bin/python3 -DCOMPLIANT_WERROR=ON
 	cmake --build $(ASAN_BUILD) -j$(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
@@ -54,7 +56,7 @@ asan-test:
 # race fails the step.
 TSAN_TESTS := tests/runtime/test_runtime tests/runtime/test_runtime_threaded
 tsan-test:
-	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOMPLIANT_SANITIZE_THREAD=ON \
+	cmake -S . -B $(TSAN_BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOMPLIANT_SANITIZE_THREAD=ON \
 	  -DCOMPLIANT_BUILD_BENCH=OFF -DCOMPLIANT_BUILD_SIM=OFF -DCOMPLIANT_BUILD_ROS=OFF \
 	  -DPython3_EXECUTABLE=/usr/bin/python3 -DCOMPLIANT_WERROR=ON
 	cmake --build $(TSAN_BUILD) -j$(JOBS) --target $(notdir $(TSAN_TESTS))
