@@ -79,6 +79,4 @@ endif()
 
 include(cmake/CompliantExport.cmake)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ros/CMakeLists.txt)
-  add_subdirectory(ros)
-endif()
+add_subdirectory(ros)  # skipped inside, with a message, without ROS 1 or with COMPLIANT_BUILD_ROS=OFF

@@ -22,7 +22,7 @@ endif()
 set(COMPLIANT_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "The interpreter the package is built for")
 message(STATUS "python/: compliant_control for Python ${Python3_VERSION} (${Python3_EXECUTABLE}), pybind11 ${pybind11_VERSION}")
 
-# <prefix>-relative site directory, from the interpreter's own (lib/python3.11/dist-packages on Debian,
+# <prefix>-relative site directory, from the interpreter's own (lib/python3/dist-packages on Debian,
 # lib/python3.X/site-packages elsewhere), so an installed tree stays relocatable.
 string(REGEX MATCH "lib(64)?/python[^/]*/(site|dist)-packages$" site_rel "${Python3_SITEARCH}")
 if(NOT site_rel)

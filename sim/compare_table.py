@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The comparison tables of the README from the folders sim/compare.sh writes.
+"""The comparison tables of docs/results.md from the folders sim/compare.sh writes.
 
 usage: compare_table.py OUT        (OUT holds ours/, paper/, ideal/, one folder per scenario in each)
 One markdown table per experiment: the paper's real-robot figure where it has one (Mitchell et al. 2025,

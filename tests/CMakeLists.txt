@@ -1,17 +1,13 @@
-# One folder per layer. Unit tests carry the label "unit" (the sanitizer build runs them);
-# simulator scenarios carry "scenario".
-add_subdirectory(model)
-add_subdirectory(control)
-add_subdirectory(setup)
-foreach(layer trajectory runtime sim)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND TARGET compliant_${layer})
-    add_subdirectory(${layer})
-  endif()
+# One folder per layer. Unit tests carry the label "unit" (the sanitizer build runs them); simulator
+# scenarios carry "scenario"; wall-clock figures carry "timing" (make test-full only: a busy machine must not
+# fail make test). Tests run in the build tree (MuJoCo and the apps write into their working directory).
+# The formatting check is not a test: `make lint`, one clang-format call over the tracked files.
+foreach(layer model control setup trajectory runtime)
+  add_subdirectory(${layer})
 endforeach()
-
-# Every tracked C++ file follows the root .clang-format.
-add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(format PROPERTIES LABELS unit)
+if(TARGET compliant_sim)  # the simulator layer is optional (COMPLIANT_BUILD_SIM, MuJoCo found)
+  add_subdirectory(sim)
+endif()
 
 add_test(NAME replay_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/replay_test.sh
          $<TARGET_FILE:compliant_replay> ${PROJECT_SOURCE_DIR})

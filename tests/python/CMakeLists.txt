@@ -20,7 +20,14 @@ foreach(name control collision limits sim gen3 parity env examples install)
   add_test(NAME python_${name}
            COMMAND ${COMPLIANT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 300
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;COMPLIANT_BUILD_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
 endforeach()
+# The wall-clock checks of the package (skipped in the runs above), asserted: label "timing", make test-full.
+add_test(NAME python_timing
+         COMMAND ${COMPLIANT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider -k gil_is_released
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_sim.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python_timing PROPERTIES LABELS timing TIMEOUT 300
+                     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;COMPLIANT_BUILD_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;COMPLIANT_TIMING_CHECKS=1")

@@ -2,6 +2,7 @@
 # runtime (setpoint, trajectory, target pose, blend, force), determinism of reset(seed), the GIL released
 # during step(), memory flat over many steps. Most tests continue the module's sim where the previous one
 # left it, and send their own commands.
+import os
 import threading
 import time
 
@@ -169,6 +170,8 @@ def test_reset_seed_is_deterministic(sim):
     assert sim.seed == 6  # None: the next run index
 
 
+@pytest.mark.skipif(os.environ.get("COMPLIANT_TIMING_CHECKS") != "1",
+                    reason="a wall-clock check (the main thread's longest stall): ctest -L timing, make test-full")
 def test_gil_is_released_during_step(sim):
     go, done = threading.Event(), threading.Event()
     span = []

@@ -59,7 +59,7 @@ import integration_collision  # test_collision (13.), in its own file
 ARMS = ("left", "right")
 FAILURES = []
 
-# Bounds (documented in the README section): joint-space tracking of the 500 Hz stream (0.1 rad, 0.5 Hz sine
+# Bounds (documented in ros/README.md): joint-space tracking of the 500 Hz stream (0.1 rad, 0.5 Hz sine
 # on every joint) with the default "combined" profile (joint stiffness 2-7 N*m/rad, task stiffness 650-1000
 # N/m) on the simulated plant with friction. The RMS bound is the one tests/sim asserts for its 0.5 Hz sweep.
 STREAM_RMS_BOUND = 0.05     # [rad] RMS of q* - q over every joint and sample while streaming
@@ -73,6 +73,18 @@ def check(name, ok, detail=""):
     print("%s  %-58s %s" % ("PASS" if ok else "FAIL", name, detail), flush=True)
     if not ok:
         FAILURES.append(name)
+    return ok
+
+
+# Wall-clock figures (rates, latencies) depend on how busy the machine is: they are asserted only in the
+# timing run (ctest label "timing", make test-full), and printed as figures in every other run.
+TIMING_CHECKS = os.environ.get("COMPLIANT_TIMING_CHECKS") == "1"
+
+
+def timing(name, ok, detail=""):
+    if TIMING_CHECKS:
+        return check(name, ok, detail)
+    print("FIGURE %-58s %s" % (name, detail), flush=True)
     return ok
 
 
@@ -211,7 +223,7 @@ def test_joint_states(mon):
     c0, t0 = mon.js_count, time.time()
     time.sleep(2.0)
     rate = (mon.js_count - c0) / (time.time() - t0)
-    check("/joint_states rate (decimation 1, loop 1 kHz)", rate > 500.0, "%.0f Hz received by rospy" % rate)
+    timing("/joint_states rate (decimation 1, loop 1 kHz)", rate > 500.0, "%.0f Hz received by rospy" % rate)
 
 
 def loop_rate_over(mon, seconds):
@@ -229,7 +241,7 @@ def test_slow_subscriber(mon):
     time.sleep(1.0)
     rate = loop_rate_over(mon, 3.0)
     sub.unregister()
-    check("a slow /joint_states subscriber does not slow the loop", rate > 950.0,
+    timing("a slow /joint_states subscriber does not slow the loop", rate > 950.0,
           "%.1f loop cycles per wall second" % rate)
 
 
@@ -259,7 +271,7 @@ def test_streaming(mon):
             time.sleep(delay)
     states = mon.stop_recording(arm)
     rate = sent / duration
-    check("setpoints published at 500 Hz from rospy", rate > 450.0, "%.0f Hz over %.1f s" % (rate, duration))
+    timing("setpoints published at 500 Hz from rospy", rate > 450.0, "%.0f Hz over %.1f s" % (rate, duration))
     window = [m for (t, m) in states if t - t_start > 0.5]
     err = max((max_abs(m.error.positions) for m in window), default=float("inf"))
     sq = [e * e for m in window for e in m.error.positions]
@@ -381,9 +393,11 @@ def test_dynparam(mon):
     client.update_configuration({"left_joint_1_stiffness": 50.0})
     elapsed, m = mon.wait_state(arm, lambda m: abs(m.gains_target.joint_stiffness[0] - 50.0) < 1e-9, timeout=1.0)
     elapsed = time.time() - t0 if elapsed is not None else None
-    check("dynparam (Python client): gain in the controller within 100 ms", elapsed is not None and elapsed < 0.1,
-          "left_joint_1_stiffness %.2f -> 50 seen in the state after %s" %
-          (old, "%.0f ms" % (elapsed * 1e3) if elapsed is not None else "never"))
+    seen = "left_joint_1_stiffness %.2f -> 50 seen in the state after %s" % (
+        old, "%.0f ms" % (elapsed * 1e3) if elapsed is not None else "never")
+    check("dynparam (Python client): gain in the controller", elapsed is not None, seen)
+    timing("dynparam (Python client): gain in the controller within 100 ms", elapsed is not None and elapsed < 0.1,
+           seen)
     _, m = mon.wait_state(arm, lambda m: not m.gains_ramping and abs(m.gains_active.joint_stiffness[0] - 50.0) < 1e-6,
                           timeout=2.0)
     check("dynparam: the new gain ramps in", m is not None and abs(m.gains_active.joint_stiffness[0] - 50.0) < 1e-6,
@@ -612,9 +626,11 @@ def test_goal_lifecycle(mon):
     first.wait_for_result(rospy.Duration(5.0))
     late = time.time() - t_sent - 1.0
     r = first.get_result()
-    check("goal_time_tolerance -1: GOAL_TOLERANCE_VIOLATED without grace time",
-          first.get_state() == GoalStatus.ABORTED and r and r.error_code == FollowJointTrajectoryResult.GOAL_TOLERANCE_VIOLATED
-          and late < 0.5, "%.3f s after the last point; %s" % (late, result_text(first)))
+    check("goal_time_tolerance -1: GOAL_TOLERANCE_VIOLATED",
+          first.get_state() == GoalStatus.ABORTED and r and r.error_code == FollowJointTrajectoryResult.GOAL_TOLERANCE_VIOLATED,
+          result_text(first))
+    timing("goal_time_tolerance -1: aborted without the 1 s grace time", late < 0.5,
+           "%.3f s after the last point" % late)
 
     # Item 5: query_state: the desired state now, and at a time after a queued trajectory's end.
     time.sleep(0.5)

@@ -8,7 +8,7 @@
 //     /joint_states (every ~joint_states_decimation-th cycle), per-arm state, the loop-clock mapping
 //   one callback queue + spinner thread per arm (ArmInterface)
 //
-// Parameters are documented in ros/README section of the project README and in config/frank_sim.yaml.
+// Parameters are documented in ros/README.md and in config/frank_sim.yaml.
 #pragma once
 
 #include <ros/ros.h>
