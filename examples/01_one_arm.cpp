@@ -1,5 +1,7 @@
 // 01 — the compliant law on its own: load the Gen3 configuration, start on the measured state, and run
 // cycles. Replace the fake "robot" lines with your driver's read/write.
+//
+//     build/examples/example_01_one_arm [CONFIG]   (config/gen3.yaml of the source tree by default)
 #include <cstdio>
 
 #include <compliant/control/compliant_controller.hpp>

@@ -30,4 +30,5 @@ if(NOT COMPLIANT_SANITIZE)
   set_tests_properties(package_consumer PROPERTIES LABELS package)
 endif()
 add_subdirectory(tools)
+add_subdirectory(examples)  # the numbered examples run as a user runs them
 add_subdirectory(python)  # label "python": the compliant_control package (when python/ was built)
