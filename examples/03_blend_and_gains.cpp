@@ -8,6 +8,7 @@
 // cycle. The program prints, for each phase, the largest per-cycle change of any joint's torque.
 //
 //     build/examples/example_03_blend_and_gains [DATA_DIR]   (the source tree by default)
+#include <algorithm>
 #include <cstdio>
 
 #include "simulated_frank.hpp"

@@ -1,14 +1,15 @@
 // 04 — a whole trajectory with tolerances, and its result: what a FollowJointTrajectory goal does, without ROS.
 //
-// The left arm of the simulated Frank gets a JointTrajectory (the shape MoveIt plans): three waypoints of
-// J2 and J4 with velocities (cubic segments), a path tolerance (how far the arm may lag the plan while it
-// runs) and a goal tolerance (how close it must be at the end, within goal_time_tolerance). sendTrajectory()
-// validates it against the joint limits before it reaches the loop; the loop's follower samples it and
-// checks the tolerances every cycle; the feedback reports the result. Then two goals that fail: one too
-// fast for the acceleration limit (refused at sending) and one with a path tolerance the arm cannot keep
-// (aborted while it runs, the arm stopped smoothly).
+// The left arm of the simulated Frank gets a JointTrajectory (the shape MoveIt plans): J2 and J4 out and
+// back, two waypoints with velocities (cubic segments), a path tolerance (how far the arm may lag the plan
+// while it runs) and a goal tolerance (how close it must be at the end, within goal_time_tolerance).
+// sendTrajectory() validates it against the joint limits before it reaches the loop; the loop's follower
+// samples it and checks the tolerances every cycle; the feedback reports the result. Then two goals that
+// fail: one too fast for the acceleration limit (refused at sending) and one with a path tolerance the arm
+// cannot keep (aborted while it runs, the arm stopped smoothly).
 //
 //     build/examples/example_04_trajectory [DATA_DIR]   (the source tree by default)
+#include <algorithm>
 #include <cstdio>
 
 #include "simulated_frank.hpp"

@@ -6,10 +6,11 @@ add_test(NAME example_01_one_arm COMMAND ${run} $<TARGET_FILE:example_01_one_arm
          "^tau = \\[( -?[0-9]+\\.[0-9]+){7} \\]")
 set_tests_properties(example_01_one_arm PROPERTIES LABELS unit)
 if(TARGET example_02_streaming)
-  # The watchdog marks the stream stale 0.1 s after the last setpoint; a second later the elbow is at rest.
+  # 0.1 s after the last setpoint the watchdog marks the stream stale and stops q* short of that setpoint
+  # (the plan would have reached it 0.1 s later); a second later the elbow is at rest.
   add_test(NAME example_02_streaming COMMAND ${run} $<TARGET_FILE:example_02_streaming>
            "^streamed 2\\.5 s of a 0\\.5 Hz"
-           "watchdog: stream stale at t = 2\\.60[0-9] s, follower mode 'hold'"
+           "^watchdog: stream stale at t = 2\\.59[0-9] s; .*, [1-9][0-9]*\\.[0-9] mrad short of the last setpoint; follower mode 'hold'"
            "moving -?0\\.00[0-9]+ rad/s$")
   # Blend and gain ramps move the torque by more than 1 N·m in total, by less than 0.1 N·m in any cycle.
   add_test(NAME example_03_blend_and_gains COMMAND ${run} $<TARGET_FILE:example_03_blend_and_gains>
