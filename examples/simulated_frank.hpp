@@ -42,8 +42,11 @@ struct SimulatedFrank {
           std::make_unique<compliant::ArmRuntime>(a.name, *controllers.back(), compliant::followerConfigFor(a.model)));
       runtimes.push_back(arms.back().get());
     }
-    compliant::LoopOptions loop_options;    // 1 kHz
-    loop_options.telemetry_decimation = 0;  // the examples read lastSample() instead of the telemetry queue
+    compliant::LoopOptions loop_options;  // 1 kHz
+    // No telemetry queue: the examples read lastSample() after each cycle instead (a robot program would
+    // drain loop->telemetry() from a logging thread, e.g. with a TelemetryLogger).
+    loop_options.telemetry_decimation = 0;
+    loop_options.telemetry_capacity = 1;
     loop = std::make_unique<compliant::ControlLoop>(*plant, runtimes, loop_options);
   }
 
