@@ -114,39 +114,6 @@ StreamSetpoint TrajectoryFollower::makeSetpoint() const {
 
 DesiredJointState TrajectoryFollower::makeDesired() const { return DesiredJointState(static_cast<Eigen::Index>(n_)); }
 
-std::string asciiText(const std::string& text) {
-  static const struct {
-    const char* utf8;
-    const char* ascii;
-  } kSpelled[] = {{"\u2265", ">="},  {"\u2264", "<="}, {"\u00d7", "x"},  {"\u00b2", "^2"}, {"\u00b3", "^3"},
-                  {"\u2212", "-"},   {"\u2192", "->"}, {"\u00b7", "*"},  {"\u2014", "--"}, {"\u2013", "-"},
-                  {"\u2026", "..."}, {"\u00b5", "u"},  {"\u03c0", "pi"}, {"\u2260", "!="}, {"\u00b1", "+/-"}};
-  std::string out;
-  out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c < 0x80) {
-      out += text[i++];
-      continue;
-    }
-    bool spelled = false;
-    for (const auto& s : kSpelled) {
-      const std::size_t len = std::char_traits<char>::length(s.utf8);
-      if (text.compare(i, len, s.utf8) == 0) {
-        out += s.ascii;
-        i += len;
-        spelled = true;
-        break;
-      }
-    }
-    if (spelled) continue;
-    out += '?';  // one '?' per UTF-8 sequence: skip its continuation bytes
-    ++i;
-    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;
-  }
-  return out;
-}
-
 Validation TrajectoryFollower::prepare(const JointTrajectory& in, TrajectoryBuffer& out) const {
   return prepareTrajectory(cfg_, in, out);  // its reasons are ASCII at the source (they reach /rosout)
 }

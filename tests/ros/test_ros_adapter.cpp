@@ -116,6 +116,14 @@ TEST(RefusalThrottle, AlternatingReasonsAreThrottledPerClassWithACount) {
   EXPECT_LE(flood, 5);
 }
 
+// ROS logs are ASCII: the library's symbols are spelled out, anything else becomes one '?' per character.
+TEST(RosConversions, AsciiTextSpellsTheLibrarySymbolsAndMarksTheRest) {
+  EXPECT_EQ(asciiText("expected \u2265 0, \u2264 1, 3 \u00d7 4, rad/s\u00b2, \u2212x"),
+            "expected >= 0, <= 1, 3 x 4, rad/s^2, -x");
+  EXPECT_EQ(asciiText("caf\u00e9 \u4e2d!"), "caf? ?!");
+  EXPECT_EQ(asciiText("plain"), "plain");
+}
+
 TEST(RosConversions, TrajectoryNamesChecked) {
   JointTrajectory out;
   Check c = toJointTrajectory(trajectory({"a", "b", "c"}, {0.1, 0.2, 0.3}, 1.0), kJoints, 0.0, false, out);

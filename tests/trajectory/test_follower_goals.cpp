@@ -77,13 +77,6 @@ TEST_F(FollowerGoals, RejectionReasonsAreAscii) {
   EXPECT_NE(v.reason.find("3 joints x 20 points"), std::string::npos) << v.reason;
 }
 
-TEST(AsciiText, SpellsTheLibrarySymbolsAndMarksTheRest) {
-  EXPECT_EQ(asciiText("expected \u2265 0, \u2264 1, 3 \u00d7 4, rad/s\u00b2, \u2212x"),
-            "expected >= 0, <= 1, 3 x 4, rad/s^2, -x");
-  EXPECT_EQ(asciiText("caf\u00e9 \u4e2d!"), "caf? ?!");
-  EXPECT_EQ(asciiText("plain"), "plain");
-}
-
 // query_state: a copy of the plan sampled at a later time answers what the follower itself will command
 // then, a queued trajectory included; the copy allocates nothing (it runs in the loop's cycle hook).
 TEST_F(FollowerGoals, PlanCopyPredictsTheFollowerIncludingQueuedTrajectories) {

@@ -85,10 +85,6 @@ bool isRejection(CommandStatus s);
 enum class FollowerMode { kHold, kTrajectory, kStreaming, kStopping };
 const char* toString(FollowerMode m);
 
-// `text` with the non-ASCII symbols of the library's messages spelled in ASCII (≥ → ">=", ≤ → "<=",
-// × → "x", ² → "^2", ...; anything else non-ASCII → '?'), for logs that show only ASCII (/rosout).
-std::string asciiText(const std::string& text);
-
 class TrajectoryFollower {
  public:
   // ---- Non-real-time ----

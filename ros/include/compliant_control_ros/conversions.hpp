@@ -73,4 +73,9 @@ Check toBasePose(const geometry_msgs::PoseStamped& msg, const std::string& base_
 // Comma-separated list for messages: "a, b, c".
 std::string joinNames(const std::vector<std::string>& names);
 
+// `text` with the non-ASCII symbols of the library's messages spelled in ASCII (≥ → ">=", ≤ → "<=",
+// × → "x", ² → "^2", ...; anything else non-ASCII → '?'): /rosout and the console show only ASCII, while the
+// library's reasons (and the action results, which keep them verbatim) may use the symbols.
+std::string asciiText(const std::string& text);
+
 }  // namespace compliant::ros_bridge
