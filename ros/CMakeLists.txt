@@ -21,7 +21,9 @@ set(_compliant_ros_sources
   src/reconfigure_server.cpp
   src/arm_tuning.cpp
   src/cartesian_source.cpp
+  src/cartesian_input.cpp
   src/state_publisher.cpp
+  src/goal_admission.cpp
   src/follow_trajectory_action.cpp
   src/arm_interface.cpp
   src/params.cpp

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "compliant/trajectory/trajectory_validation.hpp"
+
 namespace compliant::ros_bridge {
 
 ArmInterface::ArmInterface(const ros::NodeHandle& node, ArmContext context, const LoopClock& clock,
@@ -13,7 +15,9 @@ ArmInterface::ArmInterface(const ros::NodeHandle& node, ArmContext context, cons
       options_(std::move(options)),
       joints_(ctx_.runtime->jointNames()),
       nh_(node, (ctx_.ns.empty() ? ctx_.name : ctx_.ns) + "/compliant_controller"),
-      setpoint_() {
+      setpoint_(),
+      follower_config_(checkedConfig(ctx_.follower_config)),
+      admission_{follower_config_, limits_, options_.allow_partial_joints_goal, clock, motion_hold_} {
   nh_.setCallbackQueue(&queue_);
   const std::size_t n = joints_.size();
   const FollowerConfig& fc = ctx_.follower_config;
@@ -30,7 +34,8 @@ ArmInterface::ArmInterface(const ros::NodeHandle& node, ArmContext context, cons
   if (ctx_.initial_profile == ctx_.setup->blend_joint_profile) blend = 0.0;
   if (ctx_.initial_profile == ctx_.setup->blend_task_profile) blend = 1.0;
 
-  cartesian_ = std::make_unique<CartesianPoseSource>(*ctx_.model, options_.cartesian, options_.loop_period);
+  cartesian_ = std::make_unique<CartesianInput>(ctx_.name, *ctx_.model, options_.cartesian, options_.loop_period,
+                                                options_.cartesian_timeout, *ctx_.runtime);
 
   command_sub_ = nh_.subscribe("command", 10, &ArmInterface::onCommand, this);
   setpoint_sub_ = nh_.subscribe("setpoint", 10, &ArmInterface::onSetpoint, this, ros::TransportHints().tcpNoDelay());
@@ -41,14 +46,8 @@ ArmInterface::ArmInterface(const ros::NodeHandle& node, ArmContext context, cons
   profile_srv_ = nh_.advertiseService("switch_profile", &ArmInterface::onSwitchProfile, this);
   reset_collision_srv_ = nh_.advertiseService("reset_collision", &ArmInterface::onResetCollision, this);
   if (ctx_.plan_query != nullptr) query_srv_ = nh_.advertiseService("query_state", &ArmInterface::onQueryState, this);
-  FollowTrajectoryHooks hooks;
-  hooks.prepare = [this](const trajectory_msgs::JointTrajectory& msg, JointTrajectory& out) {
-    return prepareTrajectory(msg, out);
-  };
-  hooks.before_motion = [this](const char* why) { stopCartesian(false, why); };
-  hooks.fill_feedback = [this](control_msgs::FollowJointTrajectoryFeedback& f) { return state_->fillFeedback(f); };
-  action_ = std::make_unique<FollowTrajectoryAction>(nh_, ctx_.name, joints_, *ctx_.runtime,
-                                                     ctx_.follower_config.default_tolerances, std::move(hooks));
+  action_ = std::make_unique<FollowTrajectoryAction>(
+      nh_, ctx_.name, FollowTrajectoryArm{*ctx_.runtime, admission_, *cartesian_, *state_});
 
   const double blend_shown = std::isnan(blend) ? 0.0 : blend;
   TuningLayout layout = makeTuningLayout(joints_, initial, blend_shown, ctx_.setup->options.ramp_time, limits_);
@@ -83,48 +82,14 @@ void ArmInterface::shutdown() {
 // ---------------------------------------------------------------------------------------------------------
 // Trajectories
 
-double ArmInterface::loopStartTime(const ros::Time& stamp) const {
-  if (stamp.isZero() || !clock_->valid()) return 0.0;  // now
-  return std::max(clock_->toLoop(stamp), 1e-9);
-}
-
-Check ArmInterface::prepareTrajectory(const trajectory_msgs::JointTrajectory& msg, JointTrajectory& out) const {
-  Check c = toJointTrajectory(msg, joints_, loopStartTime(msg.header.stamp), options_.allow_partial_joints_goal, out);
-  if (!c) return c;
-  if (!out.points.empty()) {  // an empty trajectory (stop) is harmless and still accepted
-    const std::string blocked = collisionBlock();
-    if (!blocked.empty()) return Check::fail(Check::kInvalidGoal, blocked);
-  }
-  c = checkLimits(out, joints_, limits_);
-  if (!c) return c;
-  // Nothing left to execute: refused here, before anything is preempted (the follower would refuse it in
-  // the loop, after the active goal had been canceled). As the JTC: INVALID_GOAL when the trajectory starts
-  // now (header.stamp 0) and its last point is at time_from_start 0; OLD_HEADER_TIMESTAMP for an old stamp.
-  if (!out.points.empty() && out.start_time == 0.0 && !(out.points.back().time_from_start > 1e-9)) {
-    return Check::fail(Check::kInvalidGoal, "every point lies in the past: the last point's time_from_start is " +
-                                                std::to_string(out.points.back().time_from_start) +
-                                                " s with header.stamp 0 (= now); nothing left to execute");
-  }
-  if (!out.points.empty() && !msg.header.stamp.isZero() && clock_->valid()) {
-    const double end = clock_->toLoop(msg.header.stamp) + out.points.back().time_from_start;
-    const double now = clock_->latestLoopTime();
-    if (end <= now) {
-      return Check::fail(Check::kOldTimestamp, "header.stamp " + std::to_string(msg.header.stamp.toSec()) +
-                                                   " plus the last point's time lies " + std::to_string(now - end) +
-                                                   " s in the past: nothing left to execute");
-    }
-  }
-  return {};
-}
-
 void ArmInterface::onCommand(const trajectory_msgs::JointTrajectory::ConstPtr& msg) {
   JointTrajectory traj;
-  const Check c = prepareTrajectory(*msg, traj);
+  const Check c = admitTrajectory(*msg, admission_, traj);
   if (!c) {
     reportRefused("command", c.reason);
     return;
   }
-  stopCartesian(false, "a trajectory on command");  // the trajectory runs once the hand-back is over
+  cartesian_->stop("a trajectory on command");  // the trajectory runs once the hand-back is over
   std::uint64_t seq = 0;
   const Validation v = ctx_.runtime->sendTrajectory(traj, &seq);
   if (!v) {
@@ -143,11 +108,11 @@ void ArmInterface::onSetpoint(const trajectory_msgs::JointTrajectoryPoint::Const
     reportRefused("setpoint", c.reason);
     return;
   }
-  if (const std::string blocked = collisionBlock(); !blocked.empty()) {
-    reportRefused("setpoint", blocked);
+  if (!motion_hold_.empty()) {
+    reportRefused("setpoint", motion_hold_);
     return;
   }
-  stopCartesian(false, "a setpoint");
+  cartesian_->stop("a setpoint");
   action_->preempt("preempted by a streamed setpoint");
   ctx_.runtime->sendSetpoint(setpoint_);
 }
@@ -162,20 +127,13 @@ void ArmInterface::onTargetPose(const geometry_msgs::PoseStamped::ConstPtr& msg)
     reportRefused("target_pose", c.reason);
     return;
   }
-  if (const std::string blocked = collisionBlock(); !blocked.empty()) {
-    if (cartesian_active_) stopCartesian(false, "a collision");  // the loop detached the source already
-    reportRefused("target_pose", blocked);
+  if (!motion_hold_.empty()) {
+    cartesian_->stop("a collision");  // the loop detached the source already
+    reportRefused("target_pose", motion_hold_);
     return;
   }
-  cartesian_->setTarget(pose);
-  cartesian_last_msg_ = ros::WallTime::now();
-  if (!cartesian_active_) {
-    action_->preempt("preempted by target_pose");
-    ctx_.runtime->setReferenceSource(cartesian_.get());
-    cartesian_active_ = true;
-    ROS_INFO("[%s] target_pose: Cartesian control started in the loop (poses in %s)", ctx_.name.c_str(),
-             ctx_.model->baseLink().c_str());
-  }
+  if (!cartesian_->active()) action_->preempt("preempted by target_pose");
+  cartesian_->drive(pose);  // attaches the source when Cartesian control was not active
 }
 
 void ArmInterface::reportRefused(const char* input, const std::string& reason) {
@@ -188,31 +146,17 @@ void ArmInterface::reportRefused(const char* input, const std::string& reason) {
             asciiText(reason).c_str(), more.c_str());
 }
 
-void ArmInterface::stopCartesian(bool timed_out, const char* why) {
-  if (!cartesian_active_) return;
-  cartesian_active_ = false;
-  // Hand back to the follower: a smooth stop from the source's last output, then hold. Commands sent after
-  // this wait in their channels until the follower holds (ArmRuntime's reference-source semantics).
-  ctx_.runtime->setReferenceSource(nullptr);
-  if (timed_out) {
-    ROS_INFO("[%s] target_pose: %s for %.2f s; stopping smoothly and holding", ctx_.name.c_str(), why,
-             options_.cartesian_timeout);
-  } else {
-    ROS_INFO("[%s] target_pose: Cartesian control ended by %s", ctx_.name.c_str(), why);
-  }
-}
-
 // ---------------------------------------------------------------------------------------------------------
 // Feedback from the loop
 
 void ArmInterface::onMonitor(const ros::WallTimerEvent&) {
-  if (cartesian_active_ && (ros::WallTime::now() - cartesian_last_msg_).toSec() > options_.cartesian_timeout)
-    stopCartesian(true, "no target_pose");
+  cartesian_->checkTimeout();
   if (ctx_.runtime->pollFeedback(feedback_)) have_feedback_ = true;
   if (!have_feedback_) return;
+  motion_hold_ = collisionBlock();  // trajectories, goals, setpoints and poses are refused with it until it clears
   const ArmFeedback& fb = feedback_;
   // The loop detached the Cartesian source when the collision latched: target_pose must attach it anew.
-  if (cartesian_active_ && fb.collision && fb.collision_reacting) stopCartesian(false, "a collision");
+  if (fb.collision && fb.collision_reacting) cartesian_->stop("a collision");
   const std::string rejection = state_->lastRejection();
 
   if (fb.stream_stale && !reported_stale_) {

@@ -4,14 +4,8 @@
 
 namespace compliant::ros_bridge {
 
-FollowTrajectoryAction::FollowTrajectoryAction(const ros::NodeHandle& nh, std::string arm_name,
-                                               std::vector<std::string> joints, ArmRuntime& runtime,
-                                               Tolerances default_tolerances, FollowTrajectoryHooks hooks)
-    : name_(std::move(arm_name)),
-      joints_(std::move(joints)),
-      runtime_(&runtime),
-      default_tolerances_(std::move(default_tolerances)),
-      hooks_(std::move(hooks)) {
+FollowTrajectoryAction::FollowTrajectoryAction(const ros::NodeHandle& nh, std::string arm_name, FollowTrajectoryArm arm)
+    : name_(std::move(arm_name)), arm_(arm) {
   server_ = std::make_unique<ActionServer>(
       nh, "follow_joint_trajectory", [this](GoalHandle gh) { onGoal(gh); }, [this](GoalHandle gh) { onCancel(gh); },
       false);
@@ -28,58 +22,37 @@ void FollowTrajectoryAction::shutdown() {
   goals_.pending.open = goals_.active.open = false;
 }
 
-Check FollowTrajectoryAction::prepareGoal(const control_msgs::FollowJointTrajectoryGoal& goal,
-                                          JointTrajectory& out) const {
-  if (goal.trajectory.joint_names.empty()) {  // as the JTC: a goal must name the joints it is for
-    return Check::fail(Check::kInvalidJoints, "trajectory.joint_names is empty; this arm's joints are " +
-                                                  joinNames(joints_) +
-                                                  " (to stop the arm, send a goal with the joint names and no points)");
-  }
-  Check c = hooks_.prepare(goal.trajectory, out);
-  if (!c) return c;
-  const Eigen::VectorXd none;
-  const Tolerances& d = default_tolerances_;
-  c = toTolerances(goal.path_tolerance, joints_, d.path_position.size() ? d.path_position : none,
-                   d.path_velocity.size() ? d.path_velocity : none, "path_tolerance", out.path_tolerance);
-  if (c)
-    c = toTolerances(goal.goal_tolerance, joints_, d.goal_position.size() ? d.goal_position : none,
-                     d.goal_velocity.size() ? d.goal_velocity : none, "goal_tolerance", out.goal_tolerance);
-  out.goal_time_tolerance = toGoalTimeTolerance(goal.goal_time_tolerance);
-  return c;
+void FollowTrajectoryAction::reject(GoalHandle& gh, int error_code, const std::string& text) {
+  Result r;
+  r.error_code = error_code;
+  r.error_string = text;
+  ROS_ERROR("[%s] follow_joint_trajectory goal rejected: %s", name_.c_str(), asciiText(text).c_str());
+  gh.setRejected(r, text);
 }
 
 void FollowTrajectoryAction::onGoal(GoalHandle gh) {
-  Result r;
-  auto reject = [&](int code, const std::string& why) {
-    r.error_code = code;
-    r.error_string = why;
-    ROS_ERROR("[%s] follow_joint_trajectory goal rejected: %s", name_.c_str(), asciiText(why).c_str());
-    gh.setRejected(r, why);
-  };
-  JointTrajectory traj;
-  const Check c = prepareGoal(*gh.getGoal(), traj);
-  if (!c) {
-    reject(c.kind == Check::kInvalidJoints  ? Result::INVALID_JOINTS
-           : c.kind == Check::kOldTimestamp ? Result::OLD_HEADER_TIMESTAMP
-                                            : Result::INVALID_GOAL,
-           c.reason);
+  const GoalAdmission admitted = admitGoal(*gh.getGoal(), arm_.admission);
+  if (!admitted) {
+    reject(gh, admitted.error_code, admitted.error_string);
     return;
   }
+  const JointTrajectory& traj = admitted.trajectory;
   if (traj.points.empty()) {  // JointTrajectoryController semantics: an empty goal stops the arm
     preempt("preempted by an empty goal (stop)");
-    hooks_.before_motion("an empty goal");
-    runtime_->requestStop();
+    arm_.cartesian.stop("an empty goal");
+    arm_.runtime.requestStop();
     gh.setAccepted();
+    Result r;
     r.error_code = Result::SUCCESSFUL;
     r.error_string = "empty trajectory: stopping where the arm is";
     gh.setSucceeded(r, r.error_string);
     return;
   }
-  hooks_.before_motion("a follow_joint_trajectory goal");
+  arm_.cartesian.stop("a follow_joint_trajectory goal");
   std::uint64_t seq = 0;
-  const Validation v = runtime_->sendTrajectory(traj, &seq);
-  if (!v) {
-    reject(Result::INVALID_GOAL, v.reason);
+  const Validation v = arm_.runtime.sendTrajectory(traj, &seq);
+  if (!v) {  // every trajectory buffer in flight (admitGoal ran the follower's validation)
+    reject(gh, Result::INVALID_GOAL, v.reason);
     return;
   }
   promotePending();  // the earlier goal's trajectory runs (at least until this one starts): it is accepted
@@ -94,7 +67,7 @@ void FollowTrajectoryAction::onCommandSent(std::uint64_t seq) {
 
 void FollowTrajectoryAction::onCancel(GoalHandle gh) {
   if (goals_.active.open && gh == goals_.active.handle) {
-    runtime_->requestStop();
+    arm_.runtime.requestStop();
     Result r;
     r.error_code = Result::SUCCESSFUL;
     r.error_string = "canceled: stopping where the arm is";
@@ -102,7 +75,7 @@ void FollowTrajectoryAction::onCancel(GoalHandle gh) {
     goals_.active.open = false;
     ROS_INFO("[%s] follow_joint_trajectory goal canceled; stopping smoothly", name_.c_str());
   } else if (goals_.pending.open && gh == goals_.pending.handle) {
-    runtime_->requestStop();  // after the pending trajectory: it is stopped once the loop took it
+    arm_.runtime.requestStop();  // after the pending trajectory: it is stopped once the loop took it
     recallPending("canceled before the loop took it: stopping where the arm is");
   } else {
     gh.setCanceled();
@@ -164,13 +137,11 @@ void FollowTrajectoryAction::resolvePending(const ArmFeedback& fb, const std::st
   // While a goal is pending no other trajectory is sent (a newer one recalls it first), so the loop's last
   // trajectory is this one and last_motion_status its verdict.
   if (fb.trajectory_seq == p.seq && isRejection(fb.last_motion_status)) {
-    Result r;
-    r.error_code = fb.last_motion_status == CommandStatus::kRejectedAllInPast ? Result::OLD_HEADER_TIMESTAMP
-                                                                              : Result::INVALID_GOAL;
-    r.error_string = std::string("refused by the control loop (") + toString(fb.last_motion_status) + ")" +
-                     (rejection.empty() ? "" : ": " + rejection);
-    ROS_ERROR("[%s] follow_joint_trajectory goal rejected: %s", name_.c_str(), asciiText(r.error_string).c_str());
-    p.handle.setRejected(r, r.error_string);
+    reject(p.handle,
+           fb.last_motion_status == CommandStatus::kRejectedAllInPast ? Result::OLD_HEADER_TIMESTAMP
+                                                                      : Result::INVALID_GOAL,
+           std::string("refused by the control loop (") + toString(fb.last_motion_status) + ")" +
+               (rejection.empty() ? "" : ": " + rejection));
     p.open = false;
     return;
   }
@@ -243,7 +214,7 @@ void FollowTrajectoryAction::onFeedback(const ArmFeedback& fb, const std::string
   }
 
   control_msgs::FollowJointTrajectoryFeedback f;
-  if (!hooks_.fill_feedback(f)) return;
+  if (!arm_.state.fillFeedback(f)) return;
   a.handle.publishFeedback(f);
 }
 

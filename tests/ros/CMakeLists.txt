@@ -2,12 +2,16 @@
 #  test_ros_adapter  GoogleTest, no master: control_msgs MD5 sums against the published ones, message
 #                 conversions and their refusals, the dynamic_reconfigure layout built from the joints, and
 #                 the loop-side parts (snapshot hook, in-loop Cartesian source) running without allocating.
+#  test_goal_admission  GoogleTest, no master: admitGoal's verdicts (error code and reason) on goals.
 #  ros_integration  tests/ros/run_integration.sh: a real rosmaster on a free port, frank_sim.launch, and the
 #                 rospy checks in tests/ros/integration_test.py (streaming, command, action, dynparam,
 #                 /joint_states, bad input). Starts and stops everything itself, by PID.
 compliant_add_test(test_ros_adapter
                    SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_ros_adapter.cpp
                            ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+                   DEPS compliant_ros_bridge LABELS ros)
+
+compliant_add_test(test_goal_admission SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_goal_admission.cpp
                    DEPS compliant_ros_bridge LABELS ros)
 
 add_test(NAME ros_integration

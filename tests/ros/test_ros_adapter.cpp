@@ -18,6 +18,7 @@
 #include "compliant_control_ros/arm_tuning.hpp"
 #include "compliant_control_ros/cartesian_source.hpp"
 #include "compliant_control_ros/conversions.hpp"
+#include "compliant_control_ros/goal_admission.hpp"
 #include "compliant_control_ros/log_throttle.hpp"
 #include "compliant_control_ros/snapshot.hpp"
 #include "support/allocation_counter.hpp"

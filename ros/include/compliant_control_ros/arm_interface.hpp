@@ -46,9 +46,10 @@
 #include "compliant_control_ros/ResetCollision.h"
 #include "compliant_control_ros/SwitchProfile.h"
 #include "compliant_control_ros/arm_tuning.hpp"
-#include "compliant_control_ros/cartesian_source.hpp"
+#include "compliant_control_ros/cartesian_input.hpp"
 #include "compliant_control_ros/conversions.hpp"
 #include "compliant_control_ros/follow_trajectory_action.hpp"
+#include "compliant_control_ros/goal_admission.hpp"
 #include "compliant_control_ros/log_throttle.hpp"
 #include "compliant_control_ros/loop_clock.hpp"
 #include "compliant_control_ros/reconfigure_server.hpp"
@@ -112,14 +113,11 @@ class ArmInterface {
                     control_msgs::QueryTrajectoryState::Response& res);
   bool applyTuning(const std::vector<std::string>& changed, ParamValues& values, std::string& why);
   bool onResetCollision(ResetCollision::Request& req, ResetCollision::Response& res);
-  // The reason motion is refused now (a latched collision took the arm), or "" when it is not.
+  // The reason motion is refused now (a latched collision took the arm), or "" when it is not: from the
+  // latest feedback, kept in motion_hold_.
   std::string collisionBlock() const;
   void onMonitor(const ros::WallTimerEvent&);
 
-  // Converts and checks a trajectory (joint names, stamp, limits); `kind` says which error code applies.
-  Check prepareTrajectory(const trajectory_msgs::JointTrajectory& msg, JointTrajectory& out) const;
-  double loopStartTime(const ros::Time& stamp) const;
-  void stopCartesian(bool timed_out, const char* why);
   // ROS_ERROR for a refused input, throttled per input (RefusalThrottle).
   void reportRefused(const char* input, const std::string& reason);
 
@@ -146,10 +144,13 @@ class ArmInterface {
   bool have_feedback_ = false;
   std::uint64_t reported_rejections_ = 0, reported_faults_ = 0;
   bool reported_stale_ = false;
-  std::unique_ptr<CartesianPoseSource> cartesian_;  // lives as long as the loop may call it
-  bool cartesian_active_ = false;
-  ros::WallTime cartesian_last_msg_;
+  std::unique_ptr<CartesianInput> cartesian_;  // target_pose; owns the in-loop source
   RefusalThrottle refusals_;
+
+  // What trajectories and goals are admitted against (goal_admission.hpp); the action reads it too.
+  FollowerConfig follower_config_;  // ctx_.follower_config, checked (as the runtime's follower holds it)
+  std::string motion_hold_;         // collisionBlock() as of the latest feedback
+  AdmissionContext admission_;      // references to the members above, limits_ and the clock
 };
 
 }  // namespace compliant::ros_bridge

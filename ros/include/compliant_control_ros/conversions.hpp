@@ -1,10 +1,8 @@
-// ROS messages ↔ the core's types, with the checks that belong to the ROS side: joint names against the
-// arm's, header stamps against the loop clock, message shapes and frames. Everything the trajectory layer
-// validates itself (times increasing, finite values, URDF limits) is left to TrajectoryFollower::prepare(),
-// whose reason is reported verbatim. Non-real-time.
+// ROS messages ↔ the core's types, with the checks a conversion needs: joint names against the arm's,
+// message shapes and frames, a setpoint's limits. What else admits a trajectory or a goal (limits, header
+// stamps, tolerances, the follower's own validation) is goal_admission's. Non-real-time.
 #pragma once
 
-#include <control_msgs/JointTolerance.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <trajectory_msgs/JointTrajectory.h>
 #include <trajectory_msgs/JointTrajectoryPoint.h>
@@ -42,21 +40,6 @@ struct Check {
 // `allow_partial` — every joint of the arm must be named. Points: time_from_start and the fields given.
 Check toJointTrajectory(const trajectory_msgs::JointTrajectory& msg, const std::vector<std::string>& arm_joints,
                         double start_time, bool allow_partial, JointTrajectory& out);
-
-// FollowJointTrajectory tolerances → the follower's: a positive value sets the bound, 0 keeps the server's
-// default (from `defaults`, follower order), −1 (any negative value) switches that check off.
-Check toTolerances(const std::vector<control_msgs::JointTolerance>& in, const std::vector<std::string>& arm_joints,
-                   const Eigen::VectorXd& default_position, const Eigen::VectorXd& default_velocity, const char* field,
-                   std::vector<JointTolerance>& out);
-
-// FollowJointTrajectoryGoal::goal_time_tolerance -> JointTrajectory::goal_time_tolerance [s], as the JTC's
-// updateSegmentTolerances: > 0 sets it, 0 keeps the node's default (-1: "use the follower's"), < 0 means
-// no grace time at all (0: a joint not within its goal tolerance at the last point's time aborts the goal).
-double toGoalTimeTolerance(const ros::Duration& goal_time_tolerance);
-
-// Checks a converted trajectory against the ROS-side limits (margin inside the position limits, tuned
-// velocity limits). Unnamed joints are not checked.
-Check checkLimits(const JointTrajectory& t, const std::vector<std::string>& arm_joints, const InputLimits& limits);
 
 // A streamed JointTrajectoryPoint (no joint names: n positions in the arm's joint order, optional n
 // velocities) → StreamSetpoint (already sized n). Checks shape, finiteness, position and velocity limits,

@@ -1,11 +1,11 @@
 // FollowTrajectoryAction: the control_msgs/FollowJointTrajectory action server of one arm
 // (<arm ns>/compliant_controller/follow_joint_trajectory), with JointTrajectoryController semantics:
 //
-//   goal      converted and checked (joint names, stamp, limits, tolerances; a trajectory with nothing
-//             left to execute); refused -> rejected with INVALID_JOINTS / OLD_HEADER_TIMESTAMP /
-//             INVALID_GOAL, and the active goal carries on. A goal naming no joint is rejected
-//             (INVALID_JOINTS); an empty trajectory with joint names stops the arm and succeeds at once.
-//             Otherwise the trajectory goes to ArmRuntime and the goal waits (pending) for the loop's
+//   goal      admitted by admitGoal() (goal_admission.hpp: joint names, stamp, limits, tolerances, the
+//             follower's validation; a trajectory with nothing left to execute); refused -> rejected with
+//             its INVALID_JOINTS / OLD_HEADER_TIMESTAMP / INVALID_GOAL, and the active goal carries on. An
+//             empty trajectory with joint names stops the arm and succeeds at once. Otherwise Cartesian
+//             control ends, the trajectory goes to ArmRuntime and the goal waits (pending) for the loop's
 //             verdict: accepted (or queued) by the follower -> the active goal (if any) is preempted and
 //             this one becomes active; refused -> rejected, the active goal carries on. Validate, then preempt.
 //   cancel    of the active goal: the arm stops smoothly, the goal ends canceled; of the pending goal: it
@@ -27,35 +27,30 @@
 #include <actionlib/server/action_server.h>
 #include <control_msgs/FollowJointTrajectoryAction.h>
 #include <ros/node_handle.h>
-#include <trajectory_msgs/JointTrajectory.h>
 
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "compliant/runtime/arm_runtime.hpp"
-#include "compliant_control_ros/conversions.hpp"
+#include "compliant_control_ros/cartesian_input.hpp"
+#include "compliant_control_ros/goal_admission.hpp"
+#include "compliant_control_ros/state_publisher.hpp"
 
 namespace compliant::ros_bridge {
 
-// What the action server asks of the arm it serves (all called on the arm thread).
-struct FollowTrajectoryHooks {
-  // Converts and checks a goal's trajectory (joint names, header stamp, limits), as the command topic does.
-  std::function<Check(const trajectory_msgs::JointTrajectory& msg, JointTrajectory& out)> prepare;
-  // A goal is about to move (or stop) the arm: end whatever other input drives it (Cartesian control).
-  std::function<void(const char* why)> before_motion;
-  // Action feedback from the latest snapshot; false when there is none yet.
-  std::function<bool(control_msgs::FollowJointTrajectoryFeedback& feedback)> fill_feedback;
+// The arm the action serves: its objects, which all outlive the action and are used on the arm thread.
+struct FollowTrajectoryArm {
+  ArmRuntime& runtime;                // goals' trajectories and stops go here; its feedback ends them
+  const AdmissionContext& admission;  // what a goal is admitted against (admitGoal)
+  CartesianInput& cartesian;          // ended before a goal moves (or stops) the arm
+  const ArmStatePublisher& state;     // the latest snapshot, for action feedback
 };
 
 class FollowTrajectoryAction {
  public:
-  // Advertises the action under `nh` (not yet served: call start()). `default_tolerances` are the
-  // follower's, used where a goal leaves a tolerance at 0.
-  FollowTrajectoryAction(const ros::NodeHandle& nh, std::string arm_name, std::vector<std::string> joints,
-                         ArmRuntime& runtime, Tolerances default_tolerances, FollowTrajectoryHooks hooks);
+  // Advertises the action under `nh` (not yet served: call start()).
+  FollowTrajectoryAction(const ros::NodeHandle& nh, std::string arm_name, FollowTrajectoryArm arm);
   FollowTrajectoryAction(const FollowTrajectoryAction&) = delete;
   FollowTrajectoryAction& operator=(const FollowTrajectoryAction&) = delete;
 
@@ -81,8 +76,7 @@ class FollowTrajectoryAction {
 
   void onGoal(GoalHandle gh);
   void onCancel(GoalHandle gh);
-  // Goal → follower trajectory with its tolerances; fails with the reason the goal is rejected for.
-  Check prepareGoal(const control_msgs::FollowJointTrajectoryGoal& goal, JointTrajectory& out) const;
+  void reject(GoalHandle& gh, int error_code, const std::string& text);
   // Ends the active goal (no-op without one).
   void endGoal(int error_code, const std::string& text, bool succeeded);
   // The loop's verdict on the pending goal's trajectory, once the feedback has it.
@@ -93,10 +87,7 @@ class FollowTrajectoryAction {
   void promotePending();
 
   std::string name_;  // the arm, for log lines
-  std::vector<std::string> joints_;
-  ArmRuntime* runtime_;
-  Tolerances default_tolerances_;
-  FollowTrajectoryHooks hooks_;
+  FollowTrajectoryArm arm_;
   std::uint64_t collisions_seen_ = 0;  // ArmFeedback::collisions at the last onFeedback
   std::unique_ptr<ActionServer> server_;
 
