@@ -23,6 +23,39 @@ std::string joinNames(const std::vector<std::string>& names) {
   return s;
 }
 
+std::string asciiText(const std::string& text) {
+  static const struct {
+    const char* utf8;
+    const char* ascii;
+  } kSpelled[] = {{"\u2265", ">="},  {"\u2264", "<="}, {"\u00d7", "x"},  {"\u00b2", "^2"}, {"\u00b3", "^3"},
+                  {"\u2212", "-"},   {"\u2192", "->"}, {"\u00b7", "*"},  {"\u2014", "--"}, {"\u2013", "-"},
+                  {"\u2026", "..."}, {"\u00b5", "u"},  {"\u03c0", "pi"}, {"\u2260", "!="}, {"\u00b1", "+/-"}};
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      out += text[i++];
+      continue;
+    }
+    bool spelled = false;
+    for (const auto& s : kSpelled) {
+      const std::size_t len = std::char_traits<char>::length(s.utf8);
+      if (text.compare(i, len, s.utf8) == 0) {
+        out += s.ascii;
+        i += len;
+        spelled = true;
+        break;
+      }
+    }
+    if (spelled) continue;
+    out += '?';  // one '?' per UTF-8 sequence: skip its continuation bytes
+    ++i;
+    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;
+  }
+  return out;
+}
+
 Check toJointTrajectory(const trajectory_msgs::JointTrajectory& msg, const std::vector<std::string>& arm_joints,
                         double start_time, bool allow_partial, JointTrajectory& out) {
   out = JointTrajectory();
@@ -61,80 +94,6 @@ Check toJointTrajectory(const trajectory_msgs::JointTrajectory& msg, const std::
     if (!p.accelerations.empty() && p.velocities.empty()) {
       // The follower needs velocities for a quintic; JointTrajectoryController also ignores such accelerations.
       q.accelerations.clear();
-    }
-  }
-  return {};
-}
-
-Check toTolerances(const std::vector<control_msgs::JointTolerance>& in, const std::vector<std::string>& arm_joints,
-                   const Eigen::VectorXd& default_position, const Eigen::VectorXd& default_velocity, const char* field,
-                   std::vector<JointTolerance>& out) {
-  out.clear();
-  for (const auto& t : in) {
-    const int j = indexOf(arm_joints, t.name);
-    if (j < 0) return Check::fail(Check::kInvalidJoints, std::string(field) + ": unknown joint '" + t.name + "'");
-    if (!finite(t.position) || !finite(t.velocity) || !finite(t.acceleration))
-      return Check::fail(Check::kInvalidGoal, std::string(field) + " of joint '" + t.name + "': not finite");
-    auto pick = [](double ros_value, double dflt) {
-      return ros_value > 0.0 ? ros_value : ros_value < 0.0 ? 0.0 : dflt;
-    };
-    JointTolerance c;
-    c.name = t.name;
-    c.position = pick(t.position, default_position.size() > j ? default_position[j] : 0.0);
-    c.velocity = pick(t.velocity, default_velocity.size() > j ? default_velocity[j] : 0.0);
-    out.push_back(c);
-  }
-  return {};
-}
-
-double toGoalTimeTolerance(const ros::Duration& d) {
-  const double s = d.toSec();
-  return s > 0.0 ? s : s < 0.0 ? 0.0 : -1.0;
-}
-
-Check checkLimits(const JointTrajectory& t, const std::vector<std::string>& arm_joints, const InputLimits& lim) {
-  std::vector<int> index(t.joint_names.size());
-  for (std::size_t i = 0; i < t.joint_names.size(); ++i) index[i] = indexOf(arm_joints, t.joint_names[i]);
-  for (std::size_t k = 0; k < t.points.size(); ++k) {
-    const auto& p = t.points[k];
-    for (std::size_t i = 0; i < index.size() && i < p.positions.size(); ++i) {
-      const int j = index[i];
-      if (j < 0) continue;
-      const double x = p.positions[i];
-      if (!finite(x))
-        return Check::fail(Check::kInvalidGoal, "points[" + std::to_string(k) + "].positions of joint '" +
-                                                    t.joint_names[i] + "': not finite");
-      if (!lim.continuous[j] && (x < lim.lower[j] + lim.position_margin || x > lim.upper[j] - lim.position_margin)) {
-        std::ostringstream s;
-        s << "points[" << k << "].positions of joint '" << t.joint_names[i] << "': " << x << " rad beyond the limits ["
-          << lim.lower[j] << ", " << lim.upper[j] << "]";
-        if (lim.position_margin > 0.0) s << " less the margin " << lim.position_margin << " rad";
-        return Check::fail(Check::kInvalidGoal, s.str());
-      }
-      if (i < p.velocities.size() && std::abs(p.velocities[i]) > lim.max_velocity[j]) {
-        std::ostringstream s;
-        s << "points[" << k << "].velocities of joint '" << t.joint_names[i] << "': |" << p.velocities[i]
-          << "| rad/s exceeds the velocity limit " << lim.max_velocity[j] << " rad/s";
-        return Check::fail(Check::kInvalidGoal, s.str());
-      }
-    }
-    // Implied velocity between points (linear segments are what the positions alone promise).
-    if (k > 0) {
-      const auto& a = t.points[k - 1];
-      const double dt = p.time_from_start - a.time_from_start;
-      if (!(dt > 0.0)) continue;  // the follower reports non-increasing times
-      for (std::size_t i = 0; i < index.size() && i < p.positions.size() && i < a.positions.size(); ++i) {
-        const int j = index[i];
-        if (j < 0 || lim.continuous[j]) continue;
-        const double v = std::abs(p.positions[i] - a.positions[i]) / dt;
-        if (v > lim.max_velocity[j]) {
-          std::ostringstream s;
-          s << "points[" << k - 1 << "] -> points[" << k << "] of joint '" << t.joint_names[i] << "': moving "
-            << std::abs(p.positions[i] - a.positions[i]) << " rad in " << dt << " s needs " << v
-            << " rad/s, beyond the velocity limit " << lim.max_velocity[j] << " rad/s";
-          return Check::fail(Check::kInvalidGoal, s.str());
-        }
-      }
     }
   }
   return {};

@@ -18,6 +18,7 @@
 #include "compliant_control_ros/arm_tuning.hpp"
 #include "compliant_control_ros/cartesian_source.hpp"
 #include "compliant_control_ros/conversions.hpp"
+#include "compliant_control_ros/goal_admission.hpp"
 #include "compliant_control_ros/log_throttle.hpp"
 #include "compliant_control_ros/snapshot.hpp"
 #include "support/allocation_counter.hpp"
@@ -114,6 +115,14 @@ TEST(RefusalThrottle, AlternatingReasonsAreThrottledPerClassWithACount) {
                    suppressed))
       ++flood;
   EXPECT_LE(flood, 5);
+}
+
+// ROS logs are ASCII: the library's symbols are spelled out, anything else becomes one '?' per character.
+TEST(RosConversions, AsciiTextSpellsTheLibrarySymbolsAndMarksTheRest) {
+  EXPECT_EQ(asciiText("expected \u2265 0, \u2264 1, 3 \u00d7 4, rad/s\u00b2, \u2212x"),
+            "expected >= 0, <= 1, 3 x 4, rad/s^2, -x");
+  EXPECT_EQ(asciiText("caf\u00e9 \u4e2d!"), "caf? ?!");
+  EXPECT_EQ(asciiText("plain"), "plain");
 }
 
 TEST(RosConversions, TrajectoryNamesChecked) {

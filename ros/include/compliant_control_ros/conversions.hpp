@@ -1,10 +1,8 @@
-// ROS messages ↔ the core's types, with the checks that belong to the ROS side: joint names against the
-// arm's, header stamps against the loop clock, message shapes and frames. Everything the trajectory layer
-// validates itself (times increasing, finite values, URDF limits) is left to TrajectoryFollower::prepare(),
-// whose reason is reported verbatim. Non-real-time.
+// ROS messages ↔ the core's types, with the checks a conversion needs: joint names against the arm's,
+// message shapes and frames, a setpoint's limits. What else admits a trajectory or a goal (limits, header
+// stamps, tolerances, the follower's own validation) is goal_admission's. Non-real-time.
 #pragma once
 
-#include <control_msgs/JointTolerance.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <trajectory_msgs/JointTrajectory.h>
 #include <trajectory_msgs/JointTrajectoryPoint.h>
@@ -43,21 +41,6 @@ struct Check {
 Check toJointTrajectory(const trajectory_msgs::JointTrajectory& msg, const std::vector<std::string>& arm_joints,
                         double start_time, bool allow_partial, JointTrajectory& out);
 
-// FollowJointTrajectory tolerances → the follower's: a positive value sets the bound, 0 keeps the server's
-// default (from `defaults`, follower order), −1 (any negative value) switches that check off.
-Check toTolerances(const std::vector<control_msgs::JointTolerance>& in, const std::vector<std::string>& arm_joints,
-                   const Eigen::VectorXd& default_position, const Eigen::VectorXd& default_velocity, const char* field,
-                   std::vector<JointTolerance>& out);
-
-// FollowJointTrajectoryGoal::goal_time_tolerance -> JointTrajectory::goal_time_tolerance [s], as the JTC's
-// updateSegmentTolerances: > 0 sets it, 0 keeps the node's default (-1: "use the follower's"), < 0 means
-// no grace time at all (0: a joint not within its goal tolerance at the last point's time aborts the goal).
-double toGoalTimeTolerance(const ros::Duration& goal_time_tolerance);
-
-// Checks a converted trajectory against the ROS-side limits (margin inside the position limits, tuned
-// velocity limits). Unnamed joints are not checked.
-Check checkLimits(const JointTrajectory& t, const std::vector<std::string>& arm_joints, const InputLimits& limits);
-
 // A streamed JointTrajectoryPoint (no joint names: n positions in the arm's joint order, optional n
 // velocities) → StreamSetpoint (already sized n). Checks shape, finiteness, position and velocity limits,
 // time_from_start ≥ 0.
@@ -72,5 +55,10 @@ Check toBasePose(const geometry_msgs::PoseStamped& msg, const std::string& base_
 
 // Comma-separated list for messages: "a, b, c".
 std::string joinNames(const std::vector<std::string>& names);
+
+// `text` with the non-ASCII symbols of the library's messages spelled in ASCII (≥ → ">=", ≤ → "<=",
+// × → "x", ² → "^2", ...; anything else non-ASCII → '?'): /rosout and the console show only ASCII, while the
+// library's reasons (and the action results, which keep them verbatim) may use the symbols.
+std::string asciiText(const std::string& text);
 
 }  // namespace compliant::ros_bridge
