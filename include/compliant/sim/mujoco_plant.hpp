@@ -256,6 +256,10 @@ class MujocoPlant final : public HardwareInterface {
   void frictionStep(PlantArm& a, std::size_t j, double theta, double v);  // stiction model
   void elasticSubstep(PlantArm& a);                                       // elastic_joints: rotors + springs
   void sampleSensors();  // encoder + velocity filter at the end of a period
+  // The physics of one period: `steps` substeps of h [s], the friction and the link torque they applied.
+  void integratePeriod(int steps, double h);
+  // Every joint stuck at rest, its bristle relaxed and damped for the inertia at this configuration (reset).
+  void resetFriction();
 
   PlantOptions options_;
   mjModel* model_ = nullptr;
