@@ -3,6 +3,7 @@
 // joint physics plant_joint_physics.cpp, the sensors plant_sensors.cpp, the model draws plant_model_edits.cpp.
 #include "compliant/sim/mujoco_plant.hpp"
 
+#include "mujoco_messages.hpp"
 #include "plant_binding.hpp"
 #include "plant_model_edits.hpp"
 
@@ -15,6 +16,9 @@ namespace compliant {
 
 MujocoPlant::MujocoPlant(const PlantOptions& options, std::vector<ArmDescription> arms)
     : options_(options), descriptions_(std::move(arms)), rng_(options.seed), loop_rng_(options.seed ^ 0x9e3779b9u) {
+  installMujocoMessageHandlers();  // before anything MuJoCo could warn about
+  messages_ = std::make_unique<MujocoMessages>();
+  const MujocoMessageScope scope(messages_.get());
   char error[1000] = "";
   const std::string path = plantModelPath(options_);
   model_ = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
@@ -103,6 +107,7 @@ int MujocoPlant::siteId(const std::string& name) const {
 }
 
 void MujocoPlant::reset(const std::string& key, const std::vector<Eigen::VectorXd>& q) {
+  const MujocoMessageScope scope(messages_.get());
   const int k = key.empty() ? -1 : mj_name2id(model_, mjOBJ_KEY, key.c_str());
   if (!key.empty() && k < 0) throw SimError("MJCF has no keyframe '" + key + "'");
   if (k >= 0) {
@@ -158,11 +163,13 @@ void MujocoPlant::reset(const std::string& key, const std::vector<Eigen::VectorX
   noise_.reset();
   loop_rng_.seed(options_.seed ^ 0x9e3779b9u);
   unit_.reset();
+  diverged_ = false;
 }
 
 void MujocoPlant::offsetBody(int b, const Eigen::Vector3d& offset) {
   if (b < 0 || b >= model_->nbody) return;
   for (int k = 0; k < 3; ++k) model_->body_pos[3 * b + k] = body_pos0_[3 * b + k] + offset[k];
+  const MujocoMessageScope scope(messages_.get());
   mj_forward(model_, data_);
 }
 
@@ -188,6 +195,8 @@ bool MujocoPlant::write(const std::vector<Eigen::VectorXd>& torques) {
 }
 
 void MujocoPlant::advance(double dt) {
+  if (diverged_) throw SimError(divergence_);
+  const MujocoMessageScope scope(messages_.get());
   // The plant steps in whole control periods; dt other than the configured period is rounded to substeps.
   const int steps = std::max(1, static_cast<int>(std::lround(dt / nominal_timestep_)));
   double h = nominal_timestep_;
@@ -205,7 +214,13 @@ void MujocoPlant::advance(double dt) {
     if (options_.load_friction > 0.0) a.tau_load = a.tau_link.cwiseAbs();
     a.tau_link.setZero();
   }
-  integratePeriod(steps, h);
+  try {
+    integratePeriod(steps, h);
+  } catch (const SimError& e) {  // a divergence, or a MuJoCo error: this mjData is spoilt until reset()
+    diverged_ = true;
+    divergence_ = e.what();
+    throw;
+  }
   last_period_ = steps * h;
   sampleSensors();
 }
@@ -247,12 +262,6 @@ Eigen::Matrix3d MujocoPlant::siteRotation(int site) const {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) R(r, c) = data_->site_xmat[9 * site + 3 * r + c];
   return R;
-}
-
-std::uint64_t MujocoPlant::warnings() const {
-  std::uint64_t n = 0;
-  for (int i = 0; i < mjNWARNING; ++i) n += static_cast<std::uint64_t>(data_->warning[i].number);
-  return n;
 }
 
 }  // namespace compliant

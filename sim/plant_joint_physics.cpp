@@ -111,7 +111,9 @@ void MujocoPlant::substep() {
       data_->qfrc_applied[d] = -(f - c * v);
     }
   }
+  const double step_start = data_->time;  // MuJoCo's own reset after a bad qacc sets it back to 0
   mj_step(model_, data_);
+  checkDivergence(step_start);
 }
 
 // `steps` substeps of length h [s]; per substep the friction applied and, on a rigid plant, the link torque

@@ -32,7 +32,7 @@ void MujocoPlant::sampleSensors() {
 }
 
 bool MujocoPlant::read(std::vector<JointState>& states) {
-  if (states.size() != arms_.size()) return false;
+  if (diverged_ || states.size() != arms_.size()) return false;  // never a diverged state
   for (std::size_t i = 0; i < arms_.size(); ++i) {
     const PlantArm& a = arms_[i];
     JointState& s = states[i];

@@ -30,6 +30,9 @@ compliant_add_test(test_plant_flexible
 compliant_add_test(test_plant_realistic
   SOURCES test_plant_realistic.cpp
   DEPS compliant::sim LABELS unit)
+compliant_add_test(test_plant_divergence
+  SOURCES test_plant_divergence.cpp
+  DEPS compliant::sim LABELS unit)
 compliant_add_test(test_velocity_limits
   SOURCES test_velocity_limits.cpp test_limits_scenario.cpp
   DEPS compliant::sim LABELS unit)

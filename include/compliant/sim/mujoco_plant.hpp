@@ -47,6 +47,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -194,6 +195,14 @@ struct PlantArm {
   Eigen::VectorXd rotor_q, rotor_dq;        // elastic_joints: rotor angle [rad] and velocity [rad/s] (n)
 };
 
+struct MujocoMessages;  // sim/mujoco_messages.hpp
+
+// Divergence: after every MuJoCo step the plant checks MuJoCo's bad-state counters (mjWARN_BADQPOS / BADQVEL /
+// BADQACC, after which MuJoCo 2.2 resets its state and steps on) and each arm joint's angle (finite) and speed
+// (|q̇| ≤ 100 rad/s, link and rotor). A diverged plant throws SimError from advance() naming the cause (the
+// warning or the joint and value, the time, the largest external force), refuses read() and keeps throwing
+// until reset(). MuJoCo's warnings come to the plant (warnings(), lastWarning()) and its errors are SimErrors:
+// nothing is written to MUJOCO_LOG.TXT or printed.
 class MujocoPlant final : public HardwareInterface {
  public:
   // ---- Non-real-time ----
@@ -245,7 +254,8 @@ class MujocoPlant final : public HardwareInterface {
   const PlantOptions& options() const { return options_; }
   std::uint64_t lostCycles() const { return lost_cycles_; }  // commands that never arrived
   double lastPeriod() const { return last_period_; }         // [s] length of the last advance()
-  std::uint64_t warnings() const;  // MuJoCo warnings raised so far (instability, bad qacc, …)
+  std::uint64_t warnings() const;   // MuJoCo warnings raised so far (instability, bad qacc, …)
+  const char* lastWarning() const;  // the text of MuJoCo's last warning to this plant ("" if none)
 
  private:
   void substep();
@@ -260,6 +270,10 @@ class MujocoPlant final : public HardwareInterface {
   void integratePeriod(int steps, double h);
   // Every joint stuck at rest, its bristle relaxed and damped for the inertia at this configuration (reset).
   void resetFriction();
+  // Divergence (above) after the step that began at `step_start` [s]: throws SimError (allocates only then).
+  void checkDivergence(double step_start) const;
+  [[noreturn]] void throwDivergence(double step_start, int warning, int arm, std::size_t joint, double value,
+                                    bool rotor = false) const;
 
   PlantOptions options_;
   mjModel* model_ = nullptr;
@@ -277,7 +291,10 @@ class MujocoPlant final : public HardwareInterface {
   double nominal_timestep_ = 0.001;  // [s] control_period / substeps
   double last_period_ = 0.0;         // [s]
   std::uint64_t lost_cycles_ = 0;
-  bool sensors_sampled_ = false;  // encoder / filter state valid (after reset)
+  bool sensors_sampled_ = false;              // encoder / filter state valid (after reset)
+  std::unique_ptr<MujocoMessages> messages_;  // MuJoCo's warnings to this plant
+  bool diverged_ = false;                     // since the last reset(): advance() throws, read() refuses
+  std::string divergence_;                    // the SimError's message
 };
 
 // Default per-joint friction of a Gen3 arm (7 joints), gen3_parameters.md §3.3 ([MKT] code defaults).
