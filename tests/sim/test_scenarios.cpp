@@ -77,30 +77,30 @@ void expectHandIsThePredictedSpring(const RunReport& r) {
   EXPECT_LE(r.value("tool_peak_deviation_mm"), 1.6 * r.value("expected_tool_deviation_mm"));
 }
 
-// elbow_push once for both tests below.
-const RunReport& elbowPush() {
-  static const RunReport r = run("elbow_push");
-  return r;
-}
-
-TEST(Scenario, ElbowPushReturns) {
-  const RunReport& r = elbowPush();
-  EXPECT_GT(r.value("elbow_peak_displacement_mm"), 10.0);  // the elbow yields
-  expectArmReturns(r);
-}
-
-// Issue 4 asks for <= 5 mm at the tool. With the paper's combined gains that is not reachable: the share of
-// a 20 N elbow push that the swivel axis passes to the wrist (10.8 N) meets only the 1000 N/m task spring,
-// 11.7 mm statically (expected_tool_deviation_mm), 1.5 x that at the peak of a step push because of the
-// slow self-motion mode (linear model 17.6 mm); the analysis is in scenarios/elbow_push.yaml. The targets
-// here follow from it: the hand behaves as the predicted spring (peak within 1.6 x the static value, and
-// <= 20 mm), and the elbow moves at least 2.5 x as far as the hand.
-TEST(Scenario, ElbowPushHandHolds) {
-  const RunReport& r = elbowPush();
-  EXPECT_NEAR(r.value("expected_tool_deviation_mm"), 11.7, 0.5);  // the spring these gains make
-  expectHandIsThePredictedSpring(r);
-  EXPECT_LE(r.value("tool_peak_deviation_mm"), 20.0);
-  EXPECT_GE(r.value("elbow_peak_displacement_mm"), 2.5 * r.value("tool_peak_deviation_mm"));
+// elbow_push, run once for both properties: ctest runs every TEST in its own process (gtest_discover_tests),
+// so a cache shared by two TESTs ran the scenario twice.
+//
+// The arm returns and the elbow yields. And the hand holds: issue 4 asks for <= 5 mm at the tool. With the
+// paper's combined gains that is not reachable: the share of a 20 N elbow push that the swivel axis passes to
+// the wrist (10.8 N) meets only the 1000 N/m task spring, 11.7 mm statically (expected_tool_deviation_mm),
+// 1.5 x that at the peak of a step push because of the slow self-motion mode (linear model 17.6 mm); the
+// analysis is in scenarios/elbow_push.yaml. The targets here follow from it: the hand behaves as the
+// predicted spring (peak within 1.6 x the static value, and <= 20 mm), and the elbow moves at least 2.5 x as
+// far as the hand.
+TEST(Scenario, ElbowPushReturnsAndHandHolds) {
+  const RunReport r = run("elbow_push");
+  {
+    SCOPED_TRACE("returns");
+    EXPECT_GT(r.value("elbow_peak_displacement_mm"), 10.0);  // the elbow yields
+    expectArmReturns(r);
+  }
+  {
+    SCOPED_TRACE("hand holds");
+    EXPECT_NEAR(r.value("expected_tool_deviation_mm"), 11.7, 0.5);  // the spring these gains make
+    expectHandIsThePredictedSpring(r);
+    EXPECT_LE(r.value("tool_peak_deviation_mm"), 20.0);
+    EXPECT_GE(r.value("elbow_peak_displacement_mm"), 2.5 * r.value("tool_peak_deviation_mm"));
+  }
 }
 
 // The <= 5 mm target with a 4 x stiffer task translation (scenarios/elbow_push_stiff_hand.yaml), the
