@@ -34,9 +34,9 @@ void onWarning(const char* msg) {
 
 void installMujocoMessageHandlers() {
   static std::once_flag once;
-  std::call_once(once, [] {
-    mju_user_warning = onWarning;
-    mju_user_error = onError;
+  std::call_once(once, [] {  // an application's own handlers, set before the first plant, stay
+    if (mju_user_warning == nullptr) mju_user_warning = onWarning;
+    if (mju_user_error == nullptr) mju_user_error = onError;
   });
 }
 

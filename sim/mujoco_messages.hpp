@@ -19,7 +19,8 @@ struct MujocoMessages {
   char last[256] = "";         // the last one, truncated
 };
 
-// Installs the handlers once (thread-safe, idempotent). Called before the plant first touches MuJoCo.
+// Installs the handlers once (thread-safe, idempotent), where the application has set none. Called before the
+// plant first touches MuJoCo.
 void installMujocoMessageHandlers();
 
 // Warnings raised on threads without a sink (MuJoCo called outside a plant, e.g. by the renderer): counted.
