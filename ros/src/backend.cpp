@@ -57,10 +57,20 @@ class SimBackend final : public HardwareInterface {
         for (int k = 0; k < 3; ++k) plant_.data()->xfrc_applied[6 * p.body + 3 + k] += p.torque[k];
       }
     }
-    plant_.advance(dt);
+    // A diverged simulation throws (MujocoPlant::advance): here that would end the loop thread, and the node
+    // with it. Caught, the plant refuses every later read(), so the loop stops as on any lost hardware
+    // (StopReason::kHardwareRead after max_consecutive_read_failures) and the node reports it; the cause is
+    // logged once.
+    try {
+      plant_.advance(dt);
+    } catch (const SimError& e) {
+      if (!diverged_) ROS_ERROR("sim backend: %s; the control loop stops", e.what());
+      diverged_ = true;
+    }
   }
 
  private:
+  bool diverged_ = false;  // loop thread only
   struct Push {
     int body = -1;  // MJCF body id; -1: no push
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();

@@ -48,7 +48,9 @@ class HardwareInterface {
   // Time on the hardware's clock [s]; non-decreasing.
   virtual double time() const = 0;
   // Lets the plant move on by dt [s] under the last command (simulated plants integrate their physics;
-  // a real robot normally does nothing here).
+  // a real robot normally does nothing here). The one exception to "no exception": a simulated plant whose
+  // physics diverged throws its SimError here (ControlLoop::run passes it to its caller; a wall-clock backend
+  // catches it, and the plant's read() then fails, so the loop stops as on lost hardware).
   virtual void advance(double dt) = 0;
 };
 
