@@ -1,31 +1,33 @@
 // CompliantController: the law of Mitchell et al. 2025 for one arm,
-//     τ = τ_q + τ_x + τ̂f + g                     (the paper's τ_m = τ_q + τ_x − τ̂f + g, sign of τ̂f flipped)
-//     τ_q = −K_q (q_fb − q* [− K_s⁻¹ g]) − D_q (q̇_fb − q̇*)
-//     τ_x = J(q_fb)ᵀ (−K_x e(FK(q_fb), FK(q*)) − D_x (J(q_fb) q̇_fb − J(q*) q̇*))   (J(q_fb) q̇* instead of
-//           J(q*) q̇* with desired_tip_velocity = feedback_jacobian, as the paper's code does)
+//     τ = τ_q + τ_x + τ̂f + g [+ τ_ff]          (the paper's τ_m = τ_q + τ_x − τ̂f + g, sign of τ̂f flipped)
+//     τ_q = −K_q (q_fb ⊖ q* [− K_s⁻¹ g]) − clamp(D_q,used (q̇_fb − q̇*), ±max_joint_damping_torque)
+//           D_q,used = max(D_q, 2 ζ_min √(K_q B))   (min_damping_ratio, on by default; ⊖: the short way on
+//           continuous joints)
+//     τ_x = J(q_fb)ᵀ (sat(−K_x e(FK(q_fb), FK(q*))) − clamp(D_x (J(q_fb) q̇_fb − J(q*) q̇*), ±max_task_damping_wrench))
+//           (J(q_fb) q̇* instead of J(q*) q̇* with desired_tip_velocity = feedback_jacobian, as the paper's code
+//           does; sat: the spring wrench cut to the power and force limits, off by default)
 // with q_fb the friction observer's nominal motor state (or the measured state), all n joints controlled,
 // the gains in force ramped towards any new target (GainSchedule), and every command passed through
-// saturation, a rate limit and a finite check.
+// saturation, a rate limit and a finite check. The law's terms are declared below, next to law().
 //
-// One cycle (update) in order (cycle_order = ours, the default):
-//   1. validate the inputs; on a fault output the safe command g(q) − D·q̇ and restart later
-//   2. integrate the nominal motor over the last period with the torque actually applied then, and
-//      compute τ̂f from θn − θ with the gains that were in force over that period
-//   3. advance the gain ramp: the gains of this cycle's command
-//   4. evaluate the kinematics the plan (fixed at construction) asks for: q_fb, q*, gravity
-//   5. τ_q, τ_x (optionally τ_q projected into the task null space), sum with τ̂f and g
-//   6. finite check → saturate → rate limit; remember the applied motor torque for step 2
-// With cycle_order = paper_code (the paper's published code, ControllerOptions) step 2 moves into step 5:
-// the law is evaluated at the previous nominal state θn,prev, then the nominal motor is integrated with
-// that law's unsaturated τ_q + τ_x + g, then τ̂f is taken at the updated θn with this cycle's gains, then
-// the sum and step 6 as above.
+// One cycle, update(), is a list of stages (controller_cycle.cpp), each checking its own option and handing
+// the next what it found in a local Cycle (cycle_order = ours, the default):
+//   1. admitInputs: validate; on a fault output the safe command g(q) − D·q̇ and restart later
+//   2. observe: estimateMotorState (θ, θ̇ the observer sees), frictionCompensation (integrate the nominal
+//      motor over the last period with the torque actually applied then; τ̂f from θn − θ with the gains
+//      that were in force over that period), monitorCollision (r, F̂, the latch; collision.enabled)
+//   3. advanceGains: the gains of this cycle's command (the ramp bounded by the stiffening power and tank)
+//   4. law (controller_law.cpp): the kinematics the plan (fixed at construction) asks for, then τ_q, τ_x,
+//      τ_ff — or, from the cycle a collision latches stop, float or retract, the reaction instead
+//      (τ_q = the hold or damping torque, τ_x = 0, g at the measured q, τ̂f kept)
+//   5. sumCommand: τ = τ_q + τ_x + τ̂f + τ_ff + g
+//   6. limitMotion (controller_guards.cpp): joint velocity limiting, the tool speed limit
+//   7. finishCycle: finite check → saturate → rate limit; remember the applied motor torque for step 2
+// With cycle_order = paper_code (the paper's published code) paperCodeCycle() runs the same stages in the
+// paper's order: the law at the previous nominal state θn,prev, then the nominal motor integrated with that
+// law's unsaturated τ_q + τ_x + g, then τ̂f at the updated θn with this cycle's gains, then 5-7.
 // The observer's period (integration, window integral, motor-velocity estimate) is the measured dt, or
 // nominal_period with fixed_period.
-//
-// With collision.enabled (collision_options.hpp) a step 2b runs after the friction observer: the momentum
-// observer at the measured q, q̇, τ_J, F̂ from the Jacobian at the measured q (taken on the gravity pass at q,
-// which step 4 then reuses), and the detector. From the cycle that latches, stop or float replace steps 4-5
-// by the reaction (τ_q = the hold or damping torque, τ_x = 0, g at the measured q, τ̂f kept); step 6 as ever.
 // resetCollision() fades the reaction out while the law's gains ramp up from zero (GainSchedule).
 #pragma once
 
@@ -142,7 +144,8 @@ class CompliantController {
   };
   static CyclePlan makePlan(const ControllerOptions& options);
 
-  // started/stop/fault transitions; what start() and the observer do depends on it.
+  // started/stop/fault transitions; what start() does depends on it. start() sets kStarting, admitInputs
+  // (the one place a cycle enters kRunning) turns it into Cycle::fresh, safeCommand sets kFaulted.
   enum class Phase {
     kStopped,   // constructed or stop(): the next start primes the rate limiter from gravity compensation
     kFaulted,   // after a safe command: restart from the measurement, the limiter continues from that command
@@ -150,27 +153,68 @@ class CompliantController {
     kRunning,   // the nominal motor is integrated every cycle
   };
 
+  // What one stage of a cycle hands to the next: a local of update(), never kept across cycles.
+  struct Cycle {
+    double dt = 0.0;                  // the measured period [s]
+    double dt_observer = 0.0;         // the observer's period: dt, or nominal_period with fixed_period [s]
+    bool fresh = false;               // the nominal state was just (re)set: no last period to integrate over
+    bool gravity_at_q_ready = false;  // kin_gravity_ holds g at the measured q (the collision stage's pass)
+    bool react = false;               // a collision reaction replaces the law this cycle
+    bool task_active = false;         // the task term runs (its gains, or those ramped to, are not zero)
+    bool desired_jacobian = false;    // ẋ* = J(q*) q̇*: the pass at q* computes J
+    double damping_power = 0.0;       // what the law's damping dissipates this cycle [W], for the energy tank
+  };
+
+  // ---- The stages of a cycle (controller_cycle.cpp), in the order of update() ----
+  const ControlOutput& paperCodeCycle(const JointState& state, const JointTarget& target, double dt);
+  bool admitInputs(const JointState& state, const JointTarget& target, double dt, Cycle& c);
   bool inputsValid(const JointState& state, const JointTarget& target, double dt);
-  void motorAngle(const JointState& state, double dt);
-  void frictionCompensation(const GainSet& gains, double dt);
-  void evaluateKinematics(const JointState& state, const JointTarget& target, const Eigen::VectorXd& q_fb,
-                          bool task_active, bool desired_jacobian);
-  void jointImpedance(const GainSet& gains, const Eigen::VectorXd& q_fb, const Eigen::VectorXd& dq_fb,
-                      const JointTarget& target, const Eigen::VectorXd& gravity);
-  void taskImpedance(const GainSet& gains, const Eigen::VectorXd& dq_fb, const JointTarget& target,
-                     bool desired_jacobian);
-  void projectIntoNullSpace();
-  void monitorCollision(const JointState& state, const JointTarget& target, double dt, bool fresh);
-  void reaction(const JointState& state, const Eigen::VectorXd& q_fb, const Eigen::VectorXd& dq_fb);
-  void limitVelocity(const JointState& state);
-  void limitToolSpeed(const JointState& state);
-  void feedforward(const GainSet& gains, const JointTarget& target);
+  // θ, θ̇ the observer sees (motor_q_, motor_dq_): the measured q, q̇, or q + K_s⁻¹τ_J and its rate
+  // (motor_angle_from_torque); reads the torque sensor into tau_link_.
+  void estimateMotorState(const JointState& state, double dt);
+  // τ̂f (observer_enabled), integrating the nominal motor with motor_torque_ first when `integrate`.
+  void frictionCompensation(const GainSet& gains, double dt, bool integrate);
+  void monitorCollision(const JointState& state, const JointTarget& target, Cycle& c);
   void advanceGains(double dt);
+  void reaction(const JointState& state, const Cycle& c);
+  void sumCommand();
+  const ControlOutput& finishCycle(const JointState& state, const Cycle& c);
+  void sendThroughLimiter(double dt);  // saturate → rate limit, then remember u_prev for the observer
+  void safeCommand(const JointState& state, bool state_usable, double dt);
+
+  // ---- The law (controller_law.cpp): the equations at the top of this file, at q_fb with the gains in force ----
+  //   law:                  τ_q [projected] + τ_x + τ_ff, with the gains' damping or the designed one
+  //   jointImpedance:       τ_q = −K_q (q_fb ⊖ q* [− K_s⁻¹g]) − clamp(max(D_q, 2ζ_min√(K_q B)) (q̇_fb − q̇*))
+  //   projectIntoNullSpace: τ_q ← (I − Jᵀ(JJᵀ + λ²I)⁻¹J) τ_q                  (null_space_projection)
+  //   taskImpedance:        τ_x = Jᵀ (sat(−K_x e) − clamp(D_x (J q̇_fb − ẋ*)))  (0 unless the task term runs)
+  //   feedforward:          τ_ff = s_ff ((M(q*) + B) q̈* + C(q*, q̇*) q̇*)       (feedforward_scale > 0)
+  void law(const JointState& state, const JointTarget& target, Cycle& c);
+  // Which terms run (c.task_active, c.desired_jacobian), then the passes the plan asks for: q_fb, q*, g.
+  void evaluateKinematics(const JointState& state, const JointTarget& target, Cycle& c);
+  void jointImpedance(const GainSet& gains, const JointTarget& target, Cycle& c);
+  void projectIntoNullSpace();
+  void taskImpedance(const GainSet& gains, const JointTarget& target, Cycle& c);
+  void feedforward(const GainSet& gains, const JointTarget& target);
+
+  // ---- The guards after the law (controller_guards.cpp) ----
+  void limitMotion(const JointState& state, const Cycle& c);
+  void limitVelocity(const JointState& state);
+  void limitToolSpeed(const JointState& state, bool react);
+
+  // q_fb, q̇_fb: the nominal motor state θn, θ̇n (plan_.nominal_feedback) or the motor state estimated.
+  const Eigen::VectorXd& feedbackPosition() const {
+    return plan_.nominal_feedback ? observer_.nominalPosition() : motor_q_;
+  }
+  const Eigen::VectorXd& feedbackVelocity() const {
+    return plan_.nominal_feedback ? observer_.nominalVelocity() : motor_dq_;
+  }
+  // The share of g the motor receives from this controller's command (gravity_scale when it adds g).
+  double motorGravityScale() const {
+    return options_.gravity_source == GravitySource::kController ? schedule_.active().gravity_scale : 1.0;
+  }
   bool feedforwardInUse() const {
     return schedule_.active().feedforward_scale > 0.0 || schedule_.target().feedforward_scale > 0.0;
   }
-  void finish(double dt);
-  void safeCommand(const JointState& state, bool state_usable, double dt);
 
   const RobotModel* model_;
   ControllerOptions options_;
@@ -195,9 +239,7 @@ class CompliantController {
   GainSet designed_gains_;                       // the gains in force with the designed damping
   DynamicsData dynamics_desired_;                // M(q*), C(q*, q̇*)q̇* for the feed-forward
   EnergyTank tank_;                              // options_.limits.energy_tank_capacity
-  double damping_power_ = 0.0;                   // what the law's damping dissipates this cycle [W]
   GainSet resume_gains_;                         // what resetCollision() ramps back to (preallocated)
-  bool gravity_at_q_ready_ = false;              // kin_gravity_ holds g at this cycle's measured q
   double time_ = 0.0;                            // [s]
   ControlOutput out_;
   Phase phase_ = Phase::kStopped;
