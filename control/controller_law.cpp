@@ -12,14 +12,10 @@ namespace compliant {
 void CompliantController::law(const JointState& state, const JointTarget& target, Cycle& c) {
   const GainSet& gains = schedule_.active();
   evaluateKinematics(state, target, c);  // also decides whether the task term runs
-  // The damping from ratios and the inertia at q_fb (options.damping_design), else the gains' own.
-  if (damping_design_) {
-    damping_design_->apply(gains, feedbackPosition(), kin_fb_.jacobian(), c.task_active, c.dt, designed_gains_);
-  }
-  const GainSet& damped = damping_design_ ? designed_gains_ : gains;
-  jointImpedance(damped, target, c);                           // τ_q
-  if (options_.null_space_projection) projectIntoNullSpace();  // τ_q off the tip
-  taskImpedance(damped, target, c);                            // τ_x
+  const GainSet& damped = designDamping(gains, c);
+  jointImpedance(damped, target, c);  // τ_q
+  projectIntoNullSpace();             // τ_q off the tip
+  taskImpedance(damped, target, c);   // τ_x
   // After resetCollision(): the reaction fading out while the gains ramp up (CollisionMonitor).
   if (collision_ && collision_->resuming())
     out_.tau_joint += collision_->weight() * collision_->reactionTorque(feedbackPosition(), feedbackVelocity());
@@ -66,6 +62,13 @@ void CompliantController::evaluateKinematics(const JointState& state, const Join
   }
 }
 
+const GainSet& CompliantController::designDamping(const GainSet& gains, const Cycle& c) {
+  // The damping from ratios and the inertia at q_fb (options.damping_design), else the gains' own.
+  if (!damping_design_) return gains;
+  damping_design_->apply(gains, feedbackPosition(), kin_fb_.jacobian(), c.task_active, c.dt, designed_gains_);
+  return designed_gains_;
+}
+
 void CompliantController::jointImpedance(const GainSet& gains, const JointTarget& target, Cycle& c) {
   const Eigen::VectorXd& q_fb = feedbackPosition();
   const Eigen::VectorXd& dq_fb = feedbackVelocity();
@@ -86,6 +89,7 @@ void CompliantController::jointImpedance(const GainSet& gains, const JointTarget
 }
 
 void CompliantController::projectIntoNullSpace() {
+  if (!options_.null_space_projection) return;
   // τ_q ← (I − Jᵀ (J Jᵀ + λ²I)⁻¹ J) τ_q: the joint term no longer pushes the tip.
   const Jacobian& J = kin_fb_.jacobian();
   const double lambda = options_.null_space_regularization;

@@ -6,7 +6,9 @@
 //     τ_x = J(q_fb)ᵀ (sat(−K_x e(FK(q_fb), FK(q*))) − clamp(D_x (J(q_fb) q̇_fb − J(q*) q̇*), ±max_task_damping_wrench))
 //           (J(q_fb) q̇* instead of J(q*) q̇* with desired_tip_velocity = feedback_jacobian, as the paper's code
 //           does; sat: the spring wrench cut to the power and force limits, off by default)
-// with q_fb the friction observer's nominal motor state (or the measured state), all n joints controlled,
+//     τ_ff = s_ff ((M(q*) + B) q̈* + C(q*, q̇*) q̇*)   (GainSet::feedforward_scale s_ff, 0 by default)
+// and D_q, D_x the gains' own or, with damping_design, designed from damping ratios (the floor still holds),
+// q_fb the friction observer's nominal motor state (or the measured state), all n joints controlled,
 // the gains in force ramped towards any new target (GainSchedule), and every command passed through
 // saturation, a rate limit and a finite check. The law's terms are declared below, next to law().
 //
@@ -191,6 +193,8 @@ class CompliantController {
   void law(const JointState& state, const JointTarget& target, Cycle& c);
   // Which terms run (c.task_active, c.desired_jacobian), then the passes the plan asks for: q_fb, q*, g.
   void evaluateKinematics(const JointState& state, const JointTarget& target, Cycle& c);
+  // The gains with the damping designed from ratios at q_fb (damping_design), else `gains` itself.
+  const GainSet& designDamping(const GainSet& gains, const Cycle& c);
   void jointImpedance(const GainSet& gains, const JointTarget& target, Cycle& c);
   void projectIntoNullSpace();
   void taskImpedance(const GainSet& gains, const JointTarget& target, Cycle& c);
