@@ -1,5 +1,9 @@
 compliant_add_library(runtime
   SOURCES
+    arm_channels.cpp
+    arm_collision.cpp
+    arm_hand_back.cpp
+    arm_initial_state.cpp
     arm_runtime.cpp
     control_loop.cpp
     fault_log.cpp

@@ -266,14 +266,44 @@ class ArmRuntime {
   double lastControllerSeconds() const { return controller_seconds_; }
 
  private:
+  // What the loop takes from the channels in one cycle: at most one command of each kind.
+  enum class CommandKind : int { kTrajectory, kSetpoint, kStop, kGains, kBlend, kCollisionReset, kContactScale };
+  static constexpr int kCommandKinds = 7;
+  struct PendingCommand {
+    std::uint64_t seq;
+    CommandKind kind;
+  };
+
+  // ---- Channels, loop side (arm_channels.cpp) ----
+  // Returns last cycle's trajectory buffer to the pool, takes the newest ready trajectory (older ones taken
+  // with it are superseded) and fetches every mailbox holding something new — trajectories and setpoints
+  // only when !motion_waits. Writes them into `out` in sequence order; returns how many.
+  int takePending(bool motion_waits, PendingCommand (&out)[kCommandKinds]);
+
+  // ---- The cycle (arm_runtime.cpp) ----
   void applyCommands(const JointState& state, double t);
+  // desired_ for this cycle: from the reference source, the hand-back stop or the follower (sampled, checked).
+  void updateDesired(const JointState& state, double t);
   void noteMotion(CommandStatus s);
+  void holdWithFollower(const Eigen::VectorXd& q, double t);
+
+  // ---- Reference source and hand-back (arm_hand_back.cpp) ----
   void adoptSource(const JointState& state, double t);
   void handBack(const JointState& state, double t);
+  // Writes the hand-back stop at loop time t into desired_; true once the stop has come to rest.
+  bool sampleHandBack(double t);
+
+  // ---- Collision ownership (arm_collision.cpp) ----
+  // After the controller's update: latches a new event (and, if it takes the arm, onCollision), and drops a
+  // collision's goal abort once the follower runs a later goal.
+  void trackCollision(const JointState& state, double t, const ControlOutput& out);
   void onCollision(const JointState& state, double t, const CollisionEvent& event);
   // While a collision with a reaction is latched: refuses a motion command (kRejectedInvalid, with a reason).
   bool refuseMotionWhileCollided(const char* what);
-  void holdWithFollower(const Eigen::VectorXd& q, double t);
+  // A collision reset reached the loop: the controller clears its latch, the arm holds where it is.
+  void applyCollisionReset(const JointState& state, double t, double ramp_time);
+
+  // ---- Initial state (arm_initial_state.cpp) ----
   // False, with the reason in why[size], when q may not be the initial desired position.
   bool initialPositionAcceptable(const Eigen::Ref<const Eigen::VectorXd>& q, char* why, std::size_t size) const;
 
