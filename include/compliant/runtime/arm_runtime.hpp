@@ -169,6 +169,9 @@ struct ArmRuntimeOptions {
 FollowerConfig followerConfigFor(const RobotModel& model, std::size_t max_points = 100, double max_acceleration = 10.0,
                                  double default_velocity = 1.0);
 
+// Sources, one job each: arm_runtime.cpp (construction, the cycle), arm_channels.cpp (the senders and the
+// loop's take of what arrived, in sequence order), arm_hand_back.cpp (reference source, hand-back),
+// arm_collision.cpp (collision ownership), arm_initial_state.cpp (the initial-position rule).
 class ArmRuntime {
  public:
   // ---- Non-real-time: set-up ----
