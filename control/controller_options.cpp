@@ -155,7 +155,11 @@ bool validGains(const GainSet& g) {
 
 const GainSet& checkedGains(const GainSet& g, const RobotModel& model) {
   const auto n = static_cast<Eigen::Index>(model.dof());
-  if (g.dof() != n || !g.sameShape(g)) {
+  // Every per-joint vector of the set, not only joint_stiffness (which dof() reads), has one entry per joint.
+  bool sized = true;
+  for (const OptionField<GainSet>& f : gainTable())
+    if (f.kind == OptionKind::kJointVector) sized = sized && (g.*f.vector).size() == n;
+  if (!sized) {
     throw InvalidArgument("gains: expected " + std::to_string(n) + " entries per joint vector, got " +
                           std::to_string(g.dof()));
   }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <utility>
 
 namespace compliant {
 
@@ -13,26 +14,37 @@ YAML::Node YamlReader::parse(const std::string& text) const {
   try {
     return YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {  // its own text is only "bad file"
-    const std::string message = source_ + ":" + std::to_string(e.mark.line + 1) +
-                                ": malformed YAML: nesting too deep (lists or maps nested beyond the parser's "
-                                "recursion limit of " +
-                                std::to_string(e.depth()) + ")";
-    if (raise_ != nullptr) raise_(message);
-    throw ConfigError(message);
+    const ConfigError error(source_, e.mark.line + 1, "",
+                            "malformed YAML: nesting too deep (lists or maps nested beyond the parser's recursion "
+                            "limit of " +
+                                std::to_string(e.depth()) + ")");
+    if (raise_ != nullptr) raise_(error.what());
+    throw error;
   } catch (const YAML::Exception& e) {
-    const std::string message = source_ + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg;
-    if (raise_ != nullptr) raise_(message);
-    throw ConfigError(message);
+    const ConfigError error(source_, e.mark.line + 1, "", "malformed YAML: " + e.msg);
+    if (raise_ != nullptr) raise_(error.what());
+    throw error;
   }
 }
 
+ConfigError::ConfigError(std::string source, int line, std::string key, std::string message)
+    : Error(format(source, line, key, message)),
+      source_(std::move(source)),
+      line_(line),
+      key_(std::move(key)),
+      message_(std::move(message)) {}
+
+std::string ConfigError::format(const std::string& source, int line, const std::string& key,
+                                const std::string& message) {
+  return source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + (key.empty() ? "" : key + ": ") +
+         message;
+}
+
 void YamlReader::fail(const YAML::Node& node, const std::string& key, const std::string& what) const {
-  std::ostringstream msg;
-  msg << source_;
-  if (node.IsDefined() && node.Mark().line >= 0) msg << ":" << node.Mark().line + 1;
-  msg << ": " << key << ": " << what;
-  if (raise_ != nullptr) raise_(msg.str());
-  throw ConfigError(msg.str());
+  const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+  ConfigError error(source_, line, key, what);
+  if (raise_ != nullptr) raise_(error.what());
+  throw error;
 }
 
 std::string YamlReader::join(const std::string& parent, const std::string& name) {
@@ -56,12 +68,17 @@ YAML::Node YamlReader::child(const YAML::Node& parent, const std::string& parent
 
 void YamlReader::allowKeys(const YAML::Node& map, const std::string& key,
                            std::initializer_list<const char*> allowed) const {
+  allowKeys(map, key, std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlReader::allowKeys(const YAML::Node& map, const std::string& key,
+                           const std::vector<std::string>& allowed) const {
   if (!map.IsMap()) fail(map, key, "expected a map, got " + describe(map));
   for (const auto& kv : map) {
     const std::string name = kv.first.Scalar();
-    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; })) {
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       std::string list;
-      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
       fail(kv.first, join(key, name), "unknown key (expected one of: " + list + ")");
     }
   }

@@ -4,25 +4,15 @@
 // the scenario's line of the offending key (found from the key the loader names).
 #include "scenario_controller.hpp"
 
-#include <cctype>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
+#include "compliant/control/gains.hpp"
+
 namespace compliant {
 
 namespace {
-
-// Gain-profile keys (setup/controller_setup.cpp's readProfile, which ignores any other key).
-const char* const kGainKeys[] = {"joint_stiffness",
-                                 "joint_damping",
-                                 "task_stiffness",
-                                 "task_damping",
-                                 "gravity_scale",
-                                 "feedforward_scale",
-                                 "L",
-                                 "Lp",
-                                 "Li"};
 
 // Maps merge key by key; any other value (a list, a scalar) replaces the one before.
 void mergeInto(YAML::Node base, const YAML::Node& over) {
@@ -117,9 +107,9 @@ ControllerOverrides readControllerOverrides(const YamlReader& r, const YAML::Nod
       const std::string name = kv.first.Scalar();
       bool known = false;
       std::string list;
-      for (const char* g : kGainKeys) {
-        known = known || name == g;
-        list += std::string(list.empty() ? "" : ", ") + g;
+      for (const OptionField<GainSet>& g : gainTable()) {  // a profile's keys (setup/'s readProfile)
+        known = known || name == g.key;
+        list += std::string(list.empty() ? "" : ", ") + g.key;
       }
       if (!known) r.fail(kv.first, key + ".gains." + name, "unknown key (expected one of: " + list + ")");
     }
@@ -152,25 +142,16 @@ ControllerSetup loadScenarioControllerSetup(const Scenario& s, const VariantSpec
   try {
     return loadControllerSetupFromString(merged.c_str(), dir, s.controller_config);
   } catch (const ConfigError& e) {
-    // The loader's message is "<config>[:<line of the merged text>]: <key>: <what>".
-    const std::string msg = e.what();
-    std::size_t at = msg.rfind(s.controller_config, 0) == 0 ? s.controller_config.size() : std::string::npos;
-    if (at != std::string::npos && at < msg.size() && msg[at] == ':') {
-      ++at;
-      while (at < msg.size() && std::isdigit(static_cast<unsigned char>(msg[at]))) ++at;
-      if (msg.compare(at, 1, ":") == 0) ++at;
-      if (msg.compare(at, 1, " ") == 0) ++at;
-    }
-    const std::size_t end = at == std::string::npos ? at : msg.find(": ", at);
-    if (end == std::string::npos) throw;
-    const std::string loader_key = msg.substr(at, end - at);
+    // The loader names the key of the merged text it rejects; no key: not one an override can own.
+    if (e.key().empty() || e.source() != s.controller_config) throw;
+    const std::string& loader_key = e.key();
     const std::vector<std::string> path = steps(loader_key);
     Located where;
     if (variant_overrides) where = locate(variant->controller, path);
     if (where.line == 0) where = locate(s.controller, path);
     if (where.line == 0) throw;  // the config's own error (the overrides do not touch that key)
-    throw ScenarioError(s.source + ":" + std::to_string(where.line) + ": " + where.key + ": " + msg.substr(end + 2) +
-                        " (as " + s.controller_config + "'s " + loader_key + ")");
+    throw ScenarioError(s.source + ":" + std::to_string(where.line) + ": " + where.key + ": " + e.message() + " (as " +
+                        s.controller_config + "'s " + loader_key + ")");
   }
 }
 

@@ -201,3 +201,43 @@ TEST(ConfigLoader, DeepNestingIsReportedAsSuch) {
 
 }  // namespace
 }  // namespace compliant
+
+namespace compliant {
+namespace {
+
+// A loader error carries its parts as fields, and what() is still made of them.
+TEST(ConfigLoader, ErrorCarriesSourceLineKeyAndMessage) {
+  try {
+    loadControllerSetupFromString(replaced(kValid, "[1, 2, 3, 4, 5, 6, 7]", "[1, 2, 3]"), configDir(), "test.yaml");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.source(), "test.yaml");
+    EXPECT_EQ(e.line(), 10);
+    EXPECT_EQ(e.key(), "profiles.soft.joint_stiffness");
+    EXPECT_EQ(e.message(), "expected 7 values, got 3");
+    EXPECT_STREQ(e.what(), "test.yaml:10: profiles.soft.joint_stiffness: expected 7 values, got 3");
+  }
+}
+
+// Every row reaches a field of its kind, and every top-level row is a key the loader accepts: a file giving the
+// struct's own default for each scalar row loads (so no reader lacks a row, nor has one the table lacks).
+TEST(OptionTables, EveryRowIsAcceptedByTheLoader) {
+  const ControllerOptions defaults;
+  std::string extra;
+  for (const OptionField<ControllerOptions>& f : controllerOptionTable()) {
+    EXPECT_TRUE(f.kind == OptionKind::kSection || f.real || f.integer || f.flag || f.vector || f.vector6 || f.get_enum)
+        << f.name;
+    if (f.kind == OptionKind::kDouble && std::string(f.key).find('.') == std::string::npos &&
+        std::isfinite(f.getNumber(defaults)) && f.name != std::string("rotor_inertia") &&
+        f.name != std::string("torque_sensor_sign"))
+      extra += "  " + std::string(f.key) + ": " + formatOptionNumber(f.getNumber(defaults)) + "\n";
+  }
+  const std::string yaml = replaced(kValid, "  torque_sensor_sign: -1\n", "  torque_sensor_sign: -1\n" + extra);
+  EXPECT_EQ(errorOf(yaml), "") << yaml;
+  for (const char* table_key : {"observer.window", "collision", "limits", "damping_design", "cycle_order"})
+    EXPECT_NE(findOption(controllerOptionTable(), table_key), nullptr) << table_key;
+  EXPECT_EQ(findOption(gainTable(), "L")->vector, &GainSet::observer_gain);
+}
+
+}  // namespace
+}  // namespace compliant

@@ -22,6 +22,7 @@
 #include <cstdint>
 
 #include "compliant/control/collision_detector.hpp"
+#include "compliant/core/option_table.hpp"
 
 namespace compliant {
 
@@ -46,5 +47,10 @@ struct CollisionOptions {
   double retract_distance = 0.01;  // δ [m], ≥ 0
   double retract_time = 0.3;       // [s], > 0
 };
+
+// The fields of CollisionOptions, of its thresholds and of one threshold set (control/option_tables.cpp).
+const OptionTable<CollisionOptions>& collisionOptionTable();
+const OptionTable<CollisionDetectorOptions>& collisionDetectorOptionTable();
+const OptionTable<CollisionThresholds>& collisionThresholdTable();
 
 }  // namespace compliant

@@ -1,7 +1,8 @@
 // ControllerOptions: the structural settings of one arm's compliant law — what the robot is like and which
 // variant of the law runs. Gains live in GainSet (gains.hpp) and change at runtime; these do not.
 // Vectors are per joint (n) in the model's joint order; an empty vector means "use the default" given
-// below, filled in by completeOptions (CompliantController's constructor calls it).
+// below, filled in by completeOptions (CompliantController's constructor calls it). The fields come in four
+// groups — the robot, the law, the guards, the baseline switches — which controllerOptionTable() names too.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +12,7 @@
 #include "compliant/control/damping_design.hpp"
 #include "compliant/control/gains.hpp"
 #include "compliant/control/power_force_limits.hpp"
+#include "compliant/core/option_table.hpp"
 #include "compliant/core/pose_error.hpp"
 #include "compliant/model/robot_model.hpp"
 
@@ -30,13 +32,15 @@ enum class CycleOrder { kOurs, kPaperCode };
 enum class DesiredTipVelocity { kDesiredJacobian, kFeedbackJacobian };
 
 struct ControllerOptions {
-  // The robot.
+  // ---- The robot: what the arm is (its data sheet, its URDF), not how it is controlled.
   Eigen::VectorXd rotor_inertia;    // B, reflected to the link side (n) [kg·m²]; required
   double torque_sensor_sign = 1.0;  // τ_link = sign · τ_J as read; −1 for Kinova's convention
+  Eigen::VectorXd joint_stiffness;  // K_s (n) [N·m/rad]; required by flexible_joint_offset / motor_angle_from_torque
   Eigen::VectorXd torque_limit;     // |τ| bound (n) [N·m]; default: the URDF effort limits
-  double torque_rate_limit = std::numeric_limits<double>::infinity();  // |dτ/dt| [N·m/s]; inf = off
+  Eigen::VectorXd velocity_limit;   // v_lim (n) [rad/s]; default: the URDF limits (0 or inf: off)
+  double nominal_period = 0.001;    // expected dt [s]
 
-  // The law.
+  // ---- The law: τ = τ_q + τ_x + τ̂f + g (+ τ_ff) and the variant of each term.
   GravitySource gravity_source = GravitySource::kController;
   GravityConfiguration gravity_at = GravityConfiguration::kMeasured;
   Feedback feedback = Feedback::kNominal;
@@ -48,13 +52,19 @@ struct ControllerOptions {
   // motor-side angle estimated through the joint spring, θ = q + K_s⁻¹·τ_link (θ̇ likewise), and the task
   // term evaluates FK at the link angle this implies, θn − K_s⁻¹·τ_link.
   bool motor_angle_from_torque = false;
-  Eigen::VectorXd joint_stiffness;  // K_s (n) [N·m/rad]; required by the two options above
   OrientationError orientation_error = OrientationError::kRotationVector;
-  bool velocity_feedforward = true;          // false: q̇* = ẋ* = 0 in the damping terms (passive)
-  Eigen::VectorXd max_joint_damping_torque;  // |D_q (q̇_fb − q̇*)| bound (n) [N·m]; default: none
-  Vector6d max_task_damping_wrench = Vector6d::Constant(std::numeric_limits<double>::infinity());
+  bool velocity_feedforward = true;         // false: q̇* = ẋ* = 0 in the damping terms (passive)
   bool null_space_projection = false;       // project τ_q into the task null space
   double null_space_regularization = 0.05;  // λ of the damped pseudo-inverse (JJᵀ + λ²I)⁻¹
+  double ramp_time = 0.5;                   // default ramp for gain and blend changes [s]
+  // The damping from damping ratios and the arm's inertia instead of the gains' D (damping_design.hpp); off by
+  // default.
+  DampingDesignOptions damping_design;
+
+  // ---- The guards: what bounds the command, its changes and a late or faulty cycle.
+  double torque_rate_limit = std::numeric_limits<double>::infinity();  // |dτ/dt| [N·m/s]; inf = off
+  Eigen::VectorXd max_joint_damping_torque;  // |D_q (q̇_fb − q̇*)| bound (n) [N·m]; default: none
+  Vector6d max_task_damping_wrench = Vector6d::Constant(std::numeric_limits<double>::infinity());
 
   // Joint velocity limiting (after the law, before the safety pipeline), on by default: below
   // velocity_limit_onset·v_lim it does nothing, so tracking within the limits is unchanged. Above, a
@@ -66,16 +76,11 @@ struct ControllerOptions {
   // warning (100°/s = 1.75, 180°/s = 3.14 rad/s) and error (120°/s = 2.09, 200°/s = 3.49 rad/s)
   // thresholds (gen3_parameters.md §3.1). q̇ is the measured link velocity.
   bool velocity_limiting = true;
-  Eigen::VectorXd velocity_limit;          // v_lim (n) [rad/s]; default: the URDF limits (0 or inf: off)
   double velocity_limit_onset = 0.85;      // fraction of v_lim where the damping starts, in (0, 1)
   Eigen::VectorXd velocity_limit_damping;  // D_v (n) [N·m·s/rad]; default torque_limit / v_lim
   double velocity_hard_limit_ratio = 1.2;  // hard bound / v_lim, ≥ 1
-
-  // Timing and faults.
-  double nominal_period = 0.001;  // expected dt [s]
-  double max_period = 0.05;       // a larger dt restarts the observer instead of integrating it [s]
-  Eigen::VectorXd fault_damping;  // D of the safe command g − D·q̇ (n) [N·m·s/rad]; default 2
-  double ramp_time = 0.5;         // default ramp for gain and blend changes [s]
+  double max_period = 0.05;                // a larger dt restarts the observer instead of integrating it [s]
+  Eigen::VectorXd fault_damping;           // D of the safe command g − D·q̇ (n) [N·m·s/rad]; default 2
   // The elastic power [W] a stiffness increase may inject into the errors it acts on, ½·eᵀ·K̇·e (joint and task
   // springs, at the last cycle's errors): a gain, blend or profile change that would inject more is slowed
   // down, whatever its ramp. Without it, a stiffness step of 2000 N·m/rad on a streaming arm lagging 0.17 rad
@@ -91,14 +96,11 @@ struct ControllerOptions {
   // Limits on the task spring's force, the tool speed and the energy a gain rise injects (power_force_limits.hpp);
   // each off by default.
   PowerForceLimits limits;
-  // The damping from damping ratios and the arm's inertia instead of the gains' D (damping_design.hpp); off by
-  // default.
-  DampingDesignOptions damping_design;
-
   // Collision detection (momentum observer + thresholds) and reaction (ignore, stop, float), off by default;
   // see collision_options.hpp.
   CollisionOptions collision;
 
+  // ---- The baseline switches.
   // The paper's published implementation as a baseline (config/paper_code.yaml; prior_art.md §1 "Control law
   // as coded"). The defaults are our law; each option reproduces one thing the paper's code does differently.
   //
@@ -127,6 +129,10 @@ struct ControllerOptions {
   // none of the guards (max_stiffening_power inf, min_damping_ratio 0, velocity_limiting false,
   // torque_rate_limit inf).
 };
+
+// Every field above, its file key, unit, range and group (robot, law, guards, baseline), in the struct's order
+// (control/option_tables.cpp). The loader, the bindings and docs/options.md read it.
+const OptionTable<ControllerOptions>& controllerOptionTable();
 
 // Fills the defaults for `model` (torque limits from the URDF, fault damping 2, no damping clamp) and checks
 // every field: sizes (one entry per joint), signs, periods. Throws InvalidArgument naming the field.

@@ -14,6 +14,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "compliant/control/gains.hpp"
+#include "compliant/core/option_table.hpp"
 #include "compliant/core/spatial.hpp"
 #include "compliant/model/dynamics.hpp"
 #include "compliant/model/kinematics.hpp"
@@ -27,6 +28,7 @@ struct DampingDesignOptions {
   double update_period = 0.01;                    // [s], ≥ 0 (0: every cycle)
   double inverse_inertia_regularization = 1e-3;   // ε [1/kg], > 0
 };
+const OptionTable<DampingDesignOptions>& dampingDesignOptionTable();  // control/option_tables.cpp
 
 class DampingDesign {
  public:

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "compliant/core/option_table.hpp"
 #include "compliant/core/spatial.hpp"
 
 namespace compliant {
@@ -42,6 +43,10 @@ struct GainSet {
   Eigen::Index dof() const { return joint_stiffness.size(); }
   bool sameShape(const GainSet& other) const;
 };
+
+// Every field of a GainSet as a profile in a file names it (control/option_tables.cpp): the observer gains are
+// L, Lp and Li there.
+const OptionTable<GainSet>& gainTable();
 
 // out = (1 − s)·a + s·b, field by field. Real-time safe when out already has a's shape.
 void interpolate(const GainSet& a, const GainSet& b, double s, GainSet& out);

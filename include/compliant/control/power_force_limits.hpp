@@ -17,6 +17,7 @@
 
 #include <limits>
 
+#include "compliant/core/option_table.hpp"
 #include "compliant/core/spatial.hpp"
 
 namespace compliant {
@@ -31,6 +32,7 @@ struct PowerForceLimits {
 
   bool anyTool() const { return tool_speed_limit < kOff; }
 };
+const OptionTable<PowerForceLimits>& powerForceLimitTable();  // control/option_tables.cpp
 
 // Scales the spring wrench w = −K_x·e (6: force, moment) in place so that |force| ≤ force_limit and
 // |moment| ≤ torque_limit, each along its own direction. Returns whether it cut. Real-time safe.

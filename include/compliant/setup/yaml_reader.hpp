@@ -19,10 +19,28 @@
 
 namespace compliant {
 
-// A configuration file is malformed or a value in it is out of range.
+// A configuration file is malformed or a value in it is out of range. An error YamlReader raises knows where:
+// what() is "<source>:<line>: <key>: <message>" (no ":<line>" when the node has none, no "<key>: " for a syntax
+// error), and each part is a
+// field, so that a caller re-raising it elsewhere (sim/scenario_controller.cpp) need not parse the text.
 class ConfigError : public Error {
  public:
-  using Error::Error;
+  explicit ConfigError(const std::string& what) : Error(what) {}  // no location (a file that cannot be opened)
+  ConfigError(std::string source, int line, std::string key, std::string message);
+
+  const std::string& source() const { return source_; }
+  int line() const { return line_; }  // 1-based; 0 when unknown
+  const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }  // the reason alone ("expected 7 values, got 3")
+
+  // The text what() gives for these parts.
+  static std::string format(const std::string& source, int line, const std::string& key, const std::string& message);
+
+ private:
+  std::string source_;
+  int line_ = 0;
+  std::string key_;
+  std::string message_;
 };
 
 class YamlReader {
@@ -46,6 +64,7 @@ class YamlReader {
                    bool required) const;
   // Fails on any key of `map` not in `allowed`, naming the allowed ones.
   void allowKeys(const YAML::Node& map, const std::string& key, std::initializer_list<const char*> allowed) const;
+  void allowKeys(const YAML::Node& map, const std::string& key, const std::vector<std::string>& allowed) const;
 
   double number(const YAML::Node& node, const std::string& key, double lo = -kInf, double hi = kInf) const;
   std::string text(const YAML::Node& node, const std::string& key) const;
