@@ -73,41 +73,14 @@ MujocoPlant::MujocoPlant(const PlantOptions& options, std::vector<ArmDescription
 
 void MujocoPlant::configure() {
   const std::string path = plantModelPath(options_);
-  if (!(options_.control_period > 0.0)) throw SimError("plant.control_period: expected > 0");
+  validate(options_);  // every bound is plantOptionTable()'s (sim/plant_options.cpp)
   substeps_ = options_.substeps > 0
                   ? options_.substeps
                   : std::max(1, static_cast<int>(std::lround(options_.control_period / model_->opt.timestep)));
   model_->opt.timestep = options_.control_period / substeps_;
   model_->opt.integrator = options_.implicit_integrator ? mjINT_IMPLICIT : mjINT_EULER;
-  if (!(options_.friction_scale >= 0.0)) throw SimError("plant.friction_scale: expected >= 0");
-  if (!(options_.stribeck_velocity > 0.0)) throw SimError("plant.stribeck_velocity: expected > 0");
   nominal_timestep_ = model_->opt.timestep;
-  const auto check = [](bool ok, const char* key, const char* expected) {
-    if (!ok) throw SimError(std::string("plant.") + key + ": expected " + expected);
-  };
-  const PlantOptions& o = options_;
-  check(!(o.elastic_joints && o.flexible_joints), "elastic_joints", "not together with flexible_joints");
-  elastic_ = o.elastic_joints;
-  check(o.mass_variation >= 0.0 && o.mass_variation < 1.0, "mass_variation", "0 <= value < 1");
-  check(o.com_offset >= 0.0, "com_offset", ">= 0");
-  check(o.inertia_variation >= 0.0 && o.inertia_variation < 1.0, "inertia_variation", "0 <= value < 1");
-  check(o.cable_mass >= 0.0, "cable_mass", ">= 0");
-  check(o.joint_stiffness_variation >= 0.0 && o.joint_stiffness_variation < 1.0, "joint_stiffness_variation",
-        "0 <= value < 1");
-  check(o.latency_cycles == 0 || o.latency_cycles == 1, "latency_cycles", "0 or 1");
-  check(o.period_jitter >= 0.0 && o.period_jitter < 0.5 * o.control_period, "period_jitter",
-        ">= 0 and < half the control period");
-  check(o.lost_cycle_rate >= 0.0 && o.lost_cycle_rate < 1.0, "lost_cycle_rate", "0 <= value < 1");
-  check(o.torque_offset_std >= 0.0, "torque_offset_std", ">= 0");
-  check(o.torque_drift_std >= 0.0, "torque_drift_std", ">= 0");
-  check(o.encoder_resolution >= 0.0, "encoder_resolution", ">= 0");
-  check(o.velocity_filter_hz >= 0.0, "velocity_filter_hz", ">= 0");
-  check(o.breakaway_ratio >= 1.0, "breakaway_ratio", ">= 1");
-  check(o.stribeck_decay_velocity > 0.0, "stribeck_decay_velocity", "> 0");
-  check(o.presliding > 0.0, "presliding", "> 0");
-  check(o.stick_velocity > 0.0, "stick_velocity", "> 0");
-  check(o.load_friction >= 0.0, "load_friction", ">= 0");
-  check(o.friction_variation >= 0.0 && o.friction_variation < 1.0, "friction_variation", "0 <= value < 1");
+  elastic_ = options_.elastic_joints;
 
   for (const auto& desc : descriptions_) {
     PlantArm a;

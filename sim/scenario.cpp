@@ -1,6 +1,8 @@
 #include "compliant/sim/scenario.hpp"
 
+#include "compliant/setup/option_yaml.hpp"
 #include "compliant/setup/yaml_reader.hpp"
+#include "compliant/sim/plant_options.hpp"
 #include "scenario_controller.hpp"
 
 #include <algorithm>
@@ -40,45 +42,11 @@ std::string resolve(const std::string& path, const std::string& root) {
   return root + "/" + path;
 }
 
+// plant: the rows of plantOptionTable() (keys, kinds, ranges); the preset first (it sets every realistic-effect
+// key), then the file's keys override it. payload is read here; validate() checks what involves two keys.
 void parsePlant(const Ctx& c, const YAML::Node& p, PlantOptions& o) {
-  c.allowKeys(p, "plant",
-              {"model",
-               "friction_scale",
-               "coulomb",
-               "viscous",
-               "stribeck_velocity",
-               "rotor_inertia",
-               "torque_noise_std",
-               "seed",
-               "substeps",
-               "payload",
-               "flexible_joints",
-               "integrator",
-               "preset",
-               "draw_seed",
-               "mass_variation",
-               "com_offset_mm",
-               "inertia_variation",
-               "cable_mass",
-               "distributed_gripper",
-               "joint_stiffness",
-               "joint_stiffness_variation",
-               "latency_cycles",
-               "period_jitter_us",
-               "lost_cycle_rate",
-               "torque_offset_std",
-               "torque_drift_std",
-               "encoder_resolution",
-               "velocity_filter_hz",
-               "stiction",
-               "breakaway_ratio",
-               "stribeck_decay_velocity",
-               "presliding",
-               "stick_velocity",
-               "load_friction",
-               "friction_variation",
-               "elastic_joints"});
-  // The preset first (it sets every realistic-effect key), then the file's keys override it.
+  const OptionTable<PlantOptions>& table = plantOptionTable();
+  c.allowKeys(p, "plant", optionKeys(table));
   if (p["preset"]) {
     const std::string name = c.text(p["preset"], "plant.preset");
     if (name != "ideal" && name != "realistic")
@@ -86,65 +54,12 @@ void parsePlant(const Ctx& c, const YAML::Node& p, PlantOptions& o) {
     o.preset = name;
   }
   applyPlantPreset(o, plantPresetFromString(o.preset));
-  if (p["draw_seed"])
-    o.draw_seed = static_cast<std::uint32_t>(c.number(p["draw_seed"], "plant.draw_seed", 0, 4294967295.0));
-  if (p["mass_variation"]) o.mass_variation = c.number(p["mass_variation"], "plant.mass_variation", 0.0, 0.9);
-  if (p["com_offset_mm"]) o.com_offset = 1e-3 * c.number(p["com_offset_mm"], "plant.com_offset_mm", 0.0, 100.0);
-  if (p["inertia_variation"])
-    o.inertia_variation = c.number(p["inertia_variation"], "plant.inertia_variation", 0.0, 0.9);
-  if (p["cable_mass"]) o.cable_mass = c.number(p["cable_mass"], "plant.cable_mass", 0.0, 1.0);
-  if (p["distributed_gripper"])
-    o.distributed_gripper = c.boolean(p["distributed_gripper"], "plant.distributed_gripper");
-  if (p["joint_stiffness"]) o.joint_stiffness = c.vector(p["joint_stiffness"], "plant.joint_stiffness", 7);
-  if (p["joint_stiffness_variation"])
-    o.joint_stiffness_variation = c.number(p["joint_stiffness_variation"], "plant.joint_stiffness_variation", 0.0, 0.9);
-  if (p["latency_cycles"])
-    o.latency_cycles = static_cast<int>(c.number(p["latency_cycles"], "plant.latency_cycles", 0, 1));
-  if (p["period_jitter_us"])
-    o.period_jitter = 1e-6 * c.number(p["period_jitter_us"], "plant.period_jitter_us", 0.0, 400.0);
-  if (p["lost_cycle_rate"]) o.lost_cycle_rate = c.number(p["lost_cycle_rate"], "plant.lost_cycle_rate", 0.0, 0.5);
-  if (p["torque_offset_std"])
-    o.torque_offset_std = c.number(p["torque_offset_std"], "plant.torque_offset_std", 0.0, 10.0);
-  if (p["torque_drift_std"]) o.torque_drift_std = c.number(p["torque_drift_std"], "plant.torque_drift_std", 0.0, 1.0);
-  if (p["encoder_resolution"])
-    o.encoder_resolution = c.number(p["encoder_resolution"], "plant.encoder_resolution", 0.0, 0.01);
-  if (p["velocity_filter_hz"])
-    o.velocity_filter_hz = c.number(p["velocity_filter_hz"], "plant.velocity_filter_hz", 0.0, 1000.0);
-  if (p["stiction"]) o.stiction = c.boolean(p["stiction"], "plant.stiction");
-  if (p["breakaway_ratio"]) o.breakaway_ratio = c.number(p["breakaway_ratio"], "plant.breakaway_ratio", 1.0, 5.0);
-  if (p["stribeck_decay_velocity"])
-    o.stribeck_decay_velocity = c.number(p["stribeck_decay_velocity"], "plant.stribeck_decay_velocity", 1e-4, 1.0);
-  if (p["presliding"]) o.presliding = c.number(p["presliding"], "plant.presliding", 1e-7, 1e-2);
-  if (p["stick_velocity"]) o.stick_velocity = c.number(p["stick_velocity"], "plant.stick_velocity", 1e-6, 0.1);
-  if (p["load_friction"]) o.load_friction = c.number(p["load_friction"], "plant.load_friction", 0.0, 1.0);
-  if (p["friction_variation"])
-    o.friction_variation = c.number(p["friction_variation"], "plant.friction_variation", 0.0, 0.9);
-  if (p["integrator"]) {
-    const std::string i = c.text(p["integrator"], "plant.integrator");
-    if (i != "euler" && i != "implicit")
-      c.fail(p["integrator"], "plant.integrator", "expected euler or implicit, got '" + i + "'");
-    o.implicit_integrator = i == "implicit";
-  }
-  if (p["model"]) o.model_path = c.text(p["model"], "plant.model");
-  if (p["friction_scale"]) o.friction_scale = c.number(p["friction_scale"], "plant.friction_scale", 0.0, 100.0);
-  if (p["coulomb"]) o.coulomb = c.vector(p["coulomb"], "plant.coulomb", 7);
-  if (p["viscous"]) o.viscous = c.vector(p["viscous"], "plant.viscous", 7);
-  if (p["stribeck_velocity"])
-    o.stribeck_velocity = c.number(p["stribeck_velocity"], "plant.stribeck_velocity", 1e-4, 1.0);
-  if (p["rotor_inertia"]) o.rotor_inertia = c.vector(p["rotor_inertia"], "plant.rotor_inertia", 7);
-  if (p["torque_noise_std"]) o.torque_noise_std = c.number(p["torque_noise_std"], "plant.torque_noise_std", 0.0, 10.0);
-  if (p["seed"]) o.seed = static_cast<std::uint32_t>(c.number(p["seed"], "plant.seed", 0, 4294967295.0));
-  if (p["substeps"]) o.substeps = static_cast<int>(c.number(p["substeps"], "plant.substeps", 1, 100));
-  // true: the flexible-joint variant of plant.model (models/frank_flexible.xml for models/frank.xml).
-  if (p["flexible_joints"]) {
-    o.flexible_joints = c.boolean(p["flexible_joints"], "plant.flexible_joints");
-    if (o.flexible_joints) o.elastic_joints = false;  // the MJCF rotors instead of the plant's own
-  }
-  // true: the same rotor + spring integrated by the plant on the rigid MJCF (the realistic preset's choice).
-  if (p["elastic_joints"]) {
-    o.elastic_joints = c.boolean(p["elastic_joints"], "plant.elastic_joints");
-    if (o.elastic_joints && o.flexible_joints)
+  readOptions(c, p, "plant", table, o, 7, UnknownKeys::kIgnore);
+  // flexible_joints: true means the MJCF's rotors instead of the plant's own (the realistic preset's choice).
+  if (p["flexible_joints"] && o.flexible_joints) {
+    if (p["elastic_joints"] && o.elastic_joints)
       c.fail(p["elastic_joints"], "plant.elastic_joints", "not together with flexible_joints: true");
+    o.elastic_joints = false;
   }
   if (const YAML::Node pl = p["payload"]) {
     auto one = [&](const YAML::Node& n, const std::string& key) {
@@ -162,6 +77,11 @@ void parsePlant(const Ctx& c, const YAML::Node& p, PlantOptions& o) {
     } else {
       one(pl, "plant.payload");
     }
+  }
+  try {
+    validate(o);
+  } catch (const SimError& e) {
+    c.fail(p, "plant", e.what());
   }
 }
 

@@ -12,15 +12,11 @@
 #include "compliant/control/collision_options.hpp"
 #include "compliant/control/momentum_observer.hpp"
 #include "compliant/model/kinematics.hpp"
+#include "option_properties.hpp"
 
 namespace compliant::python {
 
 namespace {
-
-// Finite entries (gains, damping): NaN and ∞ are refused here, as setVector does for the gains.
-void setFinite(Eigen::VectorXd& field, const py::handle& v, const char* name) {
-  field = VectorArg(v, name, -1).requireFinite().map();
-}
 
 // Thresholds may be ∞ (that joint not checked) but not NaN: NaN would silently never trip.
 void setThresholds(Eigen::VectorXd& field, const py::handle& v, const char* name) {
@@ -152,51 +148,27 @@ void bindCollisionTypes(py::module_& m) {
           [](CollisionThresholds& t, double v) { t.torque = thresholdScalar(v, "torque"); })
       .def("copy", [](const CollisionThresholds& t) { return CollisionThresholds(t); });
 
-  py::class_<CollisionDetectorOptions>(m, "CollisionDetectorOptions",
-                                       "The rest and moving threshold sets and when the arm counts as moving "
-                                       "(control/collision_detector.hpp).")
-      .def(py::init<>())
+  py::class_<CollisionDetectorOptions> detector(m, "CollisionDetectorOptions",
+                                                "The rest and moving threshold sets and when the arm counts as "
+                                                "moving (control/collision_detector.hpp).");
+  detector.def(py::init<>())
       .def_readwrite("rest", &CollisionDetectorOptions::rest)
       .def_readwrite("moving", &CollisionDetectorOptions::moving)
-      .def_readwrite("moving_speed", &CollisionDetectorOptions::moving_speed,
-                     "[rad/s] above it in any joint (measured or desired) the arm is moving")
-      .def_readwrite("moving_hold", &CollisionDetectorOptions::moving_hold,
-                     "[s] the moving set stays this long after the speed fell below moving_speed")
-      .def_readwrite("measured_speed", &CollisionDetectorOptions::measured_speed,
-                     "whether the measured dq counts (False: only the desired dq decides)")
       .def("copy", [](const CollisionDetectorOptions& o) { return CollisionDetectorOptions(o); });
+  defineOptionProperties(detector, collisionDetectorOptionTable());
 
   m.def("gen3_collision_defaults", &gen3CollisionDefaults,
         "The proposed thresholds for a 7-joint Gen3 with observer gain 50 1/s (collision_detector.hpp).");
 
-  py::class_<CollisionOptions>(m, "CollisionOptions",
-                               "ControllerOptions.collision: the momentum observer, thresholds and reaction "
-                               "(control/collision_options.hpp). Off by default. Empty vectors take the "
-                               "controller's defaults (CompliantController.options shows them).")
-      .def(py::init<>())
-      .def_readwrite("enabled", &CollisionOptions::enabled)
-      .def_property(
-          "observer_gain", [](const CollisionOptions& o) { return toNumpy(o.observer_gain); },
-          [](CollisionOptions& o, const py::handle& v) { setFinite(o.observer_gain, v, "observer_gain"); },
-          "K_O (n,) [1/s], > 0")
-      .def_readwrite("wrench_damping", &CollisionOptions::wrench_damping, "λ of the tool wrench estimate [m], >= 0")
+  py::class_<CollisionOptions> collision(m, "CollisionOptions",
+                                         "ControllerOptions.collision: the momentum observer, thresholds and reaction "
+                                         "(control/collision_options.hpp). Off by default. Empty vectors take the "
+                                         "controller's defaults (CompliantController.options shows them).");
+  collision.def(py::init<>())
       .def_readwrite("thresholds", &CollisionOptions::thresholds)
-      .def_readwrite("reaction", &CollisionOptions::reaction)
-      .def_property(
-          "stop_stiffness", [](const CollisionOptions& o) { return toNumpy(o.stop_stiffness); },
-          [](CollisionOptions& o, const py::handle& v) { setFinite(o.stop_stiffness, v, "stop_stiffness"); },
-          "K_stop (n,) [N·m/rad]")
-      .def_property(
-          "stop_damping", [](const CollisionOptions& o) { return toNumpy(o.stop_damping); },
-          [](CollisionOptions& o, const py::handle& v) { setFinite(o.stop_damping, v, "stop_damping"); },
-          "D_stop (n,) [N·m·s/rad]")
-      .def_property(
-          "float_damping", [](const CollisionOptions& o) { return toNumpy(o.float_damping); },
-          [](CollisionOptions& o, const py::handle& v) { setFinite(o.float_damping, v, "float_damping"); },
-          "D_float (n,) [N·m·s/rad]")
-      .def_readwrite("retract_distance", &CollisionOptions::retract_distance, "δ of a retract [m]")
-      .def_readwrite("retract_time", &CollisionOptions::retract_time, "duration of a retract [s]")
+      .def_readwrite("reaction", &CollisionOptions::reaction, "CollisionReaction once a collision latched")
       .def("copy", [](const CollisionOptions& o) { return CollisionOptions(o); });
+  defineOptionProperties(collision, collisionOptionTable());
 }
 
 void bindMomentumObserver(py::module_& m) {

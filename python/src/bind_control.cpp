@@ -10,6 +10,7 @@
 #include "compliant/model/dynamics.hpp"
 #include "compliant/model/kinematics.hpp"
 #include "compliant/setup/controller_setup.hpp"
+#include "option_properties.hpp"
 
 namespace compliant::python {
 
@@ -97,10 +98,6 @@ py::dict dynamicsDict(const RobotModel& m, const py::handle& q, const py::handle
   return d;
 }
 
-void setVector(Eigen::VectorXd& field, const py::handle& v, const char* name) {
-  field = VectorArg(v, name, -1).requireFinite().map();
-}
-
 }  // namespace
 
 void bindControl(py::module_& m) {
@@ -165,53 +162,24 @@ void bindControl(py::module_& m) {
         return "<RobotModel " + r.baseLink() + " -> " + r.tipLink() + ", " + std::to_string(r.dof()) + " joints>";
       });
 
-  py::class_<GainSet>(m, "GainSet", "Gains of the compliant law (one profile). Per-joint vectors (n,), 6x6 task gains.")
-      .def(py::init<Eigen::Index>(), py::arg("n"))
+  py::class_<GainSet> gains(m, "GainSet",
+                            "Gains of the compliant law (one profile). Per-joint vectors (n,), 6x6 task gains; "
+                            "one property per row of the gain table (docs/options.md).");
+  gains.def(py::init<Eigen::Index>(), py::arg("n"))
       .def_property_readonly("dof", &GainSet::dof)
-      .def_property(
-          "joint_stiffness", [](const GainSet& g) { return toNumpy(g.joint_stiffness); },
-          [](GainSet& g, const py::handle& v) { setVector(g.joint_stiffness, v, "joint_stiffness"); })
-      .def_property(
-          "joint_damping", [](const GainSet& g) { return toNumpy(g.joint_damping); },
-          [](GainSet& g, const py::handle& v) { setVector(g.joint_damping, v, "joint_damping"); })
-      .def_property(
-          "task_stiffness", [](const GainSet& g) { return matrixToNumpy(Eigen::MatrixXd(g.task_stiffness)); },
-          [](GainSet& g, const py::handle& v) { g.task_stiffness = matrixArg(v, "task_stiffness", 6, 6); })
-      .def_property(
-          "task_damping", [](const GainSet& g) { return matrixToNumpy(Eigen::MatrixXd(g.task_damping)); },
-          [](GainSet& g, const py::handle& v) { g.task_damping = matrixArg(v, "task_damping", 6, 6); })
-      .def_property(
-          "observer_gain", [](const GainSet& g) { return toNumpy(g.observer_gain); },
-          [](GainSet& g, const py::handle& v) { setVector(g.observer_gain, v, "observer_gain"); })
-      .def_property(
-          "observer_proportional", [](const GainSet& g) { return toNumpy(g.observer_proportional); },
-          [](GainSet& g, const py::handle& v) { setVector(g.observer_proportional, v, "observer_proportional"); })
-      .def_property(
-          "observer_integral", [](const GainSet& g) { return toNumpy(g.observer_integral); },
-          [](GainSet& g, const py::handle& v) { setVector(g.observer_integral, v, "observer_integral"); })
-      .def_readwrite("gravity_scale", &GainSet::gravity_scale)
-      .def_readwrite("feedforward_scale", &GainSet::feedforward_scale,
-                     "fraction in [0, 1] of the inverse-dynamics feed-forward (M(q*) + B)q̈* + C(q*, q̇*)q̇*")
       .def("copy", [](const GainSet& g) { return GainSet(g); });
+  defineOptionProperties(gains, gainTable());
 
-  py::class_<ControllerOptions>(m, "ControllerOptions",
-                                "The controller's options (config/*.yaml 'options'); the common ones are exposed.")
-      .def_readwrite("torque_sensor_sign", &ControllerOptions::torque_sensor_sign)
-      .def_readwrite("torque_rate_limit", &ControllerOptions::torque_rate_limit)
-      .def_readwrite("observer_enabled", &ControllerOptions::observer_enabled)
-      .def_readwrite("null_space_projection", &ControllerOptions::null_space_projection)
-      .def_readwrite("velocity_feedforward", &ControllerOptions::velocity_feedforward)
-      .def_readwrite("velocity_limiting", &ControllerOptions::velocity_limiting)
-      .def_readwrite("nominal_period", &ControllerOptions::nominal_period)
-      .def_readwrite("max_period", &ControllerOptions::max_period)
-      .def_readwrite("ramp_time", &ControllerOptions::ramp_time)
-      .def_property_readonly("rotor_inertia", [](const ControllerOptions& o) { return toNumpy(o.rotor_inertia); })
-      .def_readwrite("limits", &ControllerOptions::limits, "PowerForceLimits (every limit off by default)")
+  py::class_<ControllerOptions> options(m, "ControllerOptions",
+                                        "The controller's options (config/*.yaml 'options'): one property per row of "
+                                        "its option table (docs/options.md); enumerations as their names.");
+  options.def_readwrite("limits", &ControllerOptions::limits, "PowerForceLimits (every limit off by default)")
       .def_readwrite("damping_design", &ControllerOptions::damping_design, "DampingDesignOptions (off by default)")
       .def_readwrite("collision", &ControllerOptions::collision,
                      "CollisionOptions (off by default); edit a copy() of a set-up's options before building a "
                      "controller from it.")
       .def("copy", [](const ControllerOptions& o) { return ControllerOptions(o); });
+  defineOptionProperties(options, controllerOptionTable());
 
   py::class_<ArmSetup>(m, "ArmSetup", "One arm of a controller configuration: model, options, gain profiles.")
       .def_readonly("name", &ArmSetup::name)

@@ -24,6 +24,7 @@
 #include "bindings.hpp"
 #include "compliant/model/kinematics.hpp"
 #include "compliant/sim/mujoco_plant.hpp"
+#include "compliant/sim/plant_options.hpp"
 #include "compliant/sim/scenario.hpp"
 #include "compliant/sim/scenario_run.hpp"
 #include "compliant/sim/scenario_runner.hpp"
@@ -47,32 +48,51 @@ Scenario configScenario(const std::string& config_path, const std::string& data_
   s.profile = profile;
   s.keyframe = keyframe;
   s.plant.model_path = data_root + "/models/frank.xml";
+  // The keys of a scenario file's plant: section (plantOptionTable()), with Python values; validate() bounds them.
+  const OptionTable<PlantOptions>& table = plantOptionTable();
+  try {
+    if (plant.contains("preset"))  // the preset first, as in a file: the other keys override it
+      applyPlantPreset(s.plant, plantPresetFromString(py::str(plant["preset"])));
+  } catch (const SimError& e) {
+    throw InvalidArgument(e.what());
+  }
   for (const auto& kv : plant) {
     const std::string key = py::str(kv.first);
     const py::handle v = kv.second;
-    if (key == "model") {
-      const std::string m = py::str(v);
-      s.plant.model_path = !m.empty() && m[0] == '/' ? m : data_root + "/" + m;
-    } else if (key == "control_period") {
-      s.plant.control_period = v.cast<double>();
-    } else if (key == "substeps") {
-      s.plant.substeps = v.cast<int>();
-    } else if (key == "torque_noise_std") {
-      s.plant.torque_noise_std = v.cast<double>();
-    } else if (key == "friction_scale") {
-      s.plant.friction_scale = v.cast<double>();
-    } else if (key == "seed") {
-      s.plant.seed = v.cast<std::uint32_t>();
-    } else if (key == "flexible_joints") {
-      s.plant.flexible_joints = v.cast<bool>();
-    } else {
-      throw InvalidArgument("plant: unknown option '" + key +
-                            "' (known: model, control_period, substeps, torque_noise_std, friction_scale, seed, "
-                            "flexible_joints)");
+    const OptionField<PlantOptions>* f = findOption(table, key);
+    if (f == nullptr || f->kind == OptionKind::kSection) {
+      std::string known;
+      for (const OptionField<PlantOptions>& row : table)
+        if (row.kind != OptionKind::kSection) known += (known.empty() ? "" : ", ") + std::string(row.key);
+      throw InvalidArgument("plant: unknown option '" + key + "' (known: " + known + ")");
+    }
+    switch (f->kind) {
+      case OptionKind::kDouble:
+      case OptionKind::kInt: f->setNumber(s.plant, f->scale * v.cast<double>()); break;
+      case OptionKind::kBool: f->setNumber(s.plant, v.cast<bool>() ? 1.0 : 0.0); break;
+      case OptionKind::kJointVector: s.plant.*f->vector = VectorArg(v, f->name, 7).requireFinite().map(); break;
+      case OptionKind::kString: s.plant.*f->text = py::str(v); break;  // model: relative to data_root below
+      case OptionKind::kEnum: {
+        const std::string name = py::str(v);
+        bool found = false;
+        for (const OptionChoice& c : f->choices) {
+          if (name != c.name) continue;
+          f->set_enum(s.plant, c.value);
+          found = true;
+        }
+        if (!found) throw InvalidArgument("plant: " + key + ": expected one of " + f->choiceList());
+        break;
+      }
+      default: break;
     }
   }
-  if (!(s.plant.control_period > 0.0) || s.plant.torque_noise_std < 0.0 || s.plant.friction_scale < 0.0)
-    throw InvalidArgument("plant: control_period must be > 0, torque_noise_std and friction_scale >= 0");
+  if (plant.contains("model") && s.plant.model_path.rfind('/', 0) != 0)
+    s.plant.model_path = data_root + "/" + s.plant.model_path;
+  try {
+    validate(s.plant);
+  } catch (const SimError& e) {
+    throw InvalidArgument(e.what());
+  }
   return s;
 }
 
