@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <string>
+#include <utility>
 
 namespace compliant::ros_bridge {
 
@@ -15,7 +17,30 @@ bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-double upper(double generous, double initial) { return std::max(generous, 4.0 * initial); }
+// dynamic_reconfigure shows ASCII: the table's "N·m/rad", "1/s²" as "N*m/rad", "1/s^2".
+std::string ascii(std::string text) {
+  for (const auto& [from, to] : {std::pair<const char*, const char*>{"·", "*"}, {"²", "^2"}, {"⁻¹", "^-1"}}) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at))
+      text.replace(at, std::string(from).size(), to);
+  }
+  return text;
+}
+
+// The slider of one gain: its lower bound, doc and unit from the gain table's row (gainTable(), which also
+// bounds a configuration file); the upper end a generous default for a slider, at least 4x the current value,
+// never past the row's own bound. `part` picks the linear (0) or angular (1) unit of a task row ("N/m, N·m/rad").
+ReconfigureParam gainSlider(const std::string& name, const char* row, double generous, double value,
+                            const std::string& of, const std::string& group, int part = 0) {
+  const OptionField<GainSet>& f = *findOption(gainTable(), row);
+  std::string unit = f.unit;
+  if (const auto comma = unit.find(", "); comma != std::string::npos)
+    unit = part == 0 ? unit.substr(0, comma) : unit.substr(comma + 2);
+  const double max = std::min(f.hi, std::max(generous, 4.0 * value));
+  return {name,  ReconfigureParam::Type::kDouble,
+          f.lo,  max,
+          value, ascii(std::string(f.doc) + " of " + of + (unit.empty() ? "" : " [" + unit + "]")),
+          group};
+}
 
 }  // namespace
 
@@ -32,22 +57,19 @@ TuningLayout makeTuningLayout(const std::vector<std::string>& joints, const Gain
   L.params.push_back({"blend", T::kDouble, 0.0, 1.0, blend,
                       "Blend between the joint profile (0) and the task profile (1); replaces the tuned gains",
                       "motion"});
-  L.params.push_back({"gravity_compensation", T::kDouble, 0.0, 1.0, g.gravity_scale,
-                      "Fraction of g(q) the controller adds (1 on, 0 off), ramped over ramp_time", "motion"});
+  {
+    const OptionField<GainSet>& gravity = *findOption(gainTable(), "gravity_scale");
+    L.params.push_back({"gravity_compensation", T::kDouble, gravity.lo, gravity.hi, g.gravity_scale,
+                        ascii(std::string(gravity.doc) + " (1 on, 0 off), ramped over ramp_time"), "motion"});
+  }
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
     const std::string& n = joints[j];
-    L.params.push_back({n + "_stiffness", T::kDouble, 0.0, upper(2000.0, g.joint_stiffness[jj]), g.joint_stiffness[jj],
-                        "Joint stiffness K_q of " + n + " [N*m/rad]", n});
-    L.params.push_back({n + "_damping", T::kDouble, 0.0, upper(200.0, g.joint_damping[jj]), g.joint_damping[jj],
-                        "Joint damping D_q of " + n + " [N*m*s/rad]", n});
-    L.params.push_back({n + "_observer_L", T::kDouble, 0.0, upper(500.0, g.observer_gain[jj]), g.observer_gain[jj],
-                        "Friction observer gain L of " + n + " [1/s]", n});
-    L.params.push_back({n + "_observer_Lp", T::kDouble, 0.0, upper(200.0, g.observer_proportional[jj]),
-                        g.observer_proportional[jj], "Friction observer proportional gain L_p of " + n + " [1/s]", n});
-    L.params.push_back({n + "_observer_Li", T::kDouble, 0.0, upper(1000.0, g.observer_integral[jj]),
-                        g.observer_integral[jj],
-                        "Friction observer integral gain L_i of " + n + " [1/s^2] (keep L_i < L_p^2/2)", n});
+    L.params.push_back(gainSlider(n + "_stiffness", "joint_stiffness", 2000.0, g.joint_stiffness[jj], n, n));
+    L.params.push_back(gainSlider(n + "_damping", "joint_damping", 200.0, g.joint_damping[jj], n, n));
+    L.params.push_back(gainSlider(n + "_observer_L", "L", 500.0, g.observer_gain[jj], n, n));
+    L.params.push_back(gainSlider(n + "_observer_Lp", "Lp", 200.0, g.observer_proportional[jj], n, n));
+    L.params.push_back(gainSlider(n + "_observer_Li", "Li", 1000.0, g.observer_integral[jj], n, n));
     L.params.push_back({n + "_velocity_limit", T::kDouble, 0.01, std::max(0.01, limits.max_velocity[jj]),
                         limits.max_velocity[jj],
                         "Largest velocity of " + n + " accepted in commands [rad/s] (at most the URDF limit)", n});
@@ -55,12 +77,10 @@ TuningLayout makeTuningLayout(const std::vector<std::string>& joints, const Gain
   for (int a = 0; a < 6; ++a) {
     const bool lin = a < 3;
     const std::string axis = kTaskAxes[a];
-    L.params.push_back({"task_stiffness_" + axis, T::kDouble, 0.0, upper(lin ? 5000.0 : 500.0, g.task_stiffness(a, a)),
-                        g.task_stiffness(a, a),
-                        std::string("Task stiffness K_x along ") + axis + (lin ? " [N/m]" : " [N*m/rad]"), "task"});
-    L.params.push_back({"task_damping_" + axis, T::kDouble, 0.0, upper(lin ? 500.0 : 50.0, g.task_damping(a, a)),
-                        g.task_damping(a, a),
-                        std::string("Task damping D_x along ") + axis + (lin ? " [N*s/m]" : " [N*m*s/rad]"), "task"});
+    L.params.push_back(gainSlider("task_stiffness_" + axis, "task_stiffness", lin ? 5000.0 : 500.0,
+                                  g.task_stiffness(a, a), "axis " + axis, "task", lin ? 0 : 1));
+    L.params.push_back(gainSlider("task_damping_" + axis, "task_damping", lin ? 500.0 : 50.0, g.task_damping(a, a),
+                                  "axis " + axis, "task", lin ? 0 : 1));
   }
   L.params.push_back({"position_limit_margin", T::kDouble, 0.0, 0.5, limits.position_margin,
                       "Commands must stay this far inside the URDF position limits [rad]", "limits"});
@@ -96,7 +116,8 @@ void valuesToGains(const ParamValues& v, const std::vector<std::string>& joints,
     g.observer_proportional[jj] = get(joints[j] + "_observer_Lp", g.observer_proportional[jj]);
     g.observer_integral[jj] = get(joints[j] + "_observer_Li", g.observer_integral[jj]);
   }
-  g.gravity_scale = std::clamp(get("gravity_compensation", g.gravity_scale), 0.0, 1.0);
+  const OptionField<GainSet>& gravity = *findOption(gainTable(), "gravity_scale");
+  g.gravity_scale = std::clamp(get("gravity_compensation", g.gravity_scale), gravity.lo, gravity.hi);
   for (int a = 0; a < 6; ++a) {
     g.task_stiffness(a, a) = get(std::string("task_stiffness_") + kTaskAxes[a], g.task_stiffness(a, a));
     g.task_damping(a, a) = get(std::string("task_damping_") + kTaskAxes[a], g.task_damping(a, a));
