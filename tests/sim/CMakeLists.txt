@@ -41,6 +41,9 @@ endif()
 compliant_add_test(test_scenario_overrides
   SOURCES test_scenario_overrides.cpp
   DEPS compliant::sim LABELS unit)
+compliant_add_test(test_options_doc
+  SOURCES test_options_doc.cpp
+  DEPS compliant::sim LABELS unit)
 compliant_add_test(test_safety_scenarios
   SOURCES test_safety_scenarios.cpp
   DEPS compliant::sim LABELS scenario)
