@@ -7,6 +7,23 @@
 
 namespace compliant {
 
+double RunReport::value(const std::string& name) const {
+  for (const auto& m : metrics)
+    if (m.first == name) return m.second;
+  throw ScenarioError("metric '" + name + "' was not produced");
+}
+
+Worse RunReport::worseOf(const std::string& name) const {
+  const auto it = worse.find(name);
+  return it == worse.end() ? Worse::kHigher : it->second;
+}
+
+bool RunReport::has(const std::string& name) const {
+  for (const auto& m : metrics)
+    if (m.first == name) return true;
+  return false;
+}
+
 void writeMetricsJson(const std::string& path, const Metrics& metrics) {
   std::ofstream f(path);
   if (!f) throw ScenarioError("cannot write " + path);

@@ -1,5 +1,5 @@
 // The files of a scenario's runs in one directory (non-real-time, between runs; private to sim/):
-//   metrics.json  writeMetricsJson (sim/scenario_runner.hpp)
+//   metrics.json  writeMetricsJson (compliant/sim/run_report.hpp)
 //   log.csv       every log_decimation-th cycle of every run: joints, torques, tool positions, forces
 //   notes.txt     the report's notes, one a line
 #pragma once
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "compliant/sim/scenario_runner.hpp"
+#include "compliant/sim/run_report.hpp"
 #include "scenario_run_state.hpp"
 
 namespace compliant {

@@ -10,23 +10,6 @@
 
 namespace compliant {
 
-double RunReport::value(const std::string& name) const {
-  for (const auto& m : metrics)
-    if (m.first == name) return m.second;
-  throw ScenarioError("metric '" + name + "' was not produced");
-}
-
-Worse RunReport::worseOf(const std::string& name) const {
-  const auto it = worse.find(name);
-  return it == worse.end() ? Worse::kHigher : it->second;
-}
-
-bool RunReport::has(const std::string& name) const {
-  for (const auto& m : metrics)
-    if (m.first == name) return true;
-  return false;
-}
-
 namespace {
 
 constexpr MetricFamily kFamilies[] = {&trackingMetrics, &pinInsertionMetrics, &pushMetrics, &blendingMetrics,

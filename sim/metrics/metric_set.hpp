@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "compliant/sim/scenario_runner.hpp"
+#include "compliant/sim/run_report.hpp"
 
 namespace compliant {
 
@@ -18,7 +18,7 @@ enum class OverRuns {
   kPooledRms,  // √(Σ e² / Σ n) over every sample of every run
 };
 
-// The direction that is bad for a value (Worse, scenario_runner.hpp) unless a family says otherwise:
+// The direction that is bad for a value (Worse, run_report.hpp) unless a family says otherwise:
 // kMin → lower, every other rule → higher (errors, peaks, counts).
 Worse defaultWorse(OverRuns rule);
 

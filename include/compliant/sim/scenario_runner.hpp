@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include "compliant/sim/run_report.hpp"
 #include "compliant/sim/scenario.hpp"
 #include "compliant/sim/scenario_run.hpp"
 
@@ -46,21 +47,6 @@ struct RunnerOptions {
   std::function<void(const RunProgress&)> progress;
 };
 
-using Metrics = std::vector<std::pair<std::string, double>>;
-
-// The direction that is bad for a metric: what NAME_worst picks over seeds (kNeither: a prediction or a count
-// of the set-up; its "worst" is the largest).
-enum class Worse { kHigher, kLower, kNeither };
-
-struct RunReport {
-  Metrics metrics;                     // in output order
-  std::map<std::string, Worse> worse;  // per metric name; missing = kHigher
-  Worse worseOf(const std::string& name) const;
-  std::vector<std::string> notes;               // human-readable remarks (per-run outcomes)
-  double value(const std::string& name) const;  // throws ScenarioError if absent
-  bool has(const std::string& name) const;
-};
-
 // Throws ScenarioError (scenario, output files), ConfigError / ModelError (controller set-up), SimError (plant).
 RunReport runScenario(const Scenario& scenario, const RunnerOptions& options);
 
@@ -68,8 +54,5 @@ RunReport runScenario(const Scenario& scenario, const RunnerOptions& options);
 RunReport runSeeds(const Scenario& scenario, int seeds, const RunnerOptions& options);
 // Over per-seed reports (same metrics): mean under NAME, NAME_p95, NAME_worst, then `seeds`.
 RunReport aggregateSeeds(const std::vector<RunReport>& per_seed);
-
-// Writes `metrics` as one flat JSON object (non-finite values as null).
-void writeMetricsJson(const std::string& path, const Metrics& metrics);
 
 }  // namespace compliant
