@@ -73,3 +73,16 @@ def test_retract_is_a_reaction(gen3):
     c = cc.CompliantController(gen3.model, o, gen3.profile("combined"))
     assert c.options.collision.reaction == cc.CollisionReaction.retract
     assert c.options.collision.retract_distance == 0.02
+
+
+def test_every_option_row_is_a_property_with_its_unit(gen3):
+    # The bindings generate one property per row of the C++ option tables (docs/options.md), docstrings with units.
+    assert "[N·m/rad]" in cc.GainSet.joint_stiffness.__doc__
+    assert "[N]" in type(gen3.options.limits).task_force_limit.__doc__
+    assert gen3.options.cycle_order == "ours"  # an enumeration without a Python enum is its name
+    d = gen3.options.copy().damping_design
+    assert d.inverse_inertia_regularization == pytest.approx(1e-3)  # a row without hand-written binding code
+    d.inverse_inertia_regularization = 1e-2
+    assert d.inverse_inertia_regularization == pytest.approx(1e-2)
+    with pytest.raises(ValueError, match=r"task_ratio: expected shape \(6,\)"):
+        d.task_ratio = [1.0, 2.0]

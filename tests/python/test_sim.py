@@ -263,6 +263,9 @@ def test_frank_from_a_config_and_plant_options():
         cc.FrankSim(config="frank", plant={"bogus": 1})
     with pytest.raises(cc.InvalidArgument, match="give a scenario or a config"):
         cc.FrankSim("tracking", config="frank")
+    # The plant dict takes a scenario file's plant keys, bounded as the file is (one validate, the table's ranges).
+    with pytest.raises(cc.InvalidArgument, match=r"plant.mass_variation: expected a value in \[0, 0.9\], got 0.95"):
+        cc.FrankSim(config="frank", plant={"mass_variation": 0.95})
     s = cc.FrankSim(config="frank", plant={"control_period": 0.002, "torque_noise_std": 0.0})
     assert s.period == 0.002 and s.arm_names == ["left", "right"]
     s.step(10)
