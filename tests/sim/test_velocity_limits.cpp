@@ -21,13 +21,17 @@ namespace {
 
 constexpr double kRestSpeed = 0.02;  // [rad/s] "at rest": every joint slower than this
 
+// The options' defaults, read once (a ControllerOptions{} temporary per member initialiser trips GCC 12's
+// -Wmaybe-uninitialized inside Eigen at -O3).
+const ControllerOptions kDefaultOptions;
+
 // A gain change sent while the stream runs: every joint's stiffness to `stiffness` at time `at`, over `ramp`.
 struct GainStep {
   double at = -1.0;  // [s]; < 0: none
   double stiffness = 0.0;
   double ramp = 0.0;
-  double max_stiffening_power = ControllerOptions{}.max_stiffening_power;
-  double min_damping_ratio = ControllerOptions{}.min_damping_ratio;
+  double max_stiffening_power = kDefaultOptions.max_stiffening_power;
+  double min_damping_ratio = kDefaultOptions.min_damping_ratio;
 };
 
 struct StreamResult {
