@@ -104,6 +104,16 @@ def load_setup(yaml):
     return _core._load_setup(_resolve(yaml, "config"))
 
 
+def _seed_arg(seed, where):
+    """A run index: an integer in [0, 2**31) (what reset(seed=) takes; the envs' seeds are the same)."""
+    if isinstance(seed, bool) or not hasattr(type(seed), "__index__"):
+        raise TypeError(f"{where}: seed: expected an integer, got {type(seed).__name__}")
+    seed = seed.__index__()
+    if not 0 <= seed < 2**31:
+        raise ValueError(f"{where}: seed: expected an integer in [0, 2**31), got {seed}")
+    return seed
+
+
 if HAVE_SIM:
 
     class FrankSim(_core.FrankSim):
@@ -137,12 +147,13 @@ if HAVE_SIM:
             if (scenario is None) == (config is None):
                 raise InvalidArgument("FrankSim: give a scenario or a config (with plant options), not both")
             if scenario is not None:
-                super().__init__(scenario_path(scenario), data_dir(), bool(targets), int(seed), preset or "")
+                super().__init__(scenario_path(scenario), data_dir(), bool(targets), _seed_arg(seed, "FrankSim"),
+                                 preset or "")
             else:
                 if targets:
                     raise InvalidArgument("FrankSim: targets=True needs a scenario")
                 super().__init__(_resolve(config, "config"), data_dir(), dict(plant or {}), profile, keyframe,
-                                 int(seed))
+                                 _seed_arg(seed, "FrankSim"))
 
     class Gen3Sim(FrankSim):
         """One simulated Kinova Gen3 with its rigid 2F-85 on a fixed base: FrankSim's machinery (the same

@@ -22,7 +22,9 @@ py::array realArray(const py::handle& obj, const char* name) {
     throw py::type_error(std::string(name) + ": expected an array of real numbers, got " +
                          std::string(py::str(py::type::handle_of(obj).attr("__name__"))));
   const char kind = a.dtype().kind();
-  if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
+  if (kind == 'b')
+    throw py::type_error(std::string(name) + ": expected real numbers, got bool (convert it explicitly if meant)");
+  if (kind != 'f' && kind != 'i' && kind != 'u')
     throw py::type_error(std::string(name) + ": expected real numbers, got " + std::string(py::str(a.dtype())));
   return a;
 }
@@ -68,6 +70,40 @@ Eigen::Quaterniond quaternionArg(const py::handle& obj, const char* name) {
   const Eigen::Vector4d w = v.map();
   if (w.norm() < 1e-9) throw py::value_error(std::string(name) + ": expected a unit quaternion (w, x, y, z), got zero");
   return Eigen::Quaterniond(w[0], w[1], w[2], w[3]).normalized();
+}
+
+namespace {
+
+std::string typeName(const py::handle& obj) { return py::str(py::type::handle_of(obj).attr("__name__")); }
+
+// An integer argument as a Python int (operator.index semantics: int and numpy integers, not float or bool).
+py::int_ integerArg(const py::handle& obj, const char* name) {
+  if (PyBool_Check(obj.ptr()) || !PyIndex_Check(obj.ptr()))
+    throw py::type_error(std::string(name) + ": expected an integer, got " + typeName(obj));
+  return py::reinterpret_steal<py::int_>(PyNumber_Index(obj.ptr()));
+}
+
+}  // namespace
+
+std::size_t countArg(const py::handle& obj, const char* name) {
+  const py::int_ v = integerArg(obj, name);
+  if (PyObject_RichCompareBool(v.ptr(), py::int_(0).ptr(), Py_LT) == 1)
+    throw py::value_error(std::string(name) + ": expected an integer >= 0, got " + std::string(py::str(py::handle(v))));
+  const unsigned long long n = PyLong_AsUnsignedLongLong(v.ptr());
+  if (PyErr_Occurred()) throw py::error_already_set();  // OverflowError beyond 2^64
+  return static_cast<std::size_t>(n);
+}
+
+std::optional<int> seedArg(const py::handle& obj, const char* name) {
+  if (obj.is_none()) return std::nullopt;
+  const py::int_ v = integerArg(obj, name);
+  const long long s = PyLong_AsLongLong(v.ptr());
+  if ((s == -1 && PyErr_Occurred()) || s < 0 || s > 2147483647LL) {
+    PyErr_Clear();
+    throw py::value_error(std::string(name) + ": expected an integer in [0, 2**31), got " +
+                          std::string(py::str(py::handle(v))));
+  }
+  return static_cast<int>(s);
 }
 
 py::array_t<double> toNumpy(const Eigen::Ref<const Eigen::VectorXd>& v) {

@@ -2,7 +2,9 @@
 // error that names the argument and says what was expected:
 //   ValueError "q: expected shape (7,), got (6,)"     TypeError "q: expected real numbers, got complex128"
 // A float64 C-contiguous array is used in place (an Eigen::Map over its buffer, no copy); other real dtypes
-// (integers, float32, bool) and sequences are converted to float64 once. Outputs are float64 numpy arrays.
+// (signed and unsigned integers, float16/32, longdouble) and sequences of numbers are converted to float64 once.
+// bool arrays are refused (TypeError): True as 1 rad is a bug in the caller, never an intent. Outputs are
+// float64 numpy arrays.
 #pragma once
 
 #include <pybind11/eigen.h>
@@ -11,6 +13,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstddef>
+#include <optional>
 #include <string>
 
 namespace compliant::python {
@@ -39,6 +43,12 @@ Eigen::MatrixXd matrixArg(const py::handle& obj, const char* name, Eigen::Index 
 
 // A unit quaternion (w, x, y, z) argument, normalised; ValueError when not finite or of norm ~0.
 Eigen::Quaterniond quaternionArg(const py::handle& obj, const char* name);
+
+// A count argument (step(n)): a Python integer (or numpy integer) >= 0. TypeError "<name>: expected an
+// integer, got float" for a float, bool or anything else, ValueError "<name>: expected >= 0, got -1".
+std::size_t countArg(const py::handle& obj, const char* name);
+// A run index / seed argument: an integer in [0, 2^31); None passes as std::nullopt. Errors as countArg's.
+std::optional<int> seedArg(const py::handle& obj, const char* name);
 
 // Copies into new numpy arrays (the caller owns them; nothing aliases C++ storage that may change).
 py::array_t<double> toNumpy(const Eigen::Ref<const Eigen::VectorXd>& v);

@@ -13,6 +13,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -37,6 +39,47 @@ namespace compliant::python {
 
 namespace {
 
+// How many periods step(n) runs between two looks at Python's signals (Ctrl-C): a few ms of wall time on
+// either plant, so KeyboardInterrupt comes well within 0.2 s, and the GIL is taken back rarely enough to
+// cost nothing measurable.
+constexpr std::size_t kPeriodsPerSignalCheck = 1000;
+
+// Runs Python's signal handlers (the GIL taken back briefly); a handler's exception (KeyboardInterrupt)
+// propagates as error_already_set through the caller's C++ frames, which are exception-safe.
+void checkSignals() {
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
+std::string pyTypeName(const py::handle& v) { return py::str(py::type::handle_of(v).attr("__name__")); }
+
+// A plant-dict value of a numeric option: a real number (int, float, numpy scalar; not bool, str, complex);
+// integral for an integer option. TypeError / ValueError naming the key.
+double plantNumber(const py::handle& v, const std::string& key, bool integer) {
+  const bool real = !PyBool_Check(v.ptr()) && !PyComplex_Check(v.ptr()) && !PyUnicode_Check(v.ptr()) &&
+                    (PyFloat_Check(v.ptr()) || PyIndex_Check(v.ptr()) || py::hasattr(v, "__float__"));
+  if (!real)
+    throw py::type_error("plant: " + key + ": expected " + (integer ? "an integer" : "a number") + ", got " +
+                         pyTypeName(v));
+  const double x = PyFloat_AsDouble(v.ptr());
+  if (x == -1.0 && PyErr_Occurred()) throw py::error_already_set();
+  if (integer && std::isfinite(x) && x != std::floor(x))
+    throw py::value_error("plant: " + key + ": expected an integer, got " + std::to_string(x));
+  return x;
+}
+
+bool plantBool(const py::handle& v, const std::string& key) {
+  if (PyBool_Check(v.ptr())) return v.ptr() == Py_True;
+  if (pyTypeName(v) == "bool_") return v.cast<bool>();  // numpy.bool_
+  throw py::type_error("plant: " + key + ": expected True or False, got " + pyTypeName(v));
+}
+
+std::string plantText(const py::handle& v, const std::string& key) {
+  if (!PyUnicode_Check(v.ptr()) && !py::isinstance(v, py::module_::import("os").attr("PathLike")))
+    throw py::type_error("plant: " + key + ": expected a string, got " + pyTypeName(v));
+  return py::str(py::module_::import("os").attr("fspath")(v));
+}
+
 // A Scenario with only a controller and a plant (what a scenario file's controller: and plant: say).
 Scenario configScenario(const std::string& config_path, const std::string& data_root, const py::dict& plant,
                         const std::string& profile, const std::string& keyframe) {
@@ -52,11 +95,13 @@ Scenario configScenario(const std::string& config_path, const std::string& data_
   const OptionTable<PlantOptions>& table = plantOptionTable();
   try {
     if (plant.contains("preset"))  // the preset first, as in a file: the other keys override it
-      applyPlantPreset(s.plant, plantPresetFromString(py::str(plant["preset"])));
+      applyPlantPreset(s.plant, plantPresetFromString(plantText(plant["preset"], "preset")));
   } catch (const SimError& e) {
     throw InvalidArgument(e.what());
   }
   for (const auto& kv : plant) {
+    if (!PyUnicode_Check(kv.first.ptr()))
+      throw py::type_error("plant: option names are strings, got " + pyTypeName(kv.first));
     const std::string key = py::str(kv.first);
     const py::handle v = kv.second;
     const OptionField<PlantOptions>* f = findOption(table, key);
@@ -68,12 +113,12 @@ Scenario configScenario(const std::string& config_path, const std::string& data_
     }
     switch (f->kind) {
       case OptionKind::kDouble:
-      case OptionKind::kInt: f->setNumber(s.plant, f->scale * v.cast<double>()); break;
-      case OptionKind::kBool: f->setNumber(s.plant, v.cast<bool>() ? 1.0 : 0.0); break;
+      case OptionKind::kInt: f->setNumber(s.plant, f->scale * plantNumber(v, key, f->kind == OptionKind::kInt)); break;
+      case OptionKind::kBool: f->setNumber(s.plant, plantBool(v, key) ? 1.0 : 0.0); break;
       case OptionKind::kJointVector: s.plant.*f->vector = VectorArg(v, f->name, 7).requireFinite().map(); break;
-      case OptionKind::kString: s.plant.*f->text = py::str(v); break;  // model: relative to data_root below
+      case OptionKind::kString: s.plant.*f->text = plantText(v, key); break;  // model: relative to data_root below
       case OptionKind::kEnum: {
-        const std::string name = py::str(v);
+        const std::string name = plantText(v, key);
         bool found = false;
         for (const OptionChoice& c : f->choices) {
           if (name != c.name) continue;
@@ -124,11 +169,21 @@ class FrankSim {
     build(seed ? *seed : run_index_ + 1);
   }
 
-  // Runs n control periods; returns how many ran (fewer only if the loop ended, see stop_reason).
+  // Runs n control periods; returns how many ran (fewer only if the loop ended, see stop_reason). Looks at
+  // Python's signals every kPeriodsPerSignalCheck periods: a KeyboardInterrupt ends the call between two
+  // cycles, the periods run so far stay run (cycles, time) and the sim can step again.
   std::size_t step(std::size_t n) {
     py::gil_scoped_release nogil;
     std::lock_guard<std::mutex> lock(mutex_);
-    return run_->advance(n);
+    std::size_t done = 0;
+    while (done < n) {
+      const std::size_t chunk = std::min(n - done, kPeriodsPerSignalCheck);
+      const std::size_t ran = run_->advance(chunk);
+      done += ran;
+      if (ran < chunk) break;
+      if (done < n) checkSignals();
+    }
+    return done;
   }
 
   py::dict observe() {
@@ -176,7 +231,11 @@ class FrankSim {
       const ArmFeedback& fb = rt.status();
       py::dict status;
       status["control_status"] = cycled ? out.status : ControlStatus::kOk;
-      status["mode"] = toString(fb.mode);
+      // The mode in force: while a reference source drives the arm the follower only holds (the runtime
+      // reports it kStopping), so name the source instead, as the ROS node's status does.
+      status["mode"] = fb.reference_source_active ? std::string(a.source_mode)
+                       : fb.handing_back          ? std::string("stopping")
+                                                  : std::string(toString(fb.mode));
       status["goal"] = toString(fb.goal.state);
       status["goal_reason"] = std::string(fb.goal.reason);
       status["stream_stale"] = fb.stream_stale;
@@ -266,6 +325,7 @@ class FrankSim {
     if (!a.pose_attached) {
       a.pose_attached = true;
       a.scenario_source = false;
+      a.source_mode = "cartesian";
       return run_->loop().arm(i).setReferenceSource(a.pose.get());
     }
     return 0;
@@ -397,6 +457,7 @@ class FrankSim {
     std::vector<int> bodies;  // MuJoCo bodies of this arm (name starts with "<arm>_"; else the bodies its joints move)
     StreamSetpoint setpoint;
     bool pose_attached = false, scenario_source = false;
+    const char* source_mode = "scenario";  // status["mode"] while a reference source is active
   };
 
   // Non-real-time; under the mutex (or in the constructor).
@@ -493,6 +554,9 @@ py::dict runScenarioDict(const std::string& path, const std::string& data_root, 
   const Scenario s = loadScenario(path, data_root);
   RunnerOptions options;
   options.out_dir = out_dir;
+  // Ctrl-C: the runner reports progress every few hundred cycles; a KeyboardInterrupt thrown from there
+  // unwinds runScenario (its runs and output are RAII-owned) and reaches Python once the GIL is back.
+  options.progress = [](const RunProgress&) { checkSignals(); };
   RunReport report;
   {
     py::gil_scoped_release nogil;
@@ -516,10 +580,14 @@ void bindSim(py::module_& m) {
                     int>(),
            py::arg("config_path"), py::arg("data_root"), py::arg("plant"), py::arg("profile") = "combined",
            py::arg("keyframe") = "home", py::arg("seed") = 0)
-      .def("reset", &FrankSim::reset, py::arg("seed") = py::none(),
-           "Rebuilds the run as run index `seed` (None: the next index): plant, controllers, loop.")
-      .def("step", &FrankSim::step, py::arg("n") = 1,
-           "Runs n control periods of the loop (GIL released); returns how many ran.")
+      .def(
+          "reset", [](FrankSim& s, const py::object& seed) { s.reset(seedArg(seed, "reset: seed")); },
+          py::arg("seed") = py::none(),
+          "Rebuilds the run as run index `seed` (an integer >= 0; None: the next index): plant, controllers, loop.")
+      .def(
+          "step", [](FrankSim& s, const py::object& n) { return s.step(countArg(n, "step: n")); }, py::arg("n") = 1,
+          "Runs n (an integer >= 0) control periods of the loop (GIL released); returns how many ran. Ctrl-C "
+          "(KeyboardInterrupt) ends it within a few ms; the periods run until then stay run.")
       .def("observe", &FrankSim::observe,
            "The last cycle: {time, cycles, arms: {arm: q, dq, tau_J, q_d, dq_d, tau, tau_joint, tau_task, "
            "tau_friction, external_torque, external_wrench, tool_pose (world), contact_force, status (with collision, "

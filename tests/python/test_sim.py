@@ -129,12 +129,14 @@ def test_target_pose_moves_the_tool(sim):
     sim.step(1500)
     o = sim.observe()["arms"]["left"]
     assert o["status"]["reference_source_active"]
+    assert o["status"]["mode"] == "cartesian"  # the mode in force, not the follower's 'stopping' (issue 19.11)
     assert np.linalg.norm(o["tool_pose"]["position"] - goal) < 0.005
     # A setpoint afterwards hands back to the follower (smooth stop, then the setpoint applies).
     q = o["q"].copy()
     sim.send_setpoint("left", q)
     sim.step(1000)
-    assert not sim.observe()["arms"]["left"]["status"]["reference_source_active"]
+    status = sim.observe()["arms"]["left"]["status"]
+    assert not status["reference_source_active"] and status["mode"] != "cartesian"
 
 
 def test_apply_force_pushes_and_clear_releases(sim):
