@@ -48,8 +48,9 @@ if(TARGET compliant_sim)
   endif()
 endif()
 
-# The pure-Python modules are copied next to the extension (CMake re-copies them when they change).
-set(py_modules __init__.py env.py)
+# The pure-Python modules are copied next to the extension (CMake re-copies them when they change), with
+# the extension's type stub (_core.pyi, written by python/stubgen.py) and the PEP 561 marker.
+set(py_modules __init__.py env.py _core.pyi py.typed)
 foreach(f ${py_modules})
   configure_file(compliant_control/${f} ${package_dir}/${f} COPYONLY)
 endforeach()

@@ -125,7 +125,7 @@ void bindCollisionTypes(py::module_& m) {
                              "The latched collision: the first crossing (the largest magnitude/threshold ratio if "
                              "several crossed in that cycle). kind none: nothing latched.")
       .def(py::init<>())
-      .def_readonly("kind", &CollisionEvent::kind)
+      .def_readonly("kind", &CollisionEvent::kind, "What crossed its threshold (CollisionKind; none: nothing latched).")
       .def_readonly("time", &CollisionEvent::time, "[s] the controller's clock at the cycle that crossed")
       .def_readonly("joint", &CollisionEvent::joint, "joint index (0-based) for kind joint, else -1")
       .def_readonly("magnitude", &CollisionEvent::magnitude, "|r_i| [N·m], ‖F̂ force‖ [N] or ‖F̂ torque‖ [N·m]")
@@ -139,22 +139,29 @@ void bindCollisionTypes(py::module_& m) {
       .def(py::init<>())
       .def_property(
           "joint", [](const CollisionThresholds& t) { return toNumpy(t.joint); },
-          [](CollisionThresholds& t, const py::handle& v) { setThresholds(t.joint, v, "joint"); })
+          [](CollisionThresholds& t, const py::handle& v) { setThresholds(t.joint, v, "joint"); },
+          "Per-joint thresholds on |r_i| (n,) [N·m] (empty: the controller's defaults).")
       .def_property(
           "force", [](const CollisionThresholds& t) { return t.force; },
-          [](CollisionThresholds& t, double v) { t.force = thresholdScalar(v, "force"); })
+          [](CollisionThresholds& t, double v) { t.force = thresholdScalar(v, "force"); },
+          "Threshold on the tool force ‖F̂ force‖ [N].")
       .def_property(
           "torque", [](const CollisionThresholds& t) { return t.torque; },
-          [](CollisionThresholds& t, double v) { t.torque = thresholdScalar(v, "torque"); })
-      .def("copy", [](const CollisionThresholds& t) { return CollisionThresholds(t); });
+          [](CollisionThresholds& t, double v) { t.torque = thresholdScalar(v, "torque"); },
+          "Threshold on the tool torque ‖F̂ torque‖ [N·m].")
+      .def(
+          "copy", [](const CollisionThresholds& t) { return CollisionThresholds(t); }, "An independent copy.");
 
   py::class_<CollisionDetectorOptions> detector(m, "CollisionDetectorOptions",
                                                 "The rest and moving threshold sets and when the arm counts as "
                                                 "moving (control/collision_detector.hpp).");
   detector.def(py::init<>())
-      .def_readwrite("rest", &CollisionDetectorOptions::rest)
-      .def_readwrite("moving", &CollisionDetectorOptions::moving)
-      .def("copy", [](const CollisionDetectorOptions& o) { return CollisionDetectorOptions(o); });
+      .def_readwrite("rest", &CollisionDetectorOptions::rest, "CollisionThresholds in force while the arm is at rest.")
+      .def_readwrite("moving", &CollisionDetectorOptions::moving,
+                     "CollisionThresholds in force while the arm moves (see moving_speed).")
+      .def(
+          "copy", [](const CollisionDetectorOptions& o) { return CollisionDetectorOptions(o); },
+          "An independent copy.");
   defineOptionProperties(detector, collisionDetectorOptionTable());
 
   m.def("gen3_collision_defaults", &gen3CollisionDefaults,
@@ -165,9 +172,11 @@ void bindCollisionTypes(py::module_& m) {
                                          "(control/collision_options.hpp). Off by default. Empty vectors take the "
                                          "controller's defaults (CompliantController.options shows them).");
   collision.def(py::init<>())
-      .def_readwrite("thresholds", &CollisionOptions::thresholds)
+      .def_readwrite("thresholds", &CollisionOptions::thresholds,
+                     "The detector's CollisionDetectorOptions (rest and moving sets).")
       .def_readwrite("reaction", &CollisionOptions::reaction, "CollisionReaction once a collision latched")
-      .def("copy", [](const CollisionOptions& o) { return CollisionOptions(o); });
+      .def(
+          "copy", [](const CollisionOptions& o) { return CollisionOptions(o); }, "An independent copy.");
   defineOptionProperties(collision, collisionOptionTable());
 }
 
@@ -199,8 +208,12 @@ void bindMomentumObserver(py::module_& m) {
       .def_property_readonly(
           "wrench", [](const PyMomentumObserver& o) { return toNumpy(Eigen::VectorXd(o.get().wrench())); },
           "the last estimate_wrench() (6,) [N; N·m]")
-      .def_property_readonly("gain", [](const PyMomentumObserver& o) { return toNumpy(o.get().gain()); })
-      .def_property_readonly("started", [](const PyMomentumObserver& o) { return o.get().started(); });
+      .def_property_readonly(
+          "gain", [](const PyMomentumObserver& o) { return toNumpy(o.get().gain()); },
+          "K_O, the observer gain per joint (n,) [1/s].")
+      .def_property_readonly(
+          "started", [](const PyMomentumObserver& o) { return o.get().started(); },
+          "Whether the observer has been started (first update()).");
 }
 
 }  // namespace compliant::python

@@ -110,24 +110,39 @@ void bindControl(py::module_& m) {
                          "A serial chain from base_link to tip_link of a URDF (immutable). Poses in the base "
                          "frame [m]; Jacobian base-aligned at the tip, linear rows first.")
       .def_static("from_urdf_file", &RobotModel::fromUrdfFile, py::arg("path"), py::arg("base_link"),
-                  py::arg("tip_link"))
+                  py::arg("tip_link"),
+                  "A RobotModel of the chain base_link -> tip_link of a URDF file; ModelError for a missing link or a "
+                  "malformed file.")
       .def_static("from_urdf_string", &RobotModel::fromUrdfString, py::arg("urdf_xml"), py::arg("base_link"),
-                  py::arg("tip_link"))
-      .def_property_readonly("dof", &RobotModel::dof)
-      .def_property_readonly("base_link", &RobotModel::baseLink)
-      .def_property_readonly("tip_link", &RobotModel::tipLink)
-      .def_property_readonly("joint_names", &RobotModel::jointNames)
-      .def_property_readonly("joint_kinds", &RobotModel::jointKinds)
-      .def_property_readonly("lower_limits", [](const RobotModel& r) { return toNumpy(r.lowerLimits()); })
-      .def_property_readonly("upper_limits", [](const RobotModel& r) { return toNumpy(r.upperLimits()); })
-      .def_property_readonly("velocity_limits", [](const RobotModel& r) { return toNumpy(r.velocityLimits()); })
-      .def_property_readonly("effort_limits", [](const RobotModel& r) { return toNumpy(r.effortLimits()); })
-      .def_property_readonly("gravity_acceleration",
-                             [](const RobotModel& r) { return toNumpy(Eigen::VectorXd(r.gravity())); })
+                  py::arg("tip_link"), "As from_urdf_file, from the URDF's XML text.")
+      .def_property_readonly("dof", &RobotModel::dof, "Number of joints n of the chain.")
+      .def_property_readonly("base_link", &RobotModel::baseLink,
+                             "Name of the chain's base link (the frame of fk() and jacobian()).")
+      .def_property_readonly("tip_link", &RobotModel::tipLink, "Name of the chain's tip link (the tool).")
+      .def_property_readonly("joint_names", &RobotModel::jointNames, "The n joint names, base to tip.")
+      .def_property_readonly("joint_kinds", &RobotModel::jointKinds,
+                             "The n JointKind values (revolute, continuous, prismatic).")
+      .def_property_readonly(
+          "lower_limits", [](const RobotModel& r) { return toNumpy(r.lowerLimits()); },
+          "Lower position limits (n,) [rad] (prismatic: [m]); -inf for a continuous joint.")
+      .def_property_readonly(
+          "upper_limits", [](const RobotModel& r) { return toNumpy(r.upperLimits()); },
+          "Upper position limits (n,) [rad] (prismatic: [m]); +inf for a continuous joint.")
+      .def_property_readonly(
+          "velocity_limits", [](const RobotModel& r) { return toNumpy(r.velocityLimits()); },
+          "Velocity limits of the URDF (n,) [rad/s] (prismatic: [m/s]).")
+      .def_property_readonly(
+          "effort_limits", [](const RobotModel& r) { return toNumpy(r.effortLimits()); },
+          "Effort limits of the URDF (n,) [N·m] (prismatic: [N]).")
+      .def_property_readonly(
+          "gravity_acceleration", [](const RobotModel& r) { return toNumpy(Eigen::VectorXd(r.gravity())); },
+          "Gravity acceleration in the base frame (3,) [m/s²].")
       .def_property_readonly(
           "base_pose_in_root",
-          [](const RobotModel& r) { return matrixToNumpy(Eigen::MatrixXd(r.basePoseInRoot().matrix())); })
-      .def_property_readonly("moving_mass", &RobotModel::movingMass)
+          [](const RobotModel& r) { return matrixToNumpy(Eigen::MatrixXd(r.basePoseInRoot().matrix())); },
+          "Pose of base_link in the URDF's root frame, (4, 4) homogeneous transform [m].")
+      .def_property_readonly("moving_mass", &RobotModel::movingMass,
+                             "Total mass of the links that move with the chain (everything after the base link) [kg].")
       .def(
           "fk",
           [](const RobotModel& r, const py::handle& q) {
@@ -166,8 +181,9 @@ void bindControl(py::module_& m) {
                             "Gains of the compliant law (one profile). Per-joint vectors (n,), 6x6 task gains; "
                             "one property per row of the gain table (docs/options.md).");
   gains.def(py::init<Eigen::Index>(), py::arg("n"))
-      .def_property_readonly("dof", &GainSet::dof)
-      .def("copy", [](const GainSet& g) { return GainSet(g); });
+      .def_property_readonly("dof", &GainSet::dof, "Number of joints n the gain set is sized for.")
+      .def(
+          "copy", [](const GainSet& g) { return GainSet(g); }, "An independent copy.");
   defineOptionProperties(gains, gainTable());
 
   py::class_<ControllerOptions> options(m, "ControllerOptions",
@@ -178,28 +194,35 @@ void bindControl(py::module_& m) {
       .def_readwrite("collision", &ControllerOptions::collision,
                      "CollisionOptions (off by default); edit a copy() of a set-up's options before building a "
                      "controller from it.")
-      .def("copy", [](const ControllerOptions& o) { return ControllerOptions(o); });
+      .def(
+          "copy", [](const ControllerOptions& o) { return ControllerOptions(o); }, "An independent copy.");
   defineOptionProperties(options, controllerOptionTable());
 
   py::class_<ArmSetup>(m, "ArmSetup", "One arm of a controller configuration: model, options, gain profiles.")
-      .def_readonly("name", &ArmSetup::name)
-      .def_readonly("model", &ArmSetup::model)
-      .def_readonly("options", &ArmSetup::options)
-      .def_readonly("profiles", &ArmSetup::profiles)
-      .def_readonly("initial_profile", &ArmSetup::initial_profile)
-      .def_readonly("blend_joint_profile", &ArmSetup::blend_joint_profile)
-      .def_readonly("blend_task_profile", &ArmSetup::blend_task_profile)
-      .def("profile", &ArmSetup::profile, py::arg("name"), py::return_value_policy::reference_internal);
+      .def_readonly("name", &ArmSetup::name, "The arm's name in the configuration (e.g. left).")
+      .def_readonly("model", &ArmSetup::model, "The arm's RobotModel.")
+      .def_readonly("options", &ArmSetup::options, "The arm's ControllerOptions.")
+      .def_readonly("profiles", &ArmSetup::profiles, "Gain profiles by name: {name: GainSet}.")
+      .def_readonly("initial_profile", &ArmSetup::initial_profile, "Name of the profile the arm starts with.")
+      .def_readonly("blend_joint_profile", &ArmSetup::blend_joint_profile,
+                    "Name of the joint-space end of the blend (blend 0).")
+      .def_readonly("blend_task_profile", &ArmSetup::blend_task_profile,
+                    "Name of the task-space end of the blend (blend 1).")
+      .def("profile", &ArmSetup::profile, py::arg("name"), py::return_value_policy::reference_internal,
+           "The gain profile `name` (ConfigError naming the known ones when absent).");
 
   py::class_<ControllerSetup>(m, "ControllerSetup", "Every arm of a controller configuration file.")
-      .def_readonly("source", &ControllerSetup::source)
-      .def_readonly("urdf_path", &ControllerSetup::urdf_path)
-      .def_readonly("arms", &ControllerSetup::arms)
-      .def("arm", &ControllerSetup::arm, py::arg("name"), py::return_value_policy::reference_internal);
+      .def_readonly("source", &ControllerSetup::source, "The configuration file it was read from.")
+      .def_readonly("urdf_path", &ControllerSetup::urdf_path, "The URDF file the arms' models come from.")
+      .def_readonly("arms", &ControllerSetup::arms, "Every arm's ArmSetup, in file order.")
+      .def("arm", &ControllerSetup::arm, py::arg("name"), py::return_value_policy::reference_internal,
+           "The ArmSetup of arm `name` (ConfigError naming the known ones when absent).");
 
-  m.def("_load_setup", &loadControllerSetup, py::arg("yaml_path"));
+  m.def("_load_setup", &loadControllerSetup, py::arg("yaml_path"),
+        "The ControllerSetup of a configuration file (compliant_control.load_setup resolves names).");
   m.def("_load_setup_from_string", &loadControllerSetupFromString, py::arg("yaml_text"), py::arg("base_dir"),
-        py::arg("source_name") = "<string>");
+        py::arg("source_name") = "<string>",
+        "The ControllerSetup of configuration YAML text; relative paths are taken from base_dir.");
 
   py::enum_<ControlStatus>(m, "ControlStatus")
       .value("ok", ControlStatus::kOk)
@@ -208,27 +231,40 @@ void bindControl(py::module_& m) {
       .value("non_finite_input", ControlStatus::kNonFiniteInput)
       .value("bad_period", ControlStatus::kBadPeriod)
       .value("non_finite_output", ControlStatus::kNonFiniteOutput)
-      .def_property_readonly("description", [](ControlStatus s) { return std::string(toString(s)); })
-      .def_property_readonly("is_fault", [](ControlStatus s) { return isFault(s); });
+      .def_property_readonly(
+          "description", [](ControlStatus s) { return std::string(toString(s)); },
+          "The status as text (e.g. non_finite_input).")
+      .def_property_readonly(
+          "is_fault", [](ControlStatus s) { return isFault(s); },
+          "Whether the status is a fault (the command is the safe one).");
 
   // Outputs are copies owned by the Python object; their arrays are read-only views into it.
   py::class_<ControlOutput>(m, "ControlOutput",
                             "One cycle's command and its terms (n,) [N·m], its limiter flags, and the collision "
                             "stage's outputs (options.collision.enabled; else False, kind none and zeros).")
-      .def_readonly("tau", &ControlOutput::tau)
-      .def_readonly("tau_joint", &ControlOutput::tau_joint)
-      .def_readonly("tau_task", &ControlOutput::tau_task)
-      .def_readonly("tau_friction", &ControlOutput::tau_friction)
-      .def_readonly("gravity", &ControlOutput::gravity)
-      .def_readonly("tau_velocity", &ControlOutput::tau_velocity)
-      .def_readonly("tau_feedforward", &ControlOutput::tau_feedforward)
-      .def_readonly("task_force_limited", &ControlOutput::task_force_limited)
-      .def_readonly("tool_speed_limited", &ControlOutput::tool_speed_limited)
+      .def_readonly("tau", &ControlOutput::tau, "The command τ (n,) [N·m] written to the arm.")
+      .def_readonly("tau_joint", &ControlOutput::tau_joint, "τ_q, the joint spring-damper term (n,) [N·m].")
+      .def_readonly("tau_task", &ControlOutput::tau_task, "τ_x = Jᵀ·F, the task spring-damper term (n,) [N·m].")
+      .def_readonly("tau_friction", &ControlOutput::tau_friction,
+                    "τ̂_f, the friction observer's compensation (n,) [N·m].")
+      .def_readonly("gravity", &ControlOutput::gravity,
+                    "g(q) (n,) [N·m], whoever adds it (the controller adds gravity_scale·g).")
+      .def_readonly("tau_velocity", &ControlOutput::tau_velocity,
+                    "The velocity-limiting torque added to τ (n,) [N·m]: joints and tool (zeros below the onsets).")
+      .def_readonly("tau_feedforward", &ControlOutput::tau_feedforward,
+                    "feedforward_scale·((M(q*) + B)q̈* + C(q*, q̇*)q̇*), the feed-forward added to τ (n,) [N·m].")
+      .def_readonly("task_force_limited", &ControlOutput::task_force_limited,
+                    "Whether the task spring's wrench was cut to its limits this cycle (options.limits).")
+      .def_readonly("tool_speed_limited", &ControlOutput::tool_speed_limited,
+                    "Whether the tool was braked this cycle for being above its speed limit.")
       .def_readonly("energy_tank", &ControlOutput::energy_tank, "energy left in the tank [J] (inf: none)")
-      .def_readonly("status", &ControlOutput::status)
-      .def_readonly("saturated", &ControlOutput::saturated)
-      .def_readonly("rate_limited", &ControlOutput::rate_limited)
-      .def_readonly("velocity_limited", &ControlOutput::velocity_limited)
+      .def_readonly("status", &ControlOutput::status,
+                    "The cycle's ControlStatus (ok, or the fault that gave the safe command).")
+      .def_readonly("saturated", &ControlOutput::saturated, "Whether a joint hit its torque limit this cycle.")
+      .def_readonly("rate_limited", &ControlOutput::rate_limited,
+                    "Whether a joint hit the torque-rate limit this cycle.")
+      .def_readonly("velocity_limited", &ControlOutput::velocity_limited,
+                    "Whether a joint was above the velocity-limiting onset this cycle.")
       .def_readonly("collision", &ControlOutput::collision, "a collision is latched (until reset_collision())")
       .def_readonly("collision_reacting", &ControlOutput::collision_reacting,
                     "the reaction (stop, float) is in the command, fully or fading out")
@@ -243,7 +279,8 @@ void bindControl(py::module_& m) {
                            "cycle; a NaN input yields ControlStatus.non_finite_input and the safe command, as "
                            "in C++.")
       .def(py::init<const RobotModel&, const ControllerOptions&, const GainSet&>(), py::arg("model"),
-           py::arg("options"), py::arg("gains"), py::keep_alive<1, 2>())
+           py::arg("options"), py::arg("gains"), py::keep_alive<1, 2>(),
+           "From a model, options and a GainSet sized for it (InvalidArgument when not).")
       .def(py::init([](const ArmSetup& arm, const std::string& profile) {
              auto c = std::make_unique<PyController>(arm.model, arm.options,
                                                      arm.profile(profile.empty() ? arm.initial_profile : profile));
@@ -253,7 +290,9 @@ void bindControl(py::module_& m) {
            py::arg("arm"), py::arg("profile") = "", py::keep_alive<1, 2>(),
            "From an ArmSetup of load_setup(): its model and options, `profile` (default: the initial one) and "
            "its blend profiles.")
-      .def("start", &PyController::start, py::arg("q"), py::arg("dq"), py::arg("tau_J"))
+      .def("start", &PyController::start, py::arg("q"), py::arg("dq"), py::arg("tau_J"),
+           "Initialises the nominal state to the measured q, dq (n,) [rad, rad/s] and tau_J (n,) [N·m], so a (re)start "
+           "makes no torque jump; update() calls it itself on its first cycle and after a fault.")
       .def("update", &PyController::update, py::arg("q"), py::arg("dq"), py::arg("tau_J"), py::arg("q_d"),
            py::arg("dq_d") = py::none(), py::arg("ddq_d") = py::none(), py::arg("dt") = 0.001,
            "One cycle: measured q, dq, tau_J and desired q_d (dq_d, ddq_d default zero), dt [s].")
@@ -270,8 +309,13 @@ void bindControl(py::module_& m) {
           [](PyController& c, double beta, double ramp) {
             if (!c.get().setBlend(beta, ramp)) throw py::value_error("set_blend: blend and ramp must be finite");
           },
-          py::arg("blend"), py::arg("ramp_time") = -1.0)
-      .def("stop", [](PyController& c) { c.get().stop(); })
+          py::arg("blend"), py::arg("ramp_time") = -1.0,
+          "Ramps to the gains interpolated between the blend profiles: 0 the joint profile, 1 the task profile "
+          "(clamped to [0, 1]), over ramp_time [s] (negative: options.ramp_time).")
+      .def(
+          "stop", [](PyController& c) { c.get().stop(); },
+          "Marks the controller stopped: the next start() (or update()) begins from gravity compensation, as after "
+          "construction.")
       .def(
           "reset_collision", [](PyController& c, double ramp) { return c.get().resetCollision(ramp); },
           py::arg("ramp_time") = -1.0,
@@ -306,11 +350,19 @@ void bindControl(py::module_& m) {
            "Benchmark baseline: n update() calls in C++ on the last update()'s inputs; wall seconds.")
       .def_property_readonly(
           "model", [](const PyController& c) -> const RobotModel& { return c.get().model(); },
-          py::return_value_policy::reference_internal)
-      .def_property_readonly("active_gains", [](const PyController& c) { return GainSet(c.get().activeGains()); })
-      .def_property_readonly("last_output", [](const PyController& c) { return ControlOutput(c.get().lastOutput()); })
-      .def_property_readonly("fault_count", [](const PyController& c) { return c.get().faultCount(); })
-      .def_property_readonly("started", [](const PyController& c) { return c.get().started(); });
+          py::return_value_policy::reference_internal, "The controller's RobotModel.")
+      .def_property_readonly(
+          "active_gains", [](const PyController& c) { return GainSet(c.get().activeGains()); },
+          "The gains in force this cycle (ramps and blend applied), a copy.")
+      .def_property_readonly(
+          "last_output", [](const PyController& c) { return ControlOutput(c.get().lastOutput()); },
+          "The last update()'s ControlOutput, a copy.")
+      .def_property_readonly(
+          "fault_count", [](const PyController& c) { return c.get().faultCount(); },
+          "Faults (cycles that gave the safe command) since construction.")
+      .def_property_readonly(
+          "started", [](const PyController& c) { return c.get().started(); },
+          "Whether the controller is starting or running (False before the first cycle and after stop()).");
 }
 
 }  // namespace compliant::python

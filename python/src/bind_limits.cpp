@@ -18,13 +18,17 @@ void bindLimits(py::module_& m) {
   py::class_<PowerForceLimits> limits(m, "PowerForceLimits",
                                       "Limits on the task spring's pull, the tool speed and the energy a gain rise "
                                       "injects (control/power_force_limits.hpp); inf = off, the default.");
-  limits.def(py::init<>()).def("copy", [](const PowerForceLimits& l) { return PowerForceLimits(l); });
+  limits.def(py::init<>())
+      .def(
+          "copy", [](const PowerForceLimits& l) { return PowerForceLimits(l); }, "An independent copy.");
   defineOptionProperties(limits, powerForceLimitTable());
 
   py::class_<DampingDesignOptions> design(m, "DampingDesignOptions",
                                           "Damping from ratios and the arm's inertia instead of the gains' D "
                                           "(control/damping_design.hpp); off by default.");
-  design.def(py::init<>()).def("copy", [](const DampingDesignOptions& d) { return DampingDesignOptions(d); });
+  design.def(py::init<>())
+      .def(
+          "copy", [](const DampingDesignOptions& d) { return DampingDesignOptions(d); }, "An independent copy.");
   defineOptionProperties(design, dampingDesignOptionTable());
 }
 
