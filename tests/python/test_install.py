@@ -21,8 +21,9 @@ def test_installed_package_is_relocatable(tmp_path):
     site = install_dir()
     package = prefix / site / "compliant_control"
     assert sorted(p.name for p in package.iterdir() if not p.name.startswith("_core")) == \
-        ["__init__.py", "_paths.py", "env.py"]
+        ["__init__.py", "_paths.py", "env.py", "py.typed"]  # py.typed: the PEP 561 marker for _core.pyi
     assert any(p.name.startswith("_core") and p.suffix == ".so" for p in package.iterdir())
+    assert (package / "_core.pyi").exists()
     for f in package.iterdir():
         if f.suffix == ".py":
             assert str(build_dir()) not in f.read_text(), f
