@@ -33,7 +33,7 @@ set(COMPLIANT_PYTHON_INSTALL_DIR "${site_rel}" CACHE STRING "Install directory o
 set(package_dir ${PROJECT_BINARY_DIR}/python/compliant_control)
 set(sources src/module.cpp src/arrays.cpp src/bind_control.cpp src/bind_collision.cpp src/bind_limits.cpp)
 if(TARGET compliant_sim)
-  list(APPEND sources src/bind_sim.cpp)
+  list(APPEND sources src/bind_sim.cpp src/frank_sim.cpp)
 endif()
 pybind11_add_module(compliant_python_core MODULE NO_EXTRAS ${sources})  # NO_EXTRAS: no LTO (slow on 2 cores)
 set_target_properties(compliant_python_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir}
