@@ -33,7 +33,7 @@ set(COMPLIANT_PYTHON_INSTALL_DIR "${site_rel}" CACHE STRING "Install directory o
 set(package_dir ${PROJECT_BINARY_DIR}/python/compliant_control)
 set(sources src/module.cpp src/arrays.cpp src/bind_control.cpp src/bind_collision.cpp src/bind_limits.cpp)
 if(TARGET compliant_sim)
-  list(APPEND sources src/bind_sim.cpp)
+  list(APPEND sources src/bind_sim.cpp src/frank_sim.cpp)
 endif()
 pybind11_add_module(compliant_python_core MODULE NO_EXTRAS ${sources})  # NO_EXTRAS: no LTO (slow on 2 cores)
 set_target_properties(compliant_python_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir}
@@ -48,8 +48,9 @@ if(TARGET compliant_sim)
   endif()
 endif()
 
-# The pure-Python modules are copied next to the extension (CMake re-copies them when they change).
-set(py_modules __init__.py env.py)
+# The pure-Python modules are copied next to the extension (CMake re-copies them when they change), with
+# the extension's type stub (_core.pyi, written by python/stubgen.py) and the PEP 561 marker.
+set(py_modules __init__.py env.py _core.pyi py.typed)
 foreach(f ${py_modules})
   configure_file(compliant_control/${f} ${package_dir}/${f} COPYONLY)
 endforeach()

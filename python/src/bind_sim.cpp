@@ -1,498 +1,27 @@
-// FrankSim: the simulated Frank of a scenario file for Python — sim/'s ScenarioRun (MujocoPlant, one
-// CompliantController + ArmRuntime per arm, the ControlLoop on the simulated clock, the scenario's schedule
-// and disturbances) driven from Python. Commands go through each ArmRuntime's own channels (setpoints,
-// trajectories, gains, blend, stop, reference source), exactly as a C++ or ROS client sends them; the
-// binding adds no control logic.
-//
-// Threads. step(n) runs the loop in the calling thread with the GIL released, holding the sim's mutex;
-// observe(), reset(), apply_force() and render() take the mutex too (waiting without the GIL), so they see
-// the state between cycles. The send_* commands do not take it: ArmRuntime's channels are wait-free and
-// may be used while the loop runs (one producer per channel; the GIL serialises Python callers). They
-// only wait for a reset() rebuilding the run (a shared lock that reset() takes exclusively).
+// bind_sim: FrankSim (frank_sim.hpp) and run_scenario (sim/scenario_runner.hpp) for Python, the
+// `compliant_control._core` side; compliant_control/__init__.py wraps them with name resolution.
 #include <pybind11/stl.h>
 
-#include <mujoco/mujoco.h>
-
-#include <memory>
-#include <mutex>
-#include <optional>
-#include <shared_mutex>
 #include <string>
-#include <vector>
 
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "compliant/model/kinematics.hpp"
-#include "compliant/sim/mujoco_plant.hpp"
-#include "compliant/sim/plant_options.hpp"
 #include "compliant/sim/scenario.hpp"
-#include "compliant/sim/scenario_run.hpp"
 #include "compliant/sim/scenario_runner.hpp"
-#include "compliant/sim/scenario_targets.hpp"
-#ifdef COMPLIANT_HAVE_RENDERER
-#include "compliant/sim/renderer.hpp"
-#endif
+#include "frank_sim.hpp"
+#include "signals.hpp"
 
 namespace compliant::python {
 
 namespace {
 
-// A Scenario with only a controller and a plant (what a scenario file's controller: and plant: say).
-Scenario configScenario(const std::string& config_path, const std::string& data_root, const py::dict& plant,
-                        const std::string& profile, const std::string& keyframe) {
-  Scenario s;
-  s.source = config_path;
-  s.name = "config";
-  s.duration = 0.0;  // no end: FrankSim keeps no record
-  s.controller_config = config_path;
-  s.profile = profile;
-  s.keyframe = keyframe;
-  s.plant.model_path = data_root + "/models/frank.xml";
-  // The keys of a scenario file's plant: section (plantOptionTable()), with Python values; validate() bounds them.
-  const OptionTable<PlantOptions>& table = plantOptionTable();
-  try {
-    if (plant.contains("preset"))  // the preset first, as in a file: the other keys override it
-      applyPlantPreset(s.plant, plantPresetFromString(py::str(plant["preset"])));
-  } catch (const SimError& e) {
-    throw InvalidArgument(e.what());
-  }
-  for (const auto& kv : plant) {
-    const std::string key = py::str(kv.first);
-    const py::handle v = kv.second;
-    const OptionField<PlantOptions>* f = findOption(table, key);
-    if (f == nullptr || f->kind == OptionKind::kSection) {
-      std::string known;
-      for (const OptionField<PlantOptions>& row : table)
-        if (row.kind != OptionKind::kSection) known += (known.empty() ? "" : ", ") + std::string(row.key);
-      throw InvalidArgument("plant: unknown option '" + key + "' (known: " + known + ")");
-    }
-    switch (f->kind) {
-      case OptionKind::kDouble:
-      case OptionKind::kInt: f->setNumber(s.plant, f->scale * v.cast<double>()); break;
-      case OptionKind::kBool: f->setNumber(s.plant, v.cast<bool>() ? 1.0 : 0.0); break;
-      case OptionKind::kJointVector: s.plant.*f->vector = VectorArg(v, f->name, 7).requireFinite().map(); break;
-      case OptionKind::kString: s.plant.*f->text = py::str(v); break;  // model: relative to data_root below
-      case OptionKind::kEnum: {
-        const std::string name = py::str(v);
-        bool found = false;
-        for (const OptionChoice& c : f->choices) {
-          if (name != c.name) continue;
-          f->set_enum(s.plant, c.value);
-          found = true;
-        }
-        if (!found) throw InvalidArgument("plant: " + key + ": expected one of " + f->choiceList());
-        break;
-      }
-      default: break;
-    }
-  }
-  if (plant.contains("model") && s.plant.model_path.rfind('/', 0) != 0)
-    s.plant.model_path = data_root + "/" + s.plant.model_path;
-  try {
-    validate(s.plant);
-  } catch (const SimError& e) {
-    throw InvalidArgument(e.what());
-  }
-  return s;
-}
-
-class FrankSim {
- public:
-  // Non-real-time: loads the scenario (paths relative to `data_root`) and builds run `seed`; a non-empty
-  // `preset` (ideal | realistic) replaces the file's plant preset, as compliant_sim's --preset does.
-  FrankSim(const std::string& scenario_path, const std::string& data_root, bool targets, int seed,
-           const std::string& preset)
-      : scenario_(loadScenario(scenario_path, data_root)), targets_(targets) {
-    if (!preset.empty()) {
-      applyPlantPreset(scenario_.plant, plantPresetFromString(preset));
-      scenario_.plant.preset = preset;
-    }
-    build(seed);
-  }
-  // From a controller configuration and plant options instead of a scenario file: no targets, schedule
-  // or disturbances; the arms hold their start in the MJCF keyframe `keyframe`.
-  FrankSim(const std::string& config_path, const std::string& data_root, const py::dict& plant,
-           const std::string& profile, const std::string& keyframe, int seed)
-      : scenario_(configScenario(config_path, data_root, plant, profile, keyframe)), targets_(false) {
-    build(seed);
-  }
-
-  void reset(std::optional<int> seed) {
-    py::gil_scoped_release nogil;
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::unique_lock<std::shared_mutex> rebuild(run_guard_);
-    build(seed ? *seed : run_index_ + 1);
-  }
-
-  // Runs n control periods; returns how many ran (fewer only if the loop ended, see stop_reason).
-  std::size_t step(std::size_t n) {
-    py::gil_scoped_release nogil;
-    std::lock_guard<std::mutex> lock(mutex_);
-    return run_->advance(n);
-  }
-
-  py::dict observe() {
-    std::unique_lock<std::mutex> lock(lockWithoutGil());
-    const ControlLoop& loop = run_->loop();
-    const MujocoPlant& plant = run_->plant();
-    const bool cycled = loop.cycles() > 0;
-    py::dict arms;
-    for (std::size_t i = 0; i < loop.numArms(); ++i) {
-      const ArmRuntime& rt = loop.arm(i);
-      const ControlOutput& out = rt.controller().lastOutput();
-      Arm& a = arms_[i];
-      py::dict d;
-      if (cycled) {
-        const ArmSample& s = loop.lastSample().arms[i];
-        const JointState& st = loop.measuredState(i);
-        d["q"] = toNumpy(st.q);
-        d["dq"] = toNumpy(st.dq);
-        d["tau_J"] = toNumpy(st.tau_J);
-        d["q_d"] = toNumpy(s.q_d);
-        d["dq_d"] = toNumpy(s.dq_d);
-        d["tau"] = toNumpy(s.tau);
-        d["tau_joint"] = toNumpy(s.tau_q);
-        d["tau_task"] = toNumpy(s.tau_x);
-        d["tau_friction"] = toNumpy(s.tau_f);
-        d["external_torque"] = toNumpy(out.external_torque);  // zeros with collision monitoring off
-        d["external_wrench"] = toNumpy(Eigen::VectorXd(out.external_wrench));
-        a.kin->compute(st.q, KinematicsData::kPose);
-      } else {  // before the first cycle: the plant's start configuration, at rest, no command yet
-        const PlantArm& pa = plant.arm(i);
-        Eigen::VectorXd q(static_cast<Eigen::Index>(pa.qpos_adr.size()));
-        for (Eigen::Index j = 0; j < q.size(); ++j) q[j] = plant.data()->qpos[pa.qpos_adr[static_cast<std::size_t>(j)]];
-        const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
-        for (const char* k : {"dq", "tau_J", "dq_d", "tau", "tau_joint", "tau_task", "tau_friction", "external_torque"})
-          d[k] = toNumpy(zero);
-        d["external_wrench"] = toNumpy(Eigen::VectorXd::Zero(6));
-        d["q"] = toNumpy(q);
-        d["q_d"] = toNumpy(q);
-        a.kin->compute(q, KinematicsData::kPose);
-      }
-      d["tool_pose"] = poseDict(a.base * a.kin->tipPose());  // world frame (the URDF's root)
-      Eigen::Vector3d f = Eigen::Vector3d::Zero();
-      for (int b : a.bodies) f += plant.contactForceOn(b);
-      d["contact_force"] = toNumpy(Eigen::VectorXd(f));  // on the arm's bodies (gripper, pin), world [N]
-      const ArmFeedback& fb = rt.status();
-      py::dict status;
-      status["control_status"] = cycled ? out.status : ControlStatus::kOk;
-      status["mode"] = toString(fb.mode);
-      status["goal"] = toString(fb.goal.state);
-      status["goal_reason"] = std::string(fb.goal.reason);
-      status["stream_stale"] = fb.stream_stale;
-      status["last_motion_status"] = toString(fb.last_motion_status);
-      status["rejection"] = std::string(rt.follower().lastRejection());
-      status["commands_rejected"] = fb.commands_rejected;
-      status["controller_faults"] = fb.controller_faults;
-      status["reference_source_active"] = fb.reference_source_active;
-      status["handing_back"] = fb.handing_back;
-      status["saturated"] = cycled && out.saturated;
-      status["rate_limited"] = cycled && out.rate_limited;
-      status["velocity_limited"] = cycled && out.velocity_limited;
-      status["collision"] = cycled && out.collision;
-      status["collision_reacting"] = cycled && out.collision_reacting;
-      status["collision_event"] = cycled ? out.collision_event : CollisionEvent{};
-      status["trajectory_seq"] = fb.trajectory_seq;
-      status["setpoint_seq"] = fb.setpoint_seq;
-      status["gains_seq"] = fb.gains_seq;
-      status["blend_seq"] = fb.blend_seq;
-      d["status"] = status;
-      arms[py::str(rt.name())] = d;
-    }
-    py::dict o;
-    o["time"] = cycled ? loop.lastSample().t : plant.time();  // [s] of the cycle the values come from
-    o["cycles"] = loop.cycles();
-    o["arms"] = arms;
-    return o;
-  }
-
-  // ---- Commands (ArmRuntime's channels) ----
-  std::uint64_t sendSetpoint(const std::string& arm, const py::handle& q, const py::handle& dq,
-                             double time_from_start) {
-    const auto guard = commandLock();
-    const std::size_t i = armIndex(arm);
-    ArmRuntime& rt = run_->loop().arm(i);
-    const auto n = static_cast<Eigen::Index>(rt.dof());
-    StreamSetpoint& sp = arms_[i].setpoint;
-    sp.positions = VectorArg(q, "q", n).requireFinite().map();
-    sp.has_velocities = !dq.is_none();
-    if (sp.has_velocities) sp.velocities = VectorArg(dq, "dq", n).requireFinite().map();
-    sp.time_from_start = time_from_start;
-    handBack(i);
-    return rt.sendSetpoint(sp);  // limits are checked in the loop (observe()['arms'][arm]['status'])
-  }
-
-  std::uint64_t sendTrajectory(const std::string& arm, const py::handle& times, const py::handle& positions,
-                               const py::handle& velocities, const py::handle& accelerations, double start_time) {
-    const auto guard = commandLock();
-    const std::size_t i = armIndex(arm);
-    ArmRuntime& rt = run_->loop().arm(i);
-    const auto n = static_cast<Eigen::Index>(rt.dof());
-    const VectorArg t(times, "times", -1);
-    t.requireFinite();
-    const Eigen::MatrixXd p = matrixArg(positions, "positions", t.size(), n);
-    Eigen::MatrixXd v, acc;
-    if (!velocities.is_none()) v = matrixArg(velocities, "velocities", t.size(), n);
-    if (!accelerations.is_none()) acc = matrixArg(accelerations, "accelerations", t.size(), n);
-    JointTrajectory traj;
-    traj.joint_names = rt.jointNames();
-    traj.start_time = start_time;
-    for (Eigen::Index k = 0; k < t.size(); ++k) {
-      JointTrajectoryPoint pt;
-      pt.time_from_start = t.map()[k];
-      for (Eigen::Index j = 0; j < n; ++j) {
-        pt.positions.push_back(p(k, j));
-        if (v.size()) pt.velocities.push_back(v(k, j));
-        if (acc.size()) pt.accelerations.push_back(acc(k, j));
-      }
-      traj.points.push_back(std::move(pt));
-    }
-    handBack(i);
-    std::uint64_t seq = 0;
-    const Validation val = rt.sendTrajectory(traj, &seq);
-    if (!val) throw TrajectoryError("send_trajectory(" + arm + "): " + val.reason);
-    return seq;
-  }
-
-  // A tool pose target in the world frame: position (3,) [m], quaternion (4,) (w, x, y, z).
-  std::uint64_t sendTargetPose(const std::string& arm, const py::handle& position, const py::handle& quaternion) {
-    const auto guard = commandLock();
-    const std::size_t i = armIndex(arm);
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translation() = VectorArg(position, "position", 3).requireFinite().map();
-    pose.linear() = quaternionArg(quaternion, "quaternion").toRotationMatrix();
-    Arm& a = arms_[i];
-    a.pose->setTarget(pose);
-    if (!a.pose_attached) {
-      a.pose_attached = true;
-      a.scenario_source = false;
-      return run_->loop().arm(i).setReferenceSource(a.pose.get());
-    }
-    return 0;
-  }
-
-  std::uint64_t setBlend(const std::string& arm, double blend, double ramp) {
-    if (!std::isfinite(blend) || blend < 0.0 || blend > 1.0)
-      throw py::value_error("set_blend: blend " + std::to_string(blend) + ": expected a number in [0, 1]");
-    const auto guard = commandLock();
-    return run_->loop().arm(armIndex(arm)).sendBlend(blend, ramp);
-  }
-
-  std::uint64_t setGains(const std::string& arm, const GainSet& gains, double ramp) {
-    const auto guard = commandLock();
-    return run_->loop().arm(armIndex(arm)).sendGains(gains, ramp);  // RuntimeError for a wrong shape
-  }
-
-  // Collision monitoring through the arm's runtime channel (applied by the loop in its next cycle): False when
-  // the arm's monitoring is off, ValueError for a scale outside (0, inf] or a non-finite ramp.
-  bool resetCollision(const std::string& arm, double ramp) {
-    if (std::isnan(ramp) || std::isinf(ramp)) throw py::value_error("reset_collision: ramp_time must be finite");
-    const auto guard = commandLock();
-    return run_->loop().arm(armIndex(arm)).sendCollisionReset(ramp).ok;
-  }
-  bool setContactScale(const std::string& arm, double scale) {
-    if (!(scale > 0.0)) throw py::value_error("set_contact_scale: expected a value in (0, inf] (inf: detection off)");
-    const auto guard = commandLock();
-    return run_->loop().arm(armIndex(arm)).sendContactScale(scale).ok;
-  }
-
-  std::uint64_t stopArm(const std::string& arm) {
-    const auto guard = commandLock();
-    const std::size_t i = armIndex(arm);
-    arms_[i].pose_attached = arms_[i].scenario_source = false;  // a stop detaches any source
-    return run_->loop().arm(i).requestStop();
-  }
-
-  // ---- The plant ----
-  void applyForce(const std::string& body, const py::handle& force, const py::handle& point) {
-    const Eigen::Vector3d f = VectorArg(force, "force", 3).requireFinite().map();
-    const Eigen::Vector3d p =
-        point.is_none() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(VectorArg(point, "point", 3).requireFinite().map());
-    std::unique_lock<std::mutex> lock(lockWithoutGil());
-    run_->setExternalForce(body, f, p);
-  }
-
-  void clearForces() {
-    std::unique_lock<std::mutex> lock(lockWithoutGil());
-    run_->clearExternalForces();
-  }
-
-  py::array_t<double> contactForce(const std::string& body) {
-    std::unique_lock<std::mutex> lock(lockWithoutGil());
-    const MujocoPlant& plant = run_->plant();
-    return toNumpy(Eigen::VectorXd(plant.contactForceOn(plant.bodyId(body))));
-  }
-
-  py::array_t<double> bodyPosition(const std::string& body) {
-    std::unique_lock<std::mutex> lock(lockWithoutGil());
-    const MujocoPlant& plant = run_->plant();
-    return toNumpy(Eigen::VectorXd(plant.bodyPosition(plant.bodyId(body))));
-  }
-
-  py::array_t<double> sitePosition(const std::string& site) {
-    std::unique_lock<std::mutex> lock(lockWithoutGil());
-    const MujocoPlant& plant = run_->plant();
-    return toNumpy(Eigen::VectorXd(plant.sitePosition(plant.siteId(site))));
-  }
-
-  void offsetBody(const std::string& body, const py::handle& offset) {
-    const Eigen::Vector3d o = VectorArg(offset, "offset", 3).requireFinite().map();
-    std::unique_lock<std::mutex> lock(lockWithoutGil());
-    run_->plant().offsetBody(body, o);
-  }
-
-  py::array_t<unsigned char> render(const std::string& camera, int width, int height) {
-#ifdef COMPLIANT_HAVE_RENDERER
-    std::unique_lock<std::mutex> lock(lockWithoutGil());
-    if (!renderer_ || render_size_[0] != width || render_size_[1] != height) {
-      renderer_.reset();
-      renderer_ = std::make_unique<Renderer>(run_->plant().model(), width, height);  // clamped to the MJCF's
-      render_size_[0] = width;
-      render_size_[1] = height;
-    }
-    renderer_->render(run_->plant().data(), camera);
-    const auto& px = renderer_->pixels();
-    py::array_t<unsigned char> img({renderer_->height(), renderer_->width(), 3});
-    std::copy(px.begin(), px.end(), img.mutable_data());
-    return img;
-#else
-    (void)camera;
-    (void)width;
-    (void)height;
-    throw RenderError("render: this build has no renderer (EGL, OpenGL and libpng were not found)");
-#endif
-  }
-
-  // ---- Inspection ----
-  std::vector<std::string> armNames() {
-    const auto guard = commandLock();
-    return run_->loop().armNames();
-  }
-  std::vector<std::string> jointNames(const std::string& arm) {
-    const auto guard = commandLock();
-    return run_->loop().arm(armIndex(arm)).jointNames();
-  }
-  RobotModel model(const std::string& arm) {  // a copy: the run's own goes with the next reset()
-    const auto guard = commandLock();
-    return run_->loop().arm(armIndex(arm)).controller().model();
-  }
-  double period() const { return scenario_.plant.control_period; }
-  double duration() const { return scenario_.duration; }
-  std::size_t cycles() {
-    const auto guard = commandLock();
-    return run_->loop().cycles();
-  }
-  int seed() const { return run_index_; }
-  const Scenario& scenario() const { return scenario_; }
-  std::string stopReason() {
-    std::unique_lock<std::mutex> lock(lockWithoutGil());
-    return toString(run_->loop().stats().stop_reason);
-  }
-
- private:
-  struct Arm {
-    std::unique_ptr<PoseTargetSource> pose;
-    std::unique_ptr<KinematicsData> kin;  // observe(): the tool pose of the measured q
-    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-    std::vector<int> bodies;  // MuJoCo bodies of this arm (name starts with "<arm>_"; else the bodies its joints move)
-    StreamSetpoint setpoint;
-    bool pose_attached = false, scenario_source = false;
-  };
-
-  // Non-real-time; under the mutex (or in the constructor).
-  void build(int seed) {
-    ScenarioRunOptions options;
-    options.targets = targets_;
-    options.record = false;  // no end, nothing kept per cycle: memory stays flat however long it runs
-    arms_.clear();           // the sources go first: nothing calls them once the old run is gone
-    run_.reset();
-#ifdef COMPLIANT_HAVE_RENDERER
-    renderer_.reset();
-#endif
-    run_ = std::make_unique<ScenarioRun>(scenario_, seed, nullptr, options);
-    run_index_ = seed;
-    const ControlLoop& loop = run_->loop();
-    const mjModel* m = run_->plant().model();
-    arms_.resize(loop.numArms());
-    for (std::size_t i = 0; i < loop.numArms(); ++i) {
-      const RobotModel& model = loop.arm(i).controller().model();
-      Arm& a = arms_[i];
-      a.pose = std::make_unique<PoseTargetSource>(model, scenario_.plant.control_period);
-      a.kin = std::make_unique<KinematicsData>(model);
-      a.base = model.basePoseInRoot();
-      const std::string prefix = loop.arm(i).name() + "_";
-      for (int b = 0; b < m->nbody; ++b) {
-        const char* name = mj_id2name(m, mjOBJ_BODY, b);
-        if (name != nullptr && std::string(name).rfind(prefix, 0) == 0) a.bodies.push_back(b);
-      }
-      if (a.bodies.empty()) {  // a one-arm MJCF (models/gen3.xml): unprefixed names, the arm is the subtree
-        const int first = m->jnt_bodyid[run_->plant().arm(i).joint_id.front()];  // of its first joint's body
-        for (int b = 1; b < m->nbody; ++b) {
-          int up = b;
-          while (up > 0 && up != first) up = m->body_parentid[up];
-          if (up == first) a.bodies.push_back(b);
-        }
-      }
-      const auto it = scenario_.targets.find(loop.arm(i).name());
-      a.scenario_source = targets_ && it != scenario_.targets.end() && it->second.kind != TargetKind::kHold;
-    }
-  }
-
-  // A setpoint or trajectory is for the follower: detach a reference source (the runtime stops the arm
-  // smoothly from the source's last output; the command applies once the follower holds again).
-  void handBack(std::size_t i) {
-    Arm& a = arms_[i];
-    if (a.pose_attached || a.scenario_source) run_->loop().arm(i).setReferenceSource(nullptr);
-    a.pose_attached = a.scenario_source = false;
-  }
-
-  std::size_t armIndex(const std::string& arm) const {
-    const ControlLoop& loop = run_->loop();
-    std::string known;
-    for (std::size_t i = 0; i < loop.numArms(); ++i) {
-      if (loop.arm(i).name() == arm) return i;
-      known += (known.empty() ? "" : ", ") + loop.arm(i).name();
-    }
-    throw InvalidArgument("no arm '" + arm + "' (the arms are: " + known + ")");
-  }
-
-  // The mutex, waited for without the GIL (step() in another thread may hold it for a while); the work
-  // under it is done with the GIL again.
-  std::unique_lock<std::mutex> lockWithoutGil() {
-    std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
-    if (!lock.owns_lock()) {
-      py::gil_scoped_release nogil;
-      lock.lock();
-    }
-    return lock;
-  }
-  // Commands: the run must not be rebuilt under them (reset()), the loop may run.
-  std::shared_lock<std::shared_mutex> commandLock() {
-    std::shared_lock<std::shared_mutex> lock(run_guard_, std::try_to_lock);
-    if (!lock.owns_lock()) {
-      py::gil_scoped_release nogil;
-      lock.lock();
-    }
-    return lock;
-  }
-
-  Scenario scenario_;
-  bool targets_;
-  int run_index_ = 0;
-  std::mutex mutex_;             // the run between cycles: step(), observe(), reset(), the plant
-  std::shared_mutex run_guard_;  // run_ itself: shared by commands, exclusive in reset()
-  std::unique_ptr<ScenarioRun> run_;
-  std::vector<Arm> arms_;
-#ifdef COMPLIANT_HAVE_RENDERER
-  std::unique_ptr<Renderer> renderer_;
-  int render_size_[2] = {0, 0};  // as asked
-#endif
-};
-
 py::dict runScenarioDict(const std::string& path, const std::string& data_root, const std::string& out_dir) {
   const Scenario s = loadScenario(path, data_root);
   RunnerOptions options;
   options.out_dir = out_dir;
+  // Ctrl-C: the runner reports progress every few hundred cycles; a KeyboardInterrupt thrown from there
+  // unwinds runScenario (its runs and output are RAII-owned) and reaches Python once the GIL is back.
+  options.progress = [](const RunProgress&) { checkSignals(); };
   RunReport report;
   {
     py::gil_scoped_release nogil;
@@ -509,17 +38,27 @@ py::dict runScenarioDict(const std::string& path, const std::string& data_root, 
 }  // namespace
 
 void bindSim(py::module_& m) {
-  py::class_<FrankSim>(m, "FrankSim")
+  py::class_<FrankSim>(m, "FrankSim",
+                       "The simulated Frank of a scenario (sim/scenario_run.hpp) stepped from Python; use "
+                       "compliant_control.FrankSim, which resolves scenario and config names.")
       .def(py::init<const std::string&, const std::string&, bool, int, const std::string&>(), py::arg("scenario_path"),
-           py::arg("data_root"), py::arg("targets") = false, py::arg("seed") = 0, py::arg("preset") = "")
+           py::arg("data_root"), py::arg("targets") = false, py::arg("seed") = 0, py::arg("preset") = "",
+           "From a scenario file (paths relative to data_root): targets drive the arms or not, run index seed, "
+           "preset ideal | realistic (empty: the file's).")
       .def(py::init<const std::string&, const std::string&, const py::dict&, const std::string&, const std::string&,
                     int>(),
            py::arg("config_path"), py::arg("data_root"), py::arg("plant"), py::arg("profile") = "combined",
-           py::arg("keyframe") = "home", py::arg("seed") = 0)
-      .def("reset", &FrankSim::reset, py::arg("seed") = py::none(),
-           "Rebuilds the run as run index `seed` (None: the next index): plant, controllers, loop.")
-      .def("step", &FrankSim::step, py::arg("n") = 1,
-           "Runs n control periods of the loop (GIL released); returns how many ran.")
+           py::arg("keyframe") = "home", py::arg("seed") = 0,
+           "From a controller configuration and a plant dict (a scenario file's plant: keys): no targets, the arms "
+           "hold their start in the MJCF keyframe.")
+      .def(
+          "reset", [](FrankSim& s, const py::object& seed) { s.reset(seedArg(seed, "reset: seed")); },
+          py::arg("seed") = py::none(),
+          "Rebuilds the run as run index `seed` (an integer >= 0; None: the next index): plant, controllers, loop.")
+      .def(
+          "step", [](FrankSim& s, const py::object& n) { return s.step(countArg(n, "step: n")); }, py::arg("n") = 1,
+          "Runs n (an integer >= 0) control periods of the loop (GIL released); returns how many ran. Ctrl-C "
+          "(KeyboardInterrupt) ends it within a few ms; the periods run until then stay run.")
       .def("observe", &FrankSim::observe,
            "The last cycle: {time, cycles, arms: {arm: q, dq, tau_J, q_d, dq_d, tau, tau_joint, tau_task, "
            "tau_friction, external_torque, external_wrench, tool_pose (world), contact_force, status (with collision, "
@@ -535,9 +74,14 @@ void bindSim(py::module_& m) {
       .def("send_target_pose", &FrankSim::sendTargetPose, py::arg("arm"), py::arg("position"), py::arg("quaternion"),
            "Tool target, world frame: position (3,) [m], quaternion (4,) w, x, y, z; tracked in the loop by the arm's "
            "PoseTargetSource (attached on the first call, which returns its sequence number; later calls return 0).")
-      .def("set_blend", &FrankSim::setBlend, py::arg("arm"), py::arg("blend"), py::arg("ramp_time") = -1.0)
-      .def("set_gains", &FrankSim::setGains, py::arg("arm"), py::arg("gains"), py::arg("ramp_time") = -1.0)
-      .def("stop", &FrankSim::stopArm, py::arg("arm"))
+      .def("set_blend", &FrankSim::setBlend, py::arg("arm"), py::arg("blend"), py::arg("ramp_time") = -1.0,
+           "Blends the arm's gains between its joint (0) and task (1) profiles over ramp_time [s] (negative: the "
+           "options' ramp) through its runtime; returns the sequence number.")
+      .def("set_gains", &FrankSim::setGains, py::arg("arm"), py::arg("gains"), py::arg("ramp_time") = -1.0,
+           "Sends a GainSet to the arm's runtime, ramped over ramp_time [s] (negative: the options' ramp); returns the "
+           "sequence number; the loop's verdict is in observe()['arms'][arm]['status'].")
+      .def("stop", &FrankSim::stopArm, py::arg("arm"),
+           "Stops the arm smoothly where it is (detaches a reference source); returns the sequence number.")
       .def("reset_collision", &FrankSim::resetCollision, py::arg("arm"), py::arg("ramp_time") = -1.0,
            "Clears the arm's collision latch from the next cycle (the reaction fades out over ramp_time, the "
            "follower holds where the arm is); False when its monitoring is off.")
@@ -547,24 +91,36 @@ void bindSim(py::module_& m) {
       .def("apply_force", &FrankSim::applyForce, py::arg("body"), py::arg("force"), py::arg("point") = py::none(),
            "Force (3,) [N], world frame, on MuJoCo body `body` at `point` (3,) [m] in the body's frame, every cycle "
            "until replaced or cleared.")
-      .def("clear_forces", &FrankSim::clearForces)
-      .def("contact_force", &FrankSim::contactForce, py::arg("body"))
-      .def("body_position", &FrankSim::bodyPosition, py::arg("body"))
-      .def("site_position", &FrankSim::sitePosition, py::arg("site"))
-      .def("offset_body", &FrankSim::offsetBody, py::arg("body"), py::arg("offset"))
+      .def("clear_forces", &FrankSim::clearForces, "Removes every force apply_force() set.")
+      .def("contact_force", &FrankSim::contactForce, py::arg("body"),
+           "Total contact force (3,) [N], world frame, on MuJoCo body `body`.")
+      .def("body_position", &FrankSim::bodyPosition, py::arg("body"),
+           "Position (3,) [m], world frame, of MuJoCo body `body`.")
+      .def("site_position", &FrankSim::sitePosition, py::arg("site"),
+           "Position (3,) [m], world frame, of MuJoCo site `site`.")
+      .def("offset_body", &FrankSim::offsetBody, py::arg("body"), py::arg("offset"),
+           "Places MuJoCo body `body` (e.g. the hole_block) at offset (3,) [m] from its MJCF position, in its parent's "
+           "frame.")
       .def("render", &FrankSim::render, py::arg("camera") = "overview", py::arg("width") = 640, py::arg("height") = 480,
            "An RGB image (height, width, 3) uint8 from an MJCF camera (EGL, headless).")
-      .def_property_readonly("arm_names", &FrankSim::armNames)
-      .def("joint_names", &FrankSim::jointNames, py::arg("arm"))
-      .def("model", &FrankSim::model, py::arg("arm"))
-      .def_property_readonly("period", &FrankSim::period)
-      .def_property_readonly("duration", &FrankSim::duration)
-      .def_property_readonly("cycles", &FrankSim::cycles)
-      .def_property_readonly("seed", &FrankSim::seed)
-      .def_property_readonly("stop_reason", &FrankSim::stopReason)
-      .def_property_readonly("scenario_name", [](const FrankSim& s) { return s.scenario().name; });
+      .def_property_readonly("arm_names", &FrankSim::armNames, "The arms' names, in the configuration's order.")
+      .def("joint_names", &FrankSim::jointNames, py::arg("arm"), "The arm's joint names, base to tip.")
+      .def("model", &FrankSim::model, py::arg("arm"), "A copy of the arm's RobotModel (the controller's).")
+      .def_property_readonly("period", &FrankSim::period, "The control period [s] (one step).")
+      .def_property_readonly("duration", &FrankSim::duration,
+                             "The scenario's duration [s] (0 for a sim from a config).")
+      .def_property_readonly("cycles", &FrankSim::cycles,
+                             "Control cycles run since the last reset (readable while step() runs in another thread).")
+      .def_property_readonly("seed", &FrankSim::seed, "The run index of the current run (the seed of reset()).")
+      .def_property_readonly("stop_reason", &FrankSim::stopReason,
+                             "Why the loop stopped early, as text (none while it runs).")
+      .def_property_readonly(
+          "scenario_name", [](const FrankSim& s) { return s.scenario().name; },
+          "The scenario's name (config for a sim from a config).");
 
-  m.def("_run_scenario", &runScenarioDict, py::arg("path"), py::arg("data_root"), py::arg("out_dir") = "");
+  m.def("_run_scenario", &runScenarioDict, py::arg("path"), py::arg("data_root"), py::arg("out_dir") = "",
+        "Runs a scenario file as compliant_sim run does (compliant_control.run_scenario resolves names); Ctrl-C "
+        "interrupts it.");
 #ifdef COMPLIANT_HAVE_RENDERER
   m.attr("HAVE_RENDERER") = true;
 #else
