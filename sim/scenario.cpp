@@ -300,6 +300,7 @@ const std::vector<std::string>& knownMetrics() {
                                                  "expected_tool_deviation_mm",
                                                  "expected_elbow_displacement_mm",
                                                  "max_torque_step_nm",
+                                                 "rate_limited_cycles",
                                                  "max_tool_jump_mm",
                                                  "max_tool_error_change_mm",
                                                  "rmse_mm_<label>",

@@ -340,6 +340,7 @@ void ScenarioRun::Impl::record(const ControlLoop& l) {
     us += a.runtime->lastControllerSeconds() * 1e6;
     const ControlOutput& out = a.controller->lastOutput();
     rec.collision[i] = out.collision;
+    rec.rate_limited += out.rate_limited ? 1 : 0;
     if (const CollisionMonitor* m = a.controller->collisionMonitor())
       rec.contact_scale[i] = m->detector().contactScale();
     if (out.external_torque.size() > 0) rec.residual[i] = out.external_torque.cwiseAbs().maxCoeff();

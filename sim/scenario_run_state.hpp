@@ -42,6 +42,7 @@ struct Sample {
   Eigen::Vector3d applied = Eigen::Vector3d::Zero();     // force applied by the disturbances, world [N]
   double tip_depth = 0.0;                                // pin tip below the real hole top [m]
   double torque_step = 0.0;                              // max_j |τ_k − τ_{k−1}| over both arms [N·m]
+  int rate_limited = 0;                                  // arms whose command hit the torque-rate limit
   Eigen::Vector3d obstacle = Eigen::Vector3d::Zero();    // contact force on the obstacle body (MuJoCo), world [N]
   // Collision monitoring per arm (ControlOutput of this cycle): latched, the contact scale in force, and the
   // residual band: max_i |r_i| [N·m] and ‖F̂ linear‖ [N] (0 with monitoring off).

@@ -6,7 +6,8 @@
 //                      rmse_cm_<x|y|z> (pooled RMS in the window), max_contact_force_n (max), searches (sum)
 //   pushes.cpp         peaks and return errors of the first disturbance (max), the predicted spring
 //                      responses and a mirroring arm's follow error (mean)
-//   blending.cpp       torque steps and tool-error jumps around schedule events (max), rmse_mm_<label>
+//   blending.cpp       torque steps and tool-error jumps around schedule events (max), rate_limited_cycles
+//                      (sum), rmse_mm_<label>
 //                      (pooled RMS per labelled segment)
 //   vibration.cpp      fast_torque_rms_nm: RMS of τ_J above 10 Hz (pooled RMS; every scenario reports it)
 //   collision.cpp      false_positives (sum) and the residual band (max) in every scenario; with an obstacle

@@ -122,6 +122,20 @@ TEST(Scenario, ModeBlend) {
   EXPECT_LT(r.value("max_tool_error_change_mm"), 30.0);
 }
 
+// rate_limited_cycles counts the cycles the torque-rate limiter shaped (or it would prove nothing when it reads 0):
+// with a limit of 0.1 N·m per cycle, below the command's own change from cycle to cycle on the realistic plant,
+// the limiter acts often and the largest step is the limit.
+TEST(Scenario, RateLimitedCyclesCountsTheCyclesTheLimiterShaped) {
+  Scenario s = test::loadRepoScenario("mode_blend");
+  s.duration = 2.0;
+  s.torque_rate_limit = 100.0;  // [N·m/s]
+  s.metrics.push_back("max_torque_step_nm_whole_run");
+  const RunReport r = runScenario(s, RunnerOptions{});
+  EXPECT_GT(r.value("rate_limited_cycles"), 100.0);
+  EXPECT_LE(r.value("max_torque_step_nm_whole_run"), 0.1 + 1e-9);
+  EXPECT_GT(r.value("max_torque_step_nm_whole_run"), 0.099);
+}
+
 TEST(Scenario, FrictionAblation) {
   const RunReport r = run("friction_ablation");
   EXPECT_GE(r.value("observer_rmse_ratio_pid"), 3.0);
