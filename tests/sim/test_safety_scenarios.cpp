@@ -33,6 +33,16 @@ TEST(SafetyScenario, DesignedDampingLowersTheStepOvershoot) {
   EXPECT_GT(r.value("left_overshoot_ratio_paper"), 1.0);  // the fixed damping does overshoot
 }
 
+// Issue 19: the paper's D_x is ζ ≈ 0.03 against the tool's ~7 kg; a fixed D_x at ζ ≈ 0.7 for the home pose
+// (step_push's fixed_07) removes the overshoot. 8 robots: the paper's D peaks at 1.13 x the static deflection,
+// fixed_07 at 1.004 x (worst 1.018). (The settle time is stiction's, bimodal at its 2 mm band: 0.97 against 1.01 s over
+// 8 robots.)
+TEST(SafetyScenario, FixedDampingAtZeta07DoesNotOvershootAStepPush) {
+  const RunReport r = runRobots("step_push", 2);
+  EXPECT_LT(r.value("left_overshoot_ratio_fixed_07"), 1.05);
+  EXPECT_LT(r.value("left_overshoot_ratio_fixed_07"), r.value("left_overshoot_ratio_paper"));
+}
+
 TEST(SafetyScenario, RetractEndsFartherFromTheObstacleThanStop) {
   const RunReport r = runRobots("collision", 3);
   EXPECT_GT(r.value("backoff_mm_retract"), r.value("backoff_mm_reaction") + 1.0);
