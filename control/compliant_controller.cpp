@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace compliant {
 namespace {
@@ -59,13 +60,26 @@ CompliantController::CompliantController(const RobotModel& model, ControllerOpti
 }
 
 void CompliantController::setBlendProfiles(const GainSet& joint_profile, const GainSet& task_profile) {
-  joint_profile_ = checkedGains(joint_profile, *model_);
-  task_profile_ = checkedGains(task_profile, *model_);
+  // Both are checked before either is taken: a refused pair leaves the blend's ends as they were.
+  checkedGains(joint_profile, *model_);
+  checkedGains(task_profile, *model_);
+  joint_profile_ = joint_profile;
+  task_profile_ = task_profile;
 }
 
 bool CompliantController::setGains(const GainSet& gains, double ramp_time) {
-  if (!validGains(gains)) return false;
-  return schedule_.setTarget(gains, ramp_time < 0.0 ? options_.ramp_time : ramp_time);
+  gain_refusal_ = checkGains(gains, static_cast<Eigen::Index>(model_->dof()));
+  if (!gain_refusal_) return false;
+  const double ramp = ramp_time < 0.0 ? options_.ramp_time : ramp_time;
+  if (!schedule_.setTarget(gains, ramp)) {  // the gains passed: only a NaN or infinite ramp is left
+    gain_refusal_.ok = false;
+    gain_refusal_.field = gain_refusal_.key = "ramp_time";
+    gain_refusal_.value = ramp_time;
+    std::snprintf(gain_refusal_.detail, sizeof gain_refusal_.detail, "%g is not a finite time [s]", ramp_time);
+    std::snprintf(gain_refusal_.reason, sizeof gain_refusal_.reason, "ramp_time: %s", gain_refusal_.detail);
+    return false;
+  }
+  return true;
 }
 
 bool CompliantController::setBlend(double blend, double ramp_time) {

@@ -146,25 +146,11 @@ ControllerOptions completeOptions(ControllerOptions o, const RobotModel& model) 
   return o;
 }
 
-bool validGains(const GainSet& g) {
-  return g.gravity_scale >= 0.0 && g.gravity_scale <= 1.0 && g.feedforward_scale >= 0.0 && g.feedforward_scale <= 1.0 &&
-         g.joint_stiffness.allFinite() && g.joint_damping.allFinite() && g.task_stiffness.allFinite() &&
-         g.task_damping.allFinite() && g.observer_gain.allFinite() && g.observer_proportional.allFinite() &&
-         g.observer_integral.allFinite();
-}
+bool validGains(const GainSet& g) { return checkGains(g, g.dof()).ok; }
 
 const GainSet& checkedGains(const GainSet& g, const RobotModel& model) {
-  const auto n = static_cast<Eigen::Index>(model.dof());
-  // Every per-joint vector of the set, not only joint_stiffness (which dof() reads), has one entry per joint.
-  bool sized = true;
-  for (const OptionField<GainSet>& f : gainTable())
-    if (f.kind == OptionKind::kJointVector) sized = sized && (g.*f.vector).size() == n;
-  if (!sized) {
-    throw InvalidArgument("gains: expected " + std::to_string(n) + " entries per joint vector, got " +
-                          std::to_string(g.dof()));
-  }
-  if (!validGains(g))
-    throw InvalidArgument("gains: every gain must be finite, gravity_scale and feedforward_scale in [0, 1]");
+  const GainCheck check = checkGains(g, static_cast<Eigen::Index>(model.dof()));
+  if (!check) throw InvalidArgument(std::string("gains: ") + check.reason);
   return g;
 }
 

@@ -27,7 +27,7 @@ Validation sent(std::uint64_t seq, std::uint64_t* seq_out) {
   return {};
 }
 
-// A collision command refused when sent: "arm 'NAME': WHAT refused: WHY".
+// A command refused when sent: "arm 'NAME': WHAT refused: WHY".
 Validation refused(const std::string& arm, const char* what, const std::string& why) {
   Validation v;
   v.ok = false;
@@ -78,6 +78,24 @@ std::uint64_t ArmRuntime::sendSetpoint(const StreamSetpoint& setpoint) {
   });
 }
 
+Validation ArmRuntime::sendGains(const GainSet& gains, double ramp_time, std::uint64_t* seq_out) {
+  // The controller's own rules (gains.hpp), here so that a client hears why at once and the loop never takes a
+  // set it would refuse; the controller checks again when the set arrives (a set built in the loop, a blend).
+  const GainCheck check = checkGains(gains, static_cast<Eigen::Index>(dof()));
+  if (!check) return refused(name_, "gains", check.reason);
+  if (!std::isfinite(ramp_time)) {
+    return refused(
+        name_, "gains",
+        "ramp_time: expected a finite value [s] (< 0: the controller's default), got " + std::to_string(ramp_time));
+  }
+  return sent(publishStamped(gains_, next_seq_,
+                             [&](GainCommand& c) {
+                               c.gains = gains;  // the controller's shape, checked: no reallocation of the slot
+                               c.ramp_time = ramp_time;
+                             }),
+              seq_out);
+}
+
 std::uint64_t ArmRuntime::sendGains(const GainSet& gains, double ramp_time) {
   const GainSet& shape = controller_->activeGains();
   if (gains.dof() != shape.dof() || !gains.sameShape(shape)) {
@@ -85,10 +103,10 @@ std::uint64_t ArmRuntime::sendGains(const GainSet& gains, double ramp_time) {
                        " entries, got joint_stiffness with " + std::to_string(gains.dof()) +
                        " (or another field of a different size)");
   }
-  return publishStamped(gains_, next_seq_, [&](GainCommand& c) {
-    c.gains = gains;  // same shape: no reallocation of the slot
-    c.ramp_time = ramp_time;
-  });
+  std::uint64_t seq = 0;
+  const Validation v = sendGains(gains, ramp_time, &seq);
+  if (!v) throw RuntimeError(v.reason);
+  return seq;
 }
 
 std::uint64_t ArmRuntime::sendBlend(double blend, double ramp_time) {

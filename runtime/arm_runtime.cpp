@@ -3,6 +3,7 @@
 #include "compliant/runtime/arm_runtime.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <utility>
@@ -143,7 +144,12 @@ void ArmRuntime::applyCommands(const JointState& state, double t) {
         status_.stop_seq = pending[i].seq;
         break;
       case CommandKind::kGains:
-        if (!controller_->setGains(gains_.current().gains, gains_.current().ramp_time)) ++status_.commands_rejected;
+        if (!controller_->setGains(gains_.current().gains, gains_.current().ramp_time)) {
+          ++status_.commands_rejected;  // the gains in force stay; lastRejection() says why (never "")
+          runtime_refused_ = true;
+          std::snprintf(motion_refusal_, sizeof motion_refusal_, "gains refused: %.*s",
+                        static_cast<int>(sizeof motion_refusal_ - 16), controller_->lastGainRefusal().reason);
+        }
         status_.gains_seq = pending[i].seq;
         break;
       case CommandKind::kBlend:

@@ -71,6 +71,17 @@ ControllerOptions readOptions(const Reader& r, const YAML::Node& node, Eigen::In
   return o;
 }
 
+// The gain rules of every door (checkGains, gains.hpp: signs, PSD task matrices, a stable observer, scales in
+// [0, 1]) beyond what the table's ranges already refused while reading: a refusal names the key in the file,
+// "profiles.soft.task_stiffness: not positive semi-definite (eigenvalue -3)".
+void requireGainRules(const Reader& r, const YAML::Node& node, const std::string& k, const GainSet& g, Eigen::Index n) {
+  const GainCheck check = checkGains(g, n);
+  if (check) return;
+  const std::string index = check.index >= 0 ? "[" + std::to_string(check.index) + "]" : "";
+  const YAML::Node at = r.child(node, k, check.key, false);
+  r.fail(at.IsDefined() ? at : node, Reader::join(k, check.key) + index, check.detail);
+}
+
 // The observer gains' rows of gainTable() (L, Lp, Li), required in observer_gains, optional in a profile.
 void readObserverGains(const Reader& r, const YAML::Node& node, const std::string& k, GainSet& g, Eigen::Index n,
                        bool required) {
@@ -80,14 +91,7 @@ void readObserverGains(const Reader& r, const YAML::Node& node, const std::strin
       continue;
     if (auto v = r.child(node, k, f.key, required); v.IsDefined()) readOptionValue(r, v, k + "." + f.key, f, g, n);
   }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    // Kim et al.'s PID observer is stable for L_i < L_p² / 2 (also the paper's note on its Li range).
-    if (g.observer_integral[i] >= 0.5 * g.observer_proportional[i] * g.observer_proportional[i] &&
-        g.observer_integral[i] > 0) {
-      r.fail(node, k + ".Li[" + std::to_string(i) + "]",
-             "must be below Lp²/2 = " + std::to_string(0.5 * g.observer_proportional[i] * g.observer_proportional[i]));
-    }
-  }
+  requireGainRules(r, node, k, g, n);
 }
 
 // A profile: the rows of gainTable() over the shared observer gains (other keys are ignored).

@@ -260,11 +260,20 @@ void bindControl(py::module_& m) {
       .def(
           "set_gains",
           [](PyController& c, const GainSet& g, double ramp) {
-            if (!c.get().setGains(g, ramp))
-              throw py::value_error("set_gains: the gain set does not have the controller's shape (" +
-                                    std::to_string(c.get().model().dof()) + " joints) or holds a non-finite value");
+            // The controller's own check (gains.hpp's rules) and its reason: the field, the joint, the value.
+            if (c.get().setGains(g, ramp)) return;
+            const GainSet& shape = c.get().activeGains();
+            const bool shaped = g.dof() == shape.dof() && g.sameShape(shape);
+            throw InvalidArgument(std::string("set_gains: ") +
+                                  (shaped ? "" : "the gain set does not have the controller's shape (" +
+                                                     std::to_string(shape.dof()) + " joints): ") +
+                                  c.get().lastGainRefusal().reason);
           },
-          py::arg("gains"), py::arg("ramp_time") = -1.0)
+          py::arg("gains"), py::arg("ramp_time") = -1.0,
+          "Ramps to `gains` over ramp_time [s] (negative: the options' ramp_time). Raises ValueError naming the "
+          "field, joint and value when the set breaks the gain rules (negative or non-finite per-joint gains, "
+          "task matrices not symmetric positive semi-definite, an unstable observer, scales outside [0, 1]); the "
+          "gains in force stay.")
       .def(
           "set_blend",
           [](PyController& c, double beta, double ramp) {

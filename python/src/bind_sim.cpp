@@ -280,7 +280,13 @@ class FrankSim {
 
   std::uint64_t setGains(const std::string& arm, const GainSet& gains, double ramp) {
     const auto guard = commandLock();
-    return run_->loop().arm(armIndex(arm)).sendGains(gains, ramp);  // RuntimeError for a wrong shape
+    ArmRuntime& rt = run_->loop().arm(armIndex(arm));
+    const GainSet& shape = rt.controller().activeGains();
+    if (gains.dof() != shape.dof() || !gains.sameShape(shape)) return rt.sendGains(gains, ramp);  // RuntimeError
+    std::uint64_t seq = 0;  // refused with the gain rules' reason (gains.hpp), the arm keeping its gains
+    const Validation v = rt.sendGains(gains, ramp, &seq);
+    if (!v) throw InvalidArgument("set_gains: " + v.reason);
+    return seq;
   }
 
   // Collision monitoring through the arm's runtime channel (applied by the loop in its next cycle): False when

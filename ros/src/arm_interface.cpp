@@ -309,8 +309,16 @@ bool ArmInterface::applyTuning(const std::vector<std::string>& changed, ParamVal
     GainSet g = commanded_gains_;
     ParamValues only_requested;
     for (const auto& name : changed) only_requested[name] = requested.at(name);
-    valuesToGains(blend_changed ? only_requested : values, joints_, g);
-    ctx_.runtime->sendGains(g, ramp);
+    // Refused with the gain rules' reason in the reconfigure response (and the log), the arm keeping its gains.
+    if (!tuneGains(blend_changed ? only_requested : values, joints_, g, why)) {
+      ROS_ERROR("[%s] dynamic_reconfigure: %s", ctx_.name.c_str(), why.c_str());
+      return false;
+    }
+    if (const Validation sent = ctx_.runtime->sendGains(g, ramp, nullptr); !sent) {
+      why = sent.reason;
+      ROS_ERROR("[%s] dynamic_reconfigure: %s", ctx_.name.c_str(), why.c_str());
+      return false;
+    }
     commanded_gains_ = g;
     gainsToValues(g, joints_, values);
     profile = "custom";

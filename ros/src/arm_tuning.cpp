@@ -116,12 +116,41 @@ void valuesToGains(const ParamValues& v, const std::vector<std::string>& joints,
     g.observer_proportional[jj] = get(joints[j] + "_observer_Lp", g.observer_proportional[jj]);
     g.observer_integral[jj] = get(joints[j] + "_observer_Li", g.observer_integral[jj]);
   }
-  const OptionField<GainSet>& gravity = *findOption(gainTable(), "gravity_scale");
-  g.gravity_scale = std::clamp(get("gravity_compensation", g.gravity_scale), gravity.lo, gravity.hi);
+  g.gravity_scale = get("gravity_compensation", g.gravity_scale);  // [0, 1]: tuneGains refuses the rest
   for (int a = 0; a < 6; ++a) {
     g.task_stiffness(a, a) = get(std::string("task_stiffness_") + kTaskAxes[a], g.task_stiffness(a, a));
     g.task_damping(a, a) = get(std::string("task_damping_") + kTaskAxes[a], g.task_damping(a, a));
   }
+}
+
+namespace {
+// The parameter a gain-rule refusal is about: "<joint>_damping" for joint_damping[j], the task group for a
+// matrix, gravity_compensation for gravity_scale; the GainSet field where no parameter sets it.
+std::string parameterOf(const GainCheck& check, const std::vector<std::string>& joints) {
+  const std::string field = check.field;
+  const bool joint = check.index >= 0 && static_cast<std::size_t>(check.index) < joints.size();
+  const std::string name = joint ? joints[static_cast<std::size_t>(check.index)] : "";
+  if (joint && field == "joint_stiffness") return name + "_stiffness";
+  if (joint && field == "joint_damping") return name + "_damping";
+  if (joint && field == "observer_gain") return name + "_observer_L";
+  if (joint && field == "observer_proportional") return name + "_observer_Lp";
+  if (joint && field == "observer_integral") return name + "_observer_Li";
+  if (field == "task_stiffness" || field == "task_damping") return field + "_{x,y,z,rx,ry,rz}";
+  if (field == "gravity_scale") return "gravity_compensation";
+  return field;
+}
+}  // namespace
+
+bool tuneGains(const ParamValues& values, const std::vector<std::string>& joints, GainSet& gains, std::string& why) {
+  GainSet tuned = gains;
+  valuesToGains(values, joints, tuned);
+  const GainCheck check = checkGains(tuned, static_cast<Eigen::Index>(joints.size()));
+  if (!check) {
+    why = parameterOf(check, joints) + " refused (" + check.reason + "); the arm keeps its gains";
+    return false;
+  }
+  gains = tuned;
+  return true;
 }
 
 void valuesToLimits(const ParamValues& v, const std::vector<std::string>& joints, InputLimits& lim) {

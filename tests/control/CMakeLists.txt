@@ -1,5 +1,6 @@
 compliant_add_test(test_control
-  SOURCES test_friction_observer.cpp test_controller.cpp test_gains.cpp test_reference_law.cpp test_paper_code.cpp
+  SOURCES test_friction_observer.cpp test_controller.cpp test_gains.cpp test_gain_rules.cpp test_reference_law.cpp
+          test_paper_code.cpp
           ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   DEPS compliant::setup ${orocos_kdl_LIBRARIES} LABELS unit)
 # Own executable: the observer and detector against the rigid arm plant, with the allocation counter.

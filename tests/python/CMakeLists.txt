@@ -16,7 +16,7 @@ if(no_pytest)
   message(STATUS "tests/python: skipped: no pytest for ${COMPLIANT_PYTHON_EXECUTABLE} (apt-get install python3-pytest)")
   return()
 endif()
-foreach(name control collision limits sim gen3 parity env examples install)
+foreach(name control gain_rules collision limits sim gen3 parity env examples install)
   add_test(NAME python_${name}
            COMMAND ${COMPLIANT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py

@@ -303,6 +303,37 @@ TEST(RosTuning, LayoutFollowsTheJoints) {
   }
 }
 
+// dynamic_reconfigure's door: a tuned set that breaks the gain rules is refused naming the parameter, the field
+// and the value, and the gains stay as they were.
+TEST(RosTuning, TuningThatBreaksTheGainRulesIsRefusedWithTheReason) {
+  const std::vector<std::string> joints = {"arm_joint_1", "arm_joint_2", "arm_joint_3"};
+  GainSet g(3);
+  g.joint_stiffness.setConstant(20.0);
+  g.joint_damping.setConstant(2.0);
+  g.observer_gain.setConstant(75.0);
+  g.observer_proportional.setConstant(20.0);
+  g.observer_integral.setConstant(60.0);
+  g.task_stiffness.diagonal().setConstant(100.0);
+  const GainSet before = g;
+  std::string why;
+  EXPECT_FALSE(tuneGains({{"arm_joint_2_observer_Li", 250.0}}, joints, g, why));
+  EXPECT_NE(why.find("arm_joint_2_observer_Li refused (observer_integral[1]: must be below Lp²/2 = 200"),
+            std::string::npos)
+      << why;
+  EXPECT_FALSE(tuneGains({{"arm_joint_3_damping", -1.0}}, joints, g, why));
+  EXPECT_NE(why.find("arm_joint_3_damping refused (joint_damping[2]: -1 is outside [0, 10000])"), std::string::npos)
+      << why;
+  EXPECT_FALSE(tuneGains({{"task_stiffness_z", -50.0}}, joints, g, why));
+  EXPECT_NE(why.find("task_stiffness: not positive semi-definite (eigenvalue -50)"), std::string::npos) << why;
+  EXPECT_FALSE(tuneGains({{"gravity_compensation", 2.0}}, joints, g, why));
+  EXPECT_NE(why.find("gravity_compensation refused (gravity_scale: 2 is outside [0, 1])"), std::string::npos) << why;
+  EXPECT_TRUE(g.joint_damping.isApprox(before.joint_damping));
+  EXPECT_TRUE(g.observer_integral.isApprox(before.observer_integral));
+  EXPECT_DOUBLE_EQ(g.gravity_scale, before.gravity_scale);
+  EXPECT_TRUE(tuneGains({{"arm_joint_3_damping", 3.0}}, joints, g, why)) << why;
+  EXPECT_DOUBLE_EQ(g.joint_damping[2], 3.0);
+}
+
 // The parts of the adapter that run in the loop — the snapshot hook (the loop's cycle hook) and the
 // in-loop Cartesian source of target_pose — on Frank's two arms with MockHardware: no allocation per cycle,
 // and the source brings the tool to its target.

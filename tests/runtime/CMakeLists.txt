@@ -5,6 +5,6 @@ compliant_add_test(test_runtime
   LABELS unit)
 # Own executable: tests/support's allocation counter replaces the global operator new/delete and malloc.
 compliant_add_test(test_runtime_threaded
-  SOURCES test_threaded.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+  SOURCES test_threaded.cpp test_gain_commands.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   DEPS compliant::runtime compliant::setup
   LABELS unit)

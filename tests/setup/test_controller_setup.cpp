@@ -98,6 +98,30 @@ TEST(ConfigLoader, ErrorsNameTheKeyAndTheLine) {
   }
 }
 
+// A profile goes through the gain rules every door applies (checkGains): the table's ranges refuse a negative
+// value while reading, the rules what no single entry shows (an indefinite matrix, an unstable observer).
+TEST(ConfigLoader, ProfilesObeyTheGainRules) {
+  struct Case {
+    std::string yaml, expected;
+  };
+  const std::string full = "[1, 3, 0, 0, 0, 0,  3, 1, 0, 0, 0, 0,  0, 0, 1, 0, 0, 0,  0, 0, 0, 1, 0, 0, "
+                           " 0, 0, 0, 0, 1, 0,  0, 0, 0, 0, 0, 1]";  // eigenvalues 4, -2, 1, ...
+  const std::vector<Case> cases = {
+      {replaced(kValid, "joint_damping: 1", "joint_damping: [1, 1, -1, 1, 1, 1, 1]"), "profiles.soft.joint_damping"},
+      {replaced(kValid, "joint_stiffness: [1, 2, 3", "joint_stiffness: [1, -2, 3"), "profiles.soft.joint_stiffness"},
+      {replaced(kValid, "task_stiffness: [100, 100, 100, 10, 10, 10]", "task_stiffness: " + full),
+       "test.yaml:12: profiles.soft.task_stiffness: not positive semi-definite (eigenvalue -2)"},
+      {replaced(kValid, "    task_damping: 2\n", "    task_damping: 2\n    gravity_scale: 2\n"),
+       "profiles.soft.gravity_scale"},
+      {replaced(kValid, "    task_damping: 2\n", "    task_damping: 2\n    L: 2\n    Li: 60\n"),
+       "profiles.soft.Li[0]: must be below L·Lp = 40"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = errorOf(c.yaml);
+    EXPECT_NE(error.find(c.expected), std::string::npos) << "expected '" << c.expected << "' in '" << error << "'";
+  }
+}
+
 TEST(ConfigLoader, CollisionBlock) {
   const std::string with = replaced(kValid, "  torque_sensor_sign: -1\n", R"(  torque_sensor_sign: -1
   collision:

@@ -109,7 +109,8 @@ class CompliantController {
   const ControlOutput& update(const JointState& state, const JointTarget& target, double dt);
 
   // Ramps the gains in force to `gains` over ramp_time [s] (negative: the configured default).
-  // Returns false and changes nothing if the shape is wrong or a value is not finite.
+  // Returns false and changes nothing — the gains in force and the ramp under way stay — when the set breaks
+  // the gain rules (checkGains, gains.hpp) or the ramp is not finite; lastGainRefusal() says why.
   bool setGains(const GainSet& gains, double ramp_time = -1.0);
   // Ramps to interpolate(joint_profile, task_profile, blend), blend clamped to [0, 1].
   bool setBlend(double blend, double ramp_time = -1.0);
@@ -126,6 +127,8 @@ class CompliantController {
   const ControllerOptions& options() const { return options_; }
   const GainSet& activeGains() const { return schedule_.active(); }
   const GainSchedule& gainSchedule() const { return schedule_; }
+  // The last setGains() (or setBlend()) check: ok, or the reason it was refused (field, joint, value).
+  const GainCheck& lastGainRefusal() const { return gain_refusal_; }
   const FrictionObserver& observer() const { return observer_; }
   const ControlOutput& lastOutput() const { return out_; }
   std::uint64_t faultCount() const { return fault_count_; }
@@ -243,6 +246,7 @@ class CompliantController {
   GainSet designed_gains_;                       // the gains in force with the designed damping
   DynamicsData dynamics_desired_;                // M(q*), C(q*, q̇*)q̇* for the feed-forward
   EnergyTank tank_;                              // options_.limits.energy_tank_capacity
+  GainCheck gain_refusal_;                       // the last setGains() check (fixed buffers: no allocation)
   GainSet resume_gains_;                         // what resetCollision() ramps back to (preallocated)
   double time_ = 0.0;                            // [s]
   ControlOutput out_;

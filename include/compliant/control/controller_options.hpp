@@ -138,9 +138,10 @@ const OptionTable<ControllerOptions>& controllerOptionTable();
 // every field: sizes (one entry per joint), signs, periods. Throws InvalidArgument naming the field.
 ControllerOptions completeOptions(ControllerOptions options, const RobotModel& model);
 
-// Finite gains with gravity_scale in [0, 1] (the check setGains makes in the cycle; no allocation).
+// checkGains (gains.hpp) for the set's own number of joints: the rules every gain set obeys. No allocation.
 bool validGains(const GainSet& gains);
-// validGains and one entry per joint of `model`; throws InvalidArgument otherwise. Returns `gains`.
+// checkGains for the joints of `model`; throws InvalidArgument with its reason ("gains: task_stiffness: not
+// positive semi-definite (eigenvalue -1000)") otherwise. Returns `gains`.
 const GainSet& checkedGains(const GainSet& gains, const RobotModel& model);
 
 }  // namespace compliant

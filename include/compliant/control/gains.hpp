@@ -48,6 +48,38 @@ struct GainSet {
 // L, Lp and Li there.
 const OptionTable<GainSet>& gainTable();
 
+// ---- The rules every gain set obeys, at every door (the controller's constructor, setGains, setBlendProfiles,
+// ArmRuntime::sendGains, the YAML profiles, scenario overrides, dynamic_reconfigure, both Python paths):
+//   * shape: every per-joint vector has n entries;
+//   * per-joint values (K_q, D_q, L, L_p, L_i) finite and within their row's range of gainTable(), whose lower
+//     bound is 0: a negative K_q or D_q pushes the arm away from q* (and the damping floor 2·ζ_min·√(K_q·B)
+//     the controller applies needs K_q ≥ 0);
+//   * K_x, D_x symmetric (to 1e-9 relative) and positive semi-definite, with every eigenvalue within the row's
+//     range: the task spring's energy ½·eᵀ·K_x·e and the damper's power ẋᵀ·D_x·ẋ are then never negative
+//     whatever the error's direction (a negative eigenvalue flings the tool along its eigenvector);
+//   * the friction observer stable: its error e = θn − θ obeys ë + L·ė + L·L_p·e + L·L_i·∫e = τ_f/B, whose
+//     characteristic polynomial s³ + L·s² + L·L_p·s + L·L_i is Hurwitz iff L, L_p, L_i > 0 and L_i < L·L_p
+//     (Routh); with L_i = 0 (the PD observer) L, L_p ≥ 0 suffice, and L = 0 switches the compensation off
+//     (τ̂f ≡ 0). The project also keeps Kim et al.'s L_i < L_p²/2 (config/frank.yaml's note), so a gain with
+//     L_i > 0 must be below both L_p²/2 and, when L > 0, L·L_p;
+//   * gravity_scale and feedforward_scale in [0, 1] (their rows' ranges): fractions of a torque, not gains.
+// A refusal names the field, the joint or element and the value. Real-time safe: no allocation (the eigenvalues
+// come from Eigen's fixed-size SelfAdjointEigenSolver<Matrix6d>, the reason is written into a fixed buffer).
+struct GainCheck {
+  bool ok = true;
+  const char* field = "";  // the GainSet field (gainTable()'s name, also the Python attribute), "" when ok
+  const char* key = "";    // the same field's key in a file (observer_gain is L there)
+  int index = -1;          // the joint (per-joint fields), or -1 for the whole field
+  double value = 0.0;      // the value refused (an eigenvalue for a matrix)
+  char detail[128] = "";   // what is wrong, without the field: "-1000 is outside [0, 100000]"
+  char reason[192] = "";   // "field[index]: detail"
+
+  explicit operator bool() const { return ok; }
+};
+
+// Checks `gains` against the rules above for an arm of n joints. Real-time safe.
+GainCheck checkGains(const GainSet& gains, Eigen::Index n);
+
 // out = (1 − s)·a + s·b, field by field. Real-time safe when out already has a's shape.
 void interpolate(const GainSet& a, const GainSet& b, double s, GainSet& out);
 

@@ -195,8 +195,15 @@ class ArmRuntime {
   // Publishes a streamed setpoint (n positions, optional velocities) as the latest; returns its sequence
   // number. Throws RuntimeError for a wrong size (validation of values happens in the loop).
   std::uint64_t sendSetpoint(const StreamSetpoint& setpoint);
-  // Publishes a gain target, ramped in over ramp_time [s] (< 0: default). Throws RuntimeError when the
-  // shape differs from the controller's gains.
+  // Publishes a gain target, ramped in over ramp_time [s] (< 0: default). Refused when sent — ok = false, the
+  // reason naming the arm, the field, the joint or element and the value ("arm 'left': gains refused:
+  // task_stiffness: not positive semi-definite (eigenvalue -1000)"), nothing sent, the arm keeping its gains —
+  // when the set breaks the gain rules (checkGains, gains.hpp: shape, signs, PSD task matrices, a stable
+  // observer, scales in [0, 1]) or ramp_time is NaN or ±∞. `seq_out` receives the sequence number. Allocation
+  // free for a set of the controller's shape (a hook in the loop may send).
+  Validation sendGains(const GainSet& gains, double ramp_time, std::uint64_t* seq_out);
+  // The same, returning the sequence number; throws RuntimeError with the refusal's reason (for a set of another
+  // shape: "gains: expected every per-joint gain with n entries, ...").
   std::uint64_t sendGains(const GainSet& gains, double ramp_time = -1.0);
   // Publishes a blend value in [0, 1] between the controller's blend profiles.
   std::uint64_t sendBlend(double blend, double ramp_time = -1.0);
@@ -259,8 +266,9 @@ class ArmRuntime {
   const ArmFeedback& status() const { return status_; }
   // The follower's goal result, or the abort a collision made of it (see "Collision").
   const GoalResult& goalResult() const;
-  // Why the last motion command (trajectory, setpoint) was refused: the runtime's reason (a collision is
-  // latched) or the follower's (TrajectoryFollower::lastRejection()).
+  // Why the last motion command (trajectory, setpoint) or gain set was refused in the loop: the runtime's
+  // reason (a collision is latched; "gains refused: <CompliantController::lastGainRefusal()>") or the
+  // follower's (TrajectoryFollower::lastRejection()).
   const char* lastRejection() const { return runtime_refused_ ? motion_refusal_ : follower_.lastRejection(); }
   // The source driving the arm (nullptr: the follower or the hand-back stop).
   const ReferenceSource* referenceSource() const { return source_; }

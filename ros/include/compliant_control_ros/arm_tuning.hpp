@@ -45,6 +45,10 @@ double contactScaleOf(const ParamValues& values);
 void gainsToValues(const GainSet& gains, const std::vector<std::string>& joints, ParamValues& values);
 // The gain parameters → `gains` (shape kept; only the diagonal of the task matrices is written).
 void valuesToGains(const ParamValues& values, const std::vector<std::string>& joints, GainSet& gains);
+// valuesToGains, then the gain rules every door applies (checkGains, gains.hpp): false — `gains` unchanged, `why`
+// naming the parameter, the field, the joint and the value ("arm_joint_2_damping refused (joint_damping[1]: -1
+// is outside [0, 10000]); the arm keeps its gains") — when the tuned set breaks them. Set-up (allocates).
+bool tuneGains(const ParamValues& values, const std::vector<std::string>& joints, GainSet& gains, std::string& why);
 // The limit parameters → `limits` (velocity limits, margin).
 void valuesToLimits(const ParamValues& values, const std::vector<std::string>& joints, InputLimits& limits);
 // Whether any of `names` is a gain parameter (as opposed to ramp_time, blend or a limit).
