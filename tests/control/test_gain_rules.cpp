@@ -8,7 +8,7 @@
 #include "compliant/control/compliant_controller.hpp"
 #include "compliant/setup/controller_setup.hpp"
 #include "support/allocation_counter.hpp"
-#include "support/gen3.hpp"
+#include "support/planar_arm.hpp"
 
 namespace compliant {
 namespace {
@@ -26,7 +26,9 @@ GainSet valid(Eigen::Index n = 7) {
   return g;
 }
 
-bool mentions(const GainCheck& c, const std::string& text) { return std::string(c.reason).find(text) != std::string::npos; }
+bool mentions(const GainCheck& c, const std::string& text) {
+  return std::string(c.reason).find(text) != std::string::npos;
+}
 
 TEST(GainRules, AValidSetPasses) {
   const GainCheck c = checkGains(valid(), 7);
@@ -55,8 +57,8 @@ TEST(GainRules, EachRuleNamesTheFieldTheElementAndTheValue) {
        "joint_damping[1]: -1 is outside [0, 10000]"},
       {"NaN joint damping", [](GainSet& g) { g.joint_damping[0] = std::nan(""); }, "joint_damping", 0,
        "joint_damping[0]: nan is not finite"},
-      {"task stiffness -1000·I", [](GainSet& g) { g.task_stiffness = -1000 * Matrix6d::Identity(); },
-       "task_stiffness", -1, "task_stiffness: not positive semi-definite (eigenvalue -1000)"},
+      {"task stiffness -1000·I", [](GainSet& g) { g.task_stiffness = -1000 * Matrix6d::Identity(); }, "task_stiffness",
+       -1, "task_stiffness: not positive semi-definite (eigenvalue -1000)"},
       {"indefinite task damping",
        [](GainSet& g) { g.task_damping.topLeftCorner<2, 2>() << 1, 3, 3, 1; },  // eigenvalues 4 and -2
        "task_damping", -1, "task_damping: not positive semi-definite (eigenvalue -2)"},

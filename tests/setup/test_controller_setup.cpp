@@ -104,8 +104,9 @@ TEST(ConfigLoader, ProfilesObeyTheGainRules) {
   struct Case {
     std::string yaml, expected;
   };
-  const std::string full = "[1, 3, 0, 0, 0, 0,  3, 1, 0, 0, 0, 0,  0, 0, 1, 0, 0, 0,  0, 0, 0, 1, 0, 0, "
-                           " 0, 0, 0, 0, 1, 0,  0, 0, 0, 0, 0, 1]";  // eigenvalues 4, -2, 1, ...
+  const std::string full =
+      "[1, 3, 0, 0, 0, 0,  3, 1, 0, 0, 0, 0,  0, 0, 1, 0, 0, 0,  0, 0, 0, 1, 0, 0, "
+      " 0, 0, 0, 0, 1, 0,  0, 0, 0, 0, 0, 1]";  // eigenvalues 4, -2, 1, ...
   const std::vector<Case> cases = {
       {replaced(kValid, "joint_damping: 1", "joint_damping: [1, 1, -1, 1, 1, 1, 1]"), "profiles.soft.joint_damping"},
       {replaced(kValid, "joint_stiffness: [1, 2, 3", "joint_stiffness: [1, -2, 3"), "profiles.soft.joint_stiffness"},

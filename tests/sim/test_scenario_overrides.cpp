@@ -110,12 +110,12 @@ TEST(ScenarioOverrides, ErrorsNameTheScenarioLineAndKey) {
 // The gain rules reach the overrides through the loader: a matrix no single entry of which is out of range, but
 // which is not positive semi-definite (eigenvalues 4, -2, ...), is refused naming the scenario's line and key.
 TEST(ScenarioOverrides, GainOverridesObeyTheGainRules) {
-  const std::string indefinite = errorOf(std::string(kHead) +
-                                         "  gains:\n"
-                                         "    task_stiffness: [1, 3, 0, 0, 0, 0,  3, 1, 0, 0, 0, 0,  0, 0, 1, 0, 0, 0,\n"
-                                         "                     0, 0, 0, 1, 0, 0,  0, 0, 0, 0, 1, 0,  0, 0, 0, 0, 0, 1]\n");
-  EXPECT_NE(indefinite.find("overrides_test.yaml:6: controller.gains.task_stiffness"), std::string::npos)
-      << indefinite;
+  const std::string indefinite =
+      errorOf(std::string(kHead) +
+              "  gains:\n"
+              "    task_stiffness: [1, 3, 0, 0, 0, 0,  3, 1, 0, 0, 0, 0,  0, 0, 1, 0, 0, 0,\n"
+              "                     0, 0, 0, 1, 0, 0,  0, 0, 0, 0, 1, 0,  0, 0, 0, 0, 0, 1]\n");
+  EXPECT_NE(indefinite.find("overrides_test.yaml:6: controller.gains.task_stiffness"), std::string::npos) << indefinite;
   EXPECT_NE(indefinite.find("not positive semi-definite (eigenvalue -2)"), std::string::npos) << indefinite;
 }
 
