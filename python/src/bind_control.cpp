@@ -265,8 +265,9 @@ void bindControl(py::module_& m) {
             const GainSet& shape = c.get().activeGains();
             const bool shaped = g.dof() == shape.dof() && g.sameShape(shape);
             throw InvalidArgument(std::string("set_gains: ") +
-                                  (shaped ? "" : "the gain set does not have the controller's shape (" +
-                                                     std::to_string(shape.dof()) + " joints): ") +
+                                  (shaped ? ""
+                                          : "the gain set does not have the controller's shape (" +
+                                                std::to_string(shape.dof()) + " joints): ") +
                                   c.get().lastGainRefusal().reason);
           },
           py::arg("gains"), py::arg("ramp_time") = -1.0,
