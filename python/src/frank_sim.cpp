@@ -206,7 +206,7 @@ py::dict FrankSim::observe() {
     status["goal_reason"] = std::string(fb.goal.reason);
     status["stream_stale"] = fb.stream_stale;
     status["last_motion_status"] = toString(fb.last_motion_status);
-    status["rejection"] = std::string(rt.follower().lastRejection());
+    status["rejection"] = std::string(rt.lastRejection());
     status["commands_rejected"] = fb.commands_rejected;
     status["controller_faults"] = fb.controller_faults;
     status["reference_source_active"] = fb.reference_source_active;
@@ -306,7 +306,13 @@ std::uint64_t FrankSim::setBlend(const std::string& arm, double blend, double ra
 
 std::uint64_t FrankSim::setGains(const std::string& arm, const GainSet& gains, double ramp) {
   const auto guard = commandLock();
-  return run_->loop().arm(armIndex(arm)).sendGains(gains, ramp);  // RuntimeError for a wrong shape
+  ArmRuntime& rt = run_->loop().arm(armIndex(arm));
+  const GainSet& shape = rt.controller().activeGains();
+  if (gains.dof() != shape.dof() || !gains.sameShape(shape)) return rt.sendGains(gains, ramp);  // RuntimeError
+  std::uint64_t seq = 0;  // refused with the gain rules' reason (gains.hpp), the arm keeping its gains
+  const Validation v = rt.sendGains(gains, ramp, &seq);
+  if (!v) throw InvalidArgument("set_gains: " + v.reason);
+  return seq;
 }
 
 bool FrankSim::resetCollision(const std::string& arm, double ramp) {

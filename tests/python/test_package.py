@@ -19,7 +19,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 STUB = ROOT / "python" / "compliant_control" / "_core.pyi"
 # Documented elsewhere for now: CompliantController.set_gains's binding is being reworked with its validation
 # (issue 19 items 1-2); its docstring comes with that change.
-UNDOCUMENTED_FOR_NOW = {"CompliantController.set_gains"}
+UNDOCUMENTED_FOR_NOW = set()
 
 
 def public_members(cls, enum_values=True):
