@@ -102,4 +102,79 @@ double stopDuration(const KnotState& s0, double a_max, double min_duration) {
   return std::max(min_duration, 1.5 * std::abs(s0.v) / a_avail);
 }
 
+namespace {
+
+// Constant-jerk motion from s over tau [s].
+KnotState advanceJerk(const KnotState& s, double jerk, double tau) {
+  KnotState e;
+  e.p = s.p + tau * (s.v + tau * (0.5 * s.a + tau * jerk / 6.0));
+  e.v = s.v + tau * (s.a + 0.5 * tau * jerk);
+  e.a = s.a + tau * jerk;
+  return e;
+}
+
+}  // namespace
+
+KnotState StopProfile::evaluateHeld(double tau) const {
+  KnotState s = start;
+  for (std::size_t i = 0; i < phase.size(); ++i) {
+    if (tau < phase[i]) return advanceJerk(s, jerk[i], std::max(tau, 0.0));
+    s = advanceJerk(s, jerk[i], phase[i]);
+    tau -= phase[i];
+  }
+  s.v = 0.0;
+  s.a = 0.0;
+  return s;
+}
+
+StopProfile holdProfile(double p) {
+  StopProfile prof;
+  prof.start.p = p;
+  return prof;
+}
+
+// Worked in the frame where the motion is positive (v0 > 0, or v0 = 0 with a0 > 0), mirrored back at the end.
+// Plateau −A: phase 1 takes a from a0 to −A (|a0 + A| / J), phase 3 from −A to 0 (A / J); phase 2 holds −A
+// for whatever velocity the ramps leave, t2 = (v0 + Δv1 − A²/(2J)) / A. With no room for a plateau at a_max
+// the ramps meet (t2 = 0) at A = √(J·v0 + a0²/2).
+StopProfile planStopToRest(const KnotState& s0, double v_max, double a_max, double jerk) {
+  StopProfile prof;
+  prof.start = s0;
+  if (s0.v == 0.0 && s0.a == 0.0) return prof;
+  const double sign = (s0.v > 0.0 || (s0.v == 0.0 && s0.a > 0.0)) ? 1.0 : -1.0;
+  const double v0 = sign * s0.v, a0 = sign * s0.a;
+  double J = jerk;
+  if (a0 > 0.0) {
+    // Still accelerating: the ramp down carries v up by a0²/(2J); keep that within v_max (from beyond v_max,
+    // ramp out within 1 ms: the velocity grows by at most a0·0.5 ms).
+    J = std::max(J, v0 < v_max ? a0 * a0 / (2.0 * (v_max - v0)) : a0 / 1e-3);
+  }
+  auto set = [&](double t1, double j1, double t2, double t3, double j3) {
+    prof.phase = {t1, t2, t3};
+    prof.jerk = {sign * j1, 0.0, sign * j3};
+  };
+  if (a0 < 0.0 && a0 * a0 >= 2.0 * J * v0) {
+    // Decelerating hard already: ramping a0 to 0 at J would reverse the motion. Ramp it out softer, so that
+    // the velocity reaches 0 with the acceleration.
+    const double j1 = a0 * a0 / (2.0 * v0);
+    set(-a0 / j1, j1, 0.0, 0.0, 0.0);
+    return prof;
+  }
+  double A = a_max;
+  double t1 = std::abs(a0 + A) / J;
+  double t2 = (v0 + 0.5 * (a0 - A) * t1 - A * A / (2.0 * J)) / A;
+  if (t2 < 0.0) {
+    A = std::sqrt(J * v0 + 0.5 * a0 * a0);
+    if (a0 < -A) {  // the ramps cannot meet: only the ramp out, as above
+      const double j1 = a0 * a0 / (2.0 * v0);
+      set(-a0 / j1, j1, 0.0, 0.0, 0.0);
+      return prof;
+    }
+    t1 = (a0 + A) / J;
+    t2 = 0.0;
+  }
+  set(t1, a0 > -A ? -J : J, t2, A / J, J);
+  return prof;
+}
+
 }  // namespace compliant

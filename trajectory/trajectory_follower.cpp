@@ -155,7 +155,7 @@ void TrajectoryFollower::reject(const char* fmt, ...) {
 
 void TrajectoryFollower::reset(const Eigen::Ref<const Eigen::VectorXd>& q, double t) {
   for (std::size_t j = 0; j < n_; ++j) {
-    stop_[j] = holdPolynomial(j < static_cast<std::size_t>(q.size()) ? q[static_cast<Eigen::Index>(j)] : 0.0);
+    stop_[j] = holdProfile(j < static_cast<std::size_t>(q.size()) ? q[static_cast<Eigen::Index>(j)] : 0.0);
     follow_[j] = 0;
   }
   active_.num_points = 0;
@@ -197,16 +197,18 @@ void TrajectoryFollower::evaluate(double t, DesiredJointState& out) const {
   }
 }
 
+StopProfile TrajectoryFollower::stopOf(std::size_t j, const KnotState& from) const {
+  const auto jj = static_cast<Eigen::Index>(j);
+  const double a_max = cfg_.max_acceleration[jj];
+  return planStopToRest(from, cfg_.max_velocity[jj], a_max, a_max / (0.25 * cfg_.stop_min_duration));
+}
+
 void TrajectoryFollower::planStop(double t, const DesiredJointState& from) {
   double T = cfg_.stop_min_duration;
   for (std::size_t j = 0; j < n_; ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
-    T = std::max(
-        T, stopDuration({from.q[jj], from.dq[jj], from.ddq[jj]}, cfg_.max_acceleration[jj], cfg_.stop_min_duration));
-  }
-  for (std::size_t j = 0; j < n_; ++j) {
-    const auto jj = static_cast<Eigen::Index>(j);
-    stop_[j] = fitStopToRest({from.q[jj], from.dq[jj], from.ddq[jj]}, T);
+    stop_[j] = stopOf(j, {from.q[jj], from.dq[jj], from.ddq[jj]});
+    T = std::max(T, stop_[j].duration());
     follow_[j] = 0;
   }
   t0_ = t;
@@ -295,29 +297,20 @@ void TrajectoryFollower::activate(const DesiredJointState& from, double t_eff, d
     if (shift != 0.0) active_.positions.row(jj).head(static_cast<Eigen::Index>(m)).array() += shift;
   }
 
-  // Joints the trajectory does not name: stop smoothly (synchronised) and hold.
+  // Joints the trajectory does not name: stop smoothly and hold.
   double T_stop = cfg_.stop_min_duration;
-  for (std::size_t j = 0; j < n_; ++j) {
-    if (active_.commanded[j]) continue;
-    const auto jj = static_cast<Eigen::Index>(j);
-    T_stop = std::max(T_stop, stopDuration({from.q[jj], from.dq[jj], from.ddq[jj]}, cfg_.max_acceleration[jj],
-                                           cfg_.stop_min_duration));
-  }
   for (std::size_t j = 0; j < n_; ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
     const KnotState s0{from.q[jj], from.dq[jj], from.ddq[jj]};
     follow_[j] = active_.commanded[j];
     if (!follow_[j]) {
-      stop_[j] = fitStopToRest(s0, T_stop);
+      stop_[j] = stopOf(j, s0);
+      T_stop = std::max(T_stop, stop_[j].duration());
       continue;
     }
     join_[j] = fitSegment(SplineKind::kQuintic, s0, joinTarget(active_, j, first_), t_first_ - t0_);
     const KnotState last = knotOf(active_, j, m - 1);
-    if (active_.kind == SplineKind::kLinear || (last.v == 0.0 && last.a == 0.0)) {
-      tail_[j] = holdPolynomial(last.p);
-    } else {
-      tail_[j] = fitStopToRest(last, stopDuration(last, cfg_.max_acceleration[jj], cfg_.stop_min_duration));
-    }
+    tail_[j] = active_.kind == SplineKind::kLinear ? holdProfile(last.p) : stopOf(j, last);
   }
   stop_end_ = t0_ + T_stop;
   mode_ = FollowerMode::kTrajectory;
@@ -419,14 +412,20 @@ CommandStatus TrajectoryFollower::setTrajectory(const TrajectoryBuffer& traj, do
 
 // Horizon of a streamed setpoint: the shortest T on a geometric grid (factor kHorizonGrowth) from
 // max(time_from_start, stream_min_horizon, max_j |Δq_j| / v_max_j) whose quintic join (from the current
-// desired state to the setpoint, end acceleration 0) keeps every joint within its velocity and
-// acceleration limits (checked at kHorizonSamples points; limits are relaxed to the boundary values when
-// those already exceed them). Unlike a rest-to-rest estimate, this does not slow down a joint that is
-// already moving towards the target, so re-sending the same target does not stretch the motion.
-double TrajectoryFollower::streamHorizon(const StreamSetpoint& sp, const DesiredJointState& from) const {
+// desired state to the setpoint, end velocity the setpoint's when `with_velocity`, else 0, end acceleration 0)
+// keeps every joint within its velocity and acceleration limits, checked at kHorizonSamples points against
+// limits kMargin below the configured ones, so that what the samples miss stays within them. A start state
+// already beyond a limit relaxes that limit to it, never more: each replan is at most as fast as the last,
+// so the stream cannot ratchet itself above the limits. Unlike a rest-to-rest estimate, this does not slow
+// down a joint that is already moving towards the target, so re-sending the same target does not stretch the
+// motion. Returns −T (the longest tried) when no T on the grid fits (a setpoint velocity that cannot be met
+// from here, e.g. a target behind the arm that it must pass at full speed).
+double TrajectoryFollower::streamHorizon(const StreamSetpoint& sp, const DesiredJointState& from,
+                                         bool with_velocity) const {
   constexpr double kHorizonGrowth = 1.15;
-  constexpr int kHorizonSamples = 16;
+  constexpr int kHorizonSamples = 32;
   constexpr int kMaxIterations = 60;
+  constexpr double kMargin = 0.01;
   double T = std::max(sp.time_from_start, cfg_.stream_min_horizon);
   for (std::size_t j = 0; j < n_; ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
@@ -441,15 +440,15 @@ double TrajectoryFollower::streamHorizon(const StreamSetpoint& sp, const Desired
       double target = sp.positions[jj];
       if (continuous_[j]) target = from.q[jj] + std::remainder(target - from.q[jj], kTwoPi);
       const KnotState s0{from.q[jj], from.dq[jj], from.ddq[jj]};
-      const KnotState s1{target, sp.has_velocities ? sp.velocities[jj] : 0.0, 0.0};
-      const double v_lim = std::max({cfg_.max_velocity[jj], std::abs(s0.v), std::abs(s1.v)}) * (1.0 + 1e-9);
-      const double a_lim = std::max(cfg_.max_acceleration[jj], std::abs(s0.a)) * (1.0 + 1e-9);
+      const KnotState s1{target, with_velocity ? sp.velocities[jj] : 0.0, 0.0};
+      const double v_lim = std::max((1.0 - kMargin) * cfg_.max_velocity[jj], std::abs(s0.v)) * (1.0 + 1e-9);
+      const double a_lim = std::max((1.0 - kMargin) * cfg_.max_acceleration[jj], std::abs(s0.a)) * (1.0 + 1e-9);
       const SplinePeaks peaks = splinePeaks(fitSegment(SplineKind::kQuintic, s0, s1, T), kHorizonSamples);
       feasible = peaks.velocity <= v_lim && peaks.acceleration <= a_lim;
     }
-    if (feasible) break;
+    if (feasible) return T;
   }
-  return T;
+  return -T / kHorizonGrowth;
 }
 
 CommandStatus TrajectoryFollower::setSetpoint(const StreamSetpoint& sp, double t) {
@@ -484,16 +483,24 @@ CommandStatus TrajectoryFollower::setSetpoint(const StreamSetpoint& sp, double t
   }
 
   evaluate(t, scratch_);
-  const double T = streamHorizon(sp, scratch_);
+  // A setpoint velocity that no horizon can meet within the limits is dropped: the plan comes to rest at the
+  // setpoint instead (the next setpoint replans from there), rather than running past the limits.
+  bool with_velocity = sp.has_velocities;
+  double T = streamHorizon(sp, scratch_, with_velocity);
+  if (T < 0.0 && with_velocity) {
+    with_velocity = false;
+    T = streamHorizon(sp, scratch_, false);
+  }
+  T = std::abs(T);
   // A one-point trajectory starting now (the join segment does all the work).
   active_.id = 0;
   active_.validated = true;
   active_.start_time = t;
-  active_.kind = sp.has_velocities ? SplineKind::kCubic : SplineKind::kLinear;
+  active_.kind = with_velocity ? SplineKind::kCubic : SplineKind::kLinear;
   active_.num_points = 1;
   active_.time_from_start[0] = T;
   active_.positions.col(0) = sp.positions;
-  if (sp.has_velocities) {
+  if (with_velocity) {
     active_.velocities.col(0) = sp.velocities;
   } else {
     active_.velocities.col(0).setZero();

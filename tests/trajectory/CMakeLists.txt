@@ -11,3 +11,4 @@ compliant_add_test(test_cartesian_frontend
 compliant_add_test(test_trajectory_follower_goals
   SOURCES test_follower_goals.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   DEPS compliant::trajectory LABELS unit)
+compliant_add_test(test_trajectory_stream_stop SOURCES test_stream_stop.cpp DEPS compliant::trajectory LABELS unit)

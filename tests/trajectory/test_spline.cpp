@@ -94,6 +94,48 @@ TEST(Spline, StopToRestStartsAtStateEndsAtRestWithinAccelerationBound) {
   }
 }
 
+// Issue 19 item 4: the follower's stop. From any state within the limits it starts continuous, ends at rest,
+// stays within the velocity and acceleration limits (or the start's, when beyond them) and stops within what
+// bang-bang deceleration at a_max needs plus the jerk ramps' share.
+TEST(Spline, JerkLimitedStopStaysWithinTheLimitsAndNearTheLeastDistance) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> vel(-1.4, 1.4), acc(-10.0, 10.0);
+  const double v_max = 1.4, a_max = 10.0, jerk = 800.0;
+  for (int i = 0; i < 2000; ++i) {
+    const KnotState s0{0.3, i == 0 ? 0.0 : vel(rng), i == 1 ? 0.0 : acc(rng)};
+    const StopProfile stop = planStopToRest(s0, v_max, a_max, jerk);
+    const double T = stop.duration();
+    const KnotState a = stop.evaluateHeld(0.0);
+    EXPECT_NEAR(a.p, s0.p, 1e-12);
+    EXPECT_NEAR(a.v, s0.v, 1e-12);
+    EXPECT_NEAR(a.a, s0.a, 1e-12);
+    double peak_v = 0.0, peak_a = 0.0, dv = 0.0, prev_v = s0.v;
+    for (int k = 0; k <= 2000; ++k) {
+      const KnotState s = stop.evaluateHeld(T * k / 2000.0);
+      peak_v = std::max(peak_v, std::abs(s.v));
+      peak_a = std::max(peak_a, std::abs(s.a));
+      dv = std::max(dv, std::abs(s.v - prev_v));
+      prev_v = s.v;
+    }
+    const KnotState end = stop.evaluateHeld(T * (1 - 1e-12));
+    EXPECT_NEAR(end.v, 0.0, 1e-6);
+    EXPECT_NEAR(end.a, 0.0, 1e-6);
+    EXPECT_LE(peak_v, std::max(v_max, std::abs(s0.v)) + 1e-9);
+    EXPECT_LE(peak_a, std::max(a_max, std::abs(s0.a)) + 1e-9);
+    EXPECT_LE(dv, a_max * T / 2000.0 * 1.01 + 1e-12) << "continuous velocity";
+    const KnotState held = stop.evaluateHeld(T + 1.0);
+    EXPECT_EQ(held.v, 0.0);
+    EXPECT_EQ(held.a, 0.0);
+    EXPECT_NEAR(held.p, end.p, 1e-9);
+    // Travel: an acceleration along the motion ramps out first (a0/jerk, adding a0²/(2·jerk) of velocity), then
+    // the deceleration at a_max, entered and left along jerk ramps (a_max/jerk in all).
+    const double a_along = s0.v * s0.a > 0.0 || s0.v == 0.0 ? std::abs(s0.a) : 0.0;
+    const double v_peak = std::abs(s0.v) + a_along * a_along / (2 * jerk);
+    const double bound = v_peak * a_along / jerk + v_peak * v_peak / (2 * a_max) + v_peak * a_max / (2 * jerk);
+    EXPECT_LE(std::abs(held.p - s0.p), bound + 1e-9) << s0.v << " " << s0.a;
+  }
+}
+
 // Continuity of sampled trajectories at the knots: left and right limits agree in p (all kinds),
 // v (cubic, quintic) and a (quintic); and the knot values are those given.
 class KnotContinuity : public ::testing::TestWithParam<SplineKind> {};

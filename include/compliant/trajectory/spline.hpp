@@ -66,4 +66,27 @@ Polynomial fitStopToRest(const KnotState& start, double duration);
 // T = max(min_duration, 1.5·|v| / max(a_max − |a|, a_max/2)). max_acceleration [rad/s²] must be > 0.
 double stopDuration(const KnotState& start, double max_acceleration, double min_duration);
 
+// A stop to rest in up to three phases of constant jerk (the acceleration ramps to a deceleration plateau,
+// holds it, ramps back to 0 as the velocity reaches 0): close to the shortest stop the limits allow. From
+// (v0, a0) it keeps |v| ≤ max(v_max, |v0|) and |a| ≤ max(a_max, |a0|), and travels v0²/(2·a_max) plus
+// about |v0|·a_max/(2·jerk) beyond the bang-bang minimum. Continuous in p, v and a; the jerk steps.
+// Plain data, no allocation; an empty profile (duration 0) holds start.p.
+struct StopProfile {
+  KnotState start;
+  std::array<double, 3> phase{};  // [s] durations of the constant-jerk phases
+  std::array<double, 3> jerk{};   // [rad/s³ or m/s³] of each phase
+
+  double duration() const { return phase[0] + phase[1] + phase[2]; }
+  // State at local time tau [s] from the start; for tau ≥ duration(): the end position at rest (v = a = 0).
+  KnotState evaluateHeld(double tau) const;
+};
+
+// A profile that holds position p.
+StopProfile holdProfile(double p);
+
+// The stop to rest from `start` with the deceleration plateau at a_max (lower when the velocity is too small
+// to reach it) and ramps of jerk `jerk` [rad/s³] (> 0; raised where a ramp would carry the velocity past
+// v_max, or past 0 when start decelerates already). v_max, a_max > 0 [rad/s, rad/s²].
+StopProfile planStopToRest(const KnotState& start, double v_max, double a_max, double jerk);
+
 }  // namespace compliant

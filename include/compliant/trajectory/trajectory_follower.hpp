@@ -21,8 +21,11 @@
 //    acceleration (cubic/quintic), the follower first stops smoothly from that state, then holds.
 //  * Partial trajectories: joints the trajectory does not name stop smoothly from their current desired
 //    state and hold (they do NOT keep following an earlier trajectory). Send every joint to keep them moving.
-//  * Empty trajectory or stop(): all joints stop smoothly from the current desired state (see
-//    fitStopToRest; duration from the velocity and the acceleration limit, synchronised across joints).
+//  * Empty trajectory or stop(): all joints stop smoothly from the current desired state, each along
+//    planStopToRest: jerk-limited ramps (a_max reached in stop_min_duration / 4) to a deceleration plateau at
+//    its acceleration limit, so a joint comes to rest about v²/(2·a_max) from where the stop began, never
+//    faster than max(its velocity limit, its velocity then), as the JTC's stop: hold the current state,
+//    decelerate within the limits. Joints come to rest each in its own time (not synchronised).
 //  * Continuous joints: points are interpolated as given, but the whole trajectory of such a joint is
 //    shifted by a multiple of 2π so that its first remaining point lies within π of the current desired
 //    position (the join takes the short way). Streamed setpoints are wrapped the same way. Hence q* of a
@@ -142,12 +145,14 @@ class TrajectoryFollower {
   void evaluate(double t, DesiredJointState& out) const;
   void advance(double t);
   void planStop(double t, const DesiredJointState& from);
+  // Joint j's stop to rest from `from` within its limits (planStopToRest); its duration [s].
+  StopProfile stopOf(std::size_t j, const KnotState& from) const;
   // The delay [s] ≥ 0 the points of `traj` (taking effect at t_eff, from the desired state `from`) need for
   // their join to fit the limits: 0 when it fits or limits are unchecked; < 0 (and lastRejection() set) when
   // kReject refuses it.
   double joinDelay(const TrajectoryBuffer& traj, double start, double t_eff, const DesiredJointState& from);
   void activate(const DesiredJointState& from, double t_eff, double start, double delay);
-  double streamHorizon(const StreamSetpoint& sp, const DesiredJointState& from) const;
+  double streamHorizon(const StreamSetpoint& sp, const DesiredJointState& from, bool with_velocity) const;
   void reject(const char* fmt, ...);
 
   FollowerConfig cfg_;
@@ -159,17 +164,17 @@ class TrajectoryFollower {
   TrajectoryBuffer active_;   // points of the running trajectory / stream
   TrajectoryBuffer pending_;  // queued trajectory with a future start
   bool has_pending_ = false;
-  double pending_delay_ = 0.0;    // [s] joinDelay of the queued trajectory, computed when it was queued
-  Eigen::VectorXd abs_time_;      // (capacity) [s] loop time of each point of active_
-  std::size_t first_ = 0;         // first point of active_ after t0_
-  double t0_ = 0.0;               // [s] time the plan took effect
-  double t_first_ = 0.0;          // [s] time of point first_ (end of the join segment)
-  double t_end_ = 0.0;            // [s] time of the last point
-  double stop_end_ = 0.0;         // [s] when the stop of stopped / uncommanded joints has come to rest
-  std::vector<char> follow_;      // (n) 1: joint follows active_'s points; 0: runs stop_
-  std::vector<Polynomial> join_;  // (n) current desired → first point, commanded joints, from t0_
-  std::vector<Polynomial> stop_;  // (n) stop to rest, uncommanded joints, from t0_
-  std::vector<Polynomial> tail_;  // (n) after the last point, commanded joints, from t_end_
+  double pending_delay_ = 0.0;     // [s] joinDelay of the queued trajectory, computed when it was queued
+  Eigen::VectorXd abs_time_;       // (capacity) [s] loop time of each point of active_
+  std::size_t first_ = 0;          // first point of active_ after t0_
+  double t0_ = 0.0;                // [s] time the plan took effect
+  double t_first_ = 0.0;           // [s] time of point first_ (end of the join segment)
+  double t_end_ = 0.0;             // [s] time of the last point
+  double stop_end_ = 0.0;          // [s] when the stop of stopped / uncommanded joints has come to rest
+  std::vector<char> follow_;       // (n) 1: joint follows active_'s points; 0: runs stop_
+  std::vector<Polynomial> join_;   // (n) current desired → first point, commanded joints, from t0_
+  std::vector<StopProfile> stop_;  // (n) stop to rest, uncommanded joints, from t0_
+  std::vector<StopProfile> tail_;  // (n) after the last point, commanded joints, from t_end_
 
   // Streaming.
   bool stale_ = false;
