@@ -31,7 +31,27 @@ void ArmRuntime::onCollision(const JointState& state, double t, const CollisionE
   }
   const GoalResult& r = follower_.result();
   const bool active = r.state == GoalState::kActive;
-  if (follower_.mode() != FollowerMode::kHold || active) follower_.stop(t);  // also discards a queued trajectory
+  const std::uint64_t queued = follower_.queuedTrajectoryId();
+  // The stop discards a queued trajectory and preempts the running goal; both are reported as the aborts
+  // they are (under their own ids), with a reason that names the event.
+  if (follower_.mode() != FollowerMode::kHold || active) follower_.stop(t);
+  char joint[32] = "";
+  if (e.joint >= 0) std::snprintf(joint, sizeof joint, " %d", e.joint);
+  char event[128];
+  std::snprintf(event, sizeof event, "collision detected (%s%s, magnitude %.3g > threshold %.3g at t = %.3f s)",
+                toString(e.kind), joint, e.magnitude, e.threshold, t);
+  const char* reaction = toString(controller_->options().collision.reaction);
+  if (queued != 0) {
+    GoalResult q;
+    q.state = GoalState::kAborted;
+    q.fault = GoalFault::kStopped;
+    q.trajectory_id = queued;
+    q.joint = e.joint;
+    q.error = e.magnitude;
+    q.tolerance = e.threshold;
+    std::snprintf(q.reason, sizeof q.reason, "aborted before its start: %s; reaction %s", event, reaction);
+    collision_ends_.record(q);
+  }
   if (!active) return;
   collision_goal_ = follower_.result();  // preempted by the stop: reported as the abort it is
   collision_goal_.state = GoalState::kAborted;
@@ -39,12 +59,8 @@ void ArmRuntime::onCollision(const JointState& state, double t, const CollisionE
   collision_goal_.joint = e.joint;
   collision_goal_.error = e.magnitude;
   collision_goal_.tolerance = e.threshold;
-  char joint[32] = "";
-  if (e.joint >= 0) std::snprintf(joint, sizeof joint, " %d", e.joint);
-  std::snprintf(collision_goal_.reason, sizeof collision_goal_.reason,
-                "aborted: collision detected (%s%s, magnitude %.3g > threshold %.3g at t = %.3f s); reaction %s",
-                toString(e.kind), joint, e.magnitude, e.threshold, t,
-                toString(controller_->options().collision.reaction));
+  std::snprintf(collision_goal_.reason, sizeof collision_goal_.reason, "aborted: %s; reaction %s", event, reaction);
+  collision_ends_.record(collision_goal_);
   status_.collision_aborted_id = collision_goal_.trajectory_id;
 }
 

@@ -3,6 +3,7 @@
 #include "compliant/runtime/arm_runtime.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <utility>
@@ -102,6 +103,19 @@ bool ArmRuntime::begin(const JointState& state, double t) {
   return true;
 }
 
+GoalResult ArmFeedback::resultOf(std::uint64_t id) const {
+  if (id != 0 && goal.trajectory_id == id) return goal;
+  if (const GoalResult* e = ended_goals.find(id)) return *e;
+  GoalResult r;
+  r.trajectory_id = id;
+  if (id != 0 && id == queued_trajectory_id) {
+    r.state = GoalState::kActive;
+    std::snprintf(r.reason, sizeof r.reason, "queued behind trajectory %llu",
+                  static_cast<unsigned long long>(goal.trajectory_id));
+  }
+  return r;
+}
+
 void ArmRuntime::holdWithFollower(const Eigen::VectorXd& q, double t) {
   follower_.reset(q, t);
   handing_back_ = false;
@@ -194,6 +208,9 @@ void ArmRuntime::finishCycle(std::uint64_t cycle, double t) {
   status_.reference_source_active = source_ != nullptr;
   status_.handing_back = handing_back_;
   status_.goal = goalResult();
+  status_.ended_goals = follower_.endedGoals();
+  status_.ended_goals.amendFrom(collision_ends_);
+  status_.queued_trajectory_id = follower_.queuedTrajectoryId();
   status_.stream_stale = follower_.streamStale();
   const ControlOutput& out = controller_->lastOutput();
   status_.control_status = out.status;

@@ -101,4 +101,33 @@ void preemptGoal(GoalResult& r, GoalFault fault, const char* why) {
   std::snprintf(r.reason, sizeof(r.reason), "%s", why);
 }
 
+void GoalHistory::record(const GoalResult& r) {
+  if (r.trajectory_id == 0 || r.state == GoalState::kIdle || r.state == GoalState::kActive) return;
+  if (amend(r)) return;
+  entries_[recorded_ % kCapacity] = r;
+  ++recorded_;
+}
+
+bool GoalHistory::amend(const GoalResult& r) {
+  for (GoalResult& e : entries_) {
+    if (e.trajectory_id != 0 && e.trajectory_id == r.trajectory_id) {
+      e = r;
+      return true;
+    }
+  }
+  return false;
+}
+
+void GoalHistory::amendFrom(const GoalHistory& other) {
+  for (const GoalResult& e : other.entries_)
+    if (e.trajectory_id != 0) amend(e);
+}
+
+const GoalResult* GoalHistory::find(std::uint64_t id) const {
+  if (id == 0) return nullptr;
+  for (const GoalResult& e : entries_)
+    if (e.trajectory_id == id) return &e;
+  return nullptr;
+}
+
 }  // namespace compliant

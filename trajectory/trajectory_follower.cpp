@@ -139,6 +139,7 @@ bool TrajectoryFollower::copyPlanFrom(const TrajectoryFollower& o) {
   stale_ = o.stale_;
   last_setpoint_t_ = o.last_setpoint_t_;
   result_ = o.result_;
+  ended_ = o.ended_;
   std::copy(std::begin(o.rejection_), std::end(o.rejection_), std::begin(rejection_));
   return true;
 }
@@ -153,7 +154,65 @@ void TrajectoryFollower::reject(const char* fmt, ...) {
   va_end(args);
 }
 
+void TrajectoryFollower::preemptActive(const char* fmt, ...) {
+  if (result_.state != GoalState::kActive) return;
+  char why[sizeof(result_.reason)];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(why, sizeof(why), fmt, args);
+  va_end(args);
+  preemptGoal(result_, GoalFault::kStopped, why);
+  ended_.record(result_);
+}
+
+void TrajectoryFollower::discardQueued(const char* fmt, ...) {
+  if (!has_pending_) return;
+  has_pending_ = false;
+  GoalResult r;
+  r.state = GoalState::kPreempted;
+  r.fault = GoalFault::kStopped;
+  r.trajectory_id = pending_.id;
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(r.reason, sizeof(r.reason), fmt, args);
+  va_end(args);
+  ended_.record(r);
+}
+
+// The running trajectory's path abort stops the arm, so the queued one will never run: it ends aborted with
+// the same fault (joint, error, bound), its reason naming the trajectory whose abort stopped it.
+void TrajectoryFollower::abortQueued() {
+  if (!has_pending_) return;
+  has_pending_ = false;
+  GoalResult r = result_;
+  r.trajectory_id = pending_.id;
+  const int n = std::snprintf(r.reason, sizeof(r.reason), "aborted before its start: trajectory %llu, running, was ",
+                              static_cast<unsigned long long>(result_.trajectory_id));
+  // Then the running one's reason, cut to what fits.
+  for (std::size_t i = n > 0 ? static_cast<std::size_t>(n) : 0, k = 0; i + 1 < sizeof(r.reason); ++i, ++k) {
+    r.reason[i] = result_.reason[k];
+    if (r.reason[i] == '\0') break;
+  }
+  r.reason[sizeof(r.reason) - 1] = '\0';
+  ended_.record(r);
+}
+
+GoalResult TrajectoryFollower::resultOf(std::uint64_t id) const {
+  if (id != 0 && result_.trajectory_id == id) return result_;
+  GoalResult r;
+  r.trajectory_id = id;
+  if (id != 0 && has_pending_ && pending_.id == id) {
+    r.state = GoalState::kActive;
+    std::snprintf(r.reason, sizeof(r.reason), "queued: starts at t = %.3f s", pending_.start_time);
+    return r;
+  }
+  if (const GoalResult* e = ended_.find(id)) return *e;
+  return r;  // kIdle: not known (never sent, or ended too long ago)
+}
+
 void TrajectoryFollower::reset(const Eigen::Ref<const Eigen::VectorXd>& q, double t) {
+  discardQueued("preempted before its start: the follower was reset to hold the arm");
+  preemptActive("preempted: the follower was reset to hold the arm");
   for (std::size_t j = 0; j < n_; ++j) {
     stop_[j] = holdProfile(j < static_cast<std::size_t>(q.size()) ? q[static_cast<Eigen::Index>(j)] : 0.0);
     follow_[j] = 0;
@@ -214,7 +273,7 @@ void TrajectoryFollower::planStop(double t, const DesiredJointState& from) {
   t0_ = t;
   stop_end_ = t + T;
   mode_ = FollowerMode::kStopping;
-  has_pending_ = false;
+  discardQueued("preempted before its start: the arm stopped");  // callers end it with their own reason first
 }
 
 // The join's limits check (see the header): per commanded joint the quintic from `from` to the first
@@ -319,6 +378,7 @@ void TrajectoryFollower::activate(const DesiredJointState& from, double t_eff, d
 void TrajectoryFollower::advance(double t) {
   if (has_pending_ && t >= pending_.start_time) {
     const double start = pending_.start_time;
+    preemptActive("preempted: trajectory %llu started", static_cast<unsigned long long>(pending_.id));
     evaluate(start, scratch_);  // the current plan, spliced at the start time
     active_.swap(pending_);
     has_pending_ = false;
@@ -354,10 +414,11 @@ double TrajectoryFollower::endTime() const {
 
 void TrajectoryFollower::stop(double t) {
   advance(t);
+  discardQueued("preempted before its start: stop requested");
   evaluate(t, scratch_);
   planStop(t, scratch_);
   stale_ = false;
-  preemptGoal(result_, GoalFault::kStopped, "preempted: stop requested");
+  preemptActive("preempted: stop requested");
 }
 
 CommandStatus TrajectoryFollower::setTrajectory(const TrajectoryBuffer& traj, double t) {
@@ -373,10 +434,11 @@ CommandStatus TrajectoryFollower::setTrajectory(const TrajectoryBuffer& traj, do
   }
   const std::size_t m = traj.num_points;
   if (m == 0) {
+    discardQueued("preempted before its start: empty trajectory (stop)");
     evaluate(t, scratch_);
     planStop(t, scratch_);
     stale_ = false;
-    preemptGoal(result_, GoalFault::kStopped, "preempted: empty trajectory (stop)");
+    preemptActive("preempted: empty trajectory (stop)");
     return CommandStatus::kStopping;
   }
   const double start = traj.start_time > 0.0 ? traj.start_time : t;
@@ -392,6 +454,7 @@ CommandStatus TrajectoryFollower::setTrajectory(const TrajectoryBuffer& traj, do
   const double delay = joinDelay(traj, start, t_eff, scratch_);
   if (delay < 0.0) return CommandStatus::kRejectedLimits;
   if (t_eff > t) {
+    discardQueued("preempted before its start: replaced by trajectory %llu", static_cast<unsigned long long>(traj.id));
     pending_.copyFrom(traj);
     pending_.start_time = start;
     pending_delay_ = delay;
@@ -400,8 +463,9 @@ CommandStatus TrajectoryFollower::setTrajectory(const TrajectoryBuffer& traj, do
     stale_ = false;
     return CommandStatus::kQueued;
   }
+  discardQueued("preempted before its start: replaced by trajectory %llu", static_cast<unsigned long long>(traj.id));
+  preemptActive("preempted: replaced by trajectory %llu", static_cast<unsigned long long>(traj.id));
   active_.copyFrom(traj);
-  has_pending_ = false;
   activate(scratch_, t, start, delay);
   stale_ = false;
   result_ = GoalResult{};
@@ -507,12 +571,12 @@ CommandStatus TrajectoryFollower::setSetpoint(const StreamSetpoint& sp, double t
   }
   active_.accelerations.col(0).setZero();
   std::fill(active_.commanded.begin(), active_.commanded.end(), 1);
-  has_pending_ = false;
+  discardQueued("preempted before its start: streaming started");
+  preemptActive("preempted: streaming started");
   activate(scratch_, t, t, 0.0);  // streamHorizon already fits the join to the limits
   mode_ = FollowerMode::kStreaming;
   last_setpoint_t_ = t;
   stale_ = false;
-  preemptGoal(result_, GoalFault::kStopped, "preempted: streaming started");
   return CommandStatus::kAccepted;
 }
 
@@ -529,8 +593,8 @@ GoalState TrajectoryFollower::check(const Eigen::Ref<const Eigen::VectorXd>& q,
     if (findPathViolation(tol, q, dq, scratch_.q, scratch_.dq, follow_, continuous_, v)) {
       abortGoal(result_, v.velocity ? GoalFault::kPathVelocity : GoalFault::kPathPosition, v,
                 cfg_.joint_names[v.joint].c_str());
-      // The stop discards a queued trajectory: report it, so that its goal ends too (the JTC aborts it).
-      result_.discarded_trajectory_id = has_pending_ ? pending_.id : 0;
+      ended_.record(result_);
+      abortQueued();          // the stop discards a queued trajectory: it ends aborted too, under its own id
       planStop(t, scratch_);  // decelerate from the current desired state
     }
     return result_.state;
@@ -538,11 +602,14 @@ GoalState TrajectoryFollower::check(const Eigen::Ref<const Eigen::VectorXd>& q,
   // Goal: within tolerance of the last point, at rest; a joint not there yet aborts after goal_time.
   const auto last = static_cast<Eigen::Index>(active_.num_points - 1);
   if (findGoalMiss(tol, q, dq, active_.positions.col(last), follow_, continuous_, v)) {
-    if (t > t_end_ + tol.goal_time)
+    if (t > t_end_ + tol.goal_time) {
       abortGoal(result_, GoalFault::kGoalTimeExceeded, v, cfg_.joint_names[v.joint].c_str());
+      ended_.record(result_);
+    }
     return result_.state;  // still active (within the goal time) or aborted
   }
   succeedGoal(result_, t - t_end_);
+  ended_.record(result_);
   return result_.state;
 }
 

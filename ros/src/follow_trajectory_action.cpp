@@ -157,13 +157,39 @@ void FollowTrajectoryAction::resolvePending(const ArmFeedback& fb, const std::st
 
 void FollowTrajectoryAction::onFeedback(const ArmFeedback& fb, const std::string& rejection) {
   resolvePending(fb, rejection);
-  // A collision whose reaction took the arm ends the active goal whatever it was waiting for (its trajectory
-  // running, or queued behind another and discarded by the stop): the loop refuses motion until a reset.
   const bool new_collision = fb.collisions > collisions_seen_;
   collisions_seen_ = fb.collisions;
   GoalSlot& a = goals_.active;
   if (!a.open) return;
-  if (new_collision && fb.collision_reacting && fb.goal.trajectory_id != a.seq) {
+  // The loop reports every trajectory's verdict under its own id (ArmFeedback::resultOf): this goal's, whether
+  // its trajectory ran, waited queued behind another, or was discarded unrun by a stop, a newer command, a
+  // collision or the running trajectory's path abort.
+  const GoalResult r = fb.resultOf(a.seq);
+  switch (r.state) {
+    case GoalState::kSucceeded: endGoal(Result::SUCCESSFUL, "", true); return;
+    case GoalState::kAborted: {
+      if (r.fault == GoalFault::kStopped) {  // only a collision aborts with a stop: the arm did not follow the path
+        endGoal(Result::PATH_TOLERANCE_VIOLATED, std::string(r.reason) + "; call reset_collision before the next goal",
+                false);
+        return;
+      }
+      const bool path = r.fault == GoalFault::kPathPosition || r.fault == GoalFault::kPathVelocity;
+      const bool goal = r.fault == GoalFault::kGoalTolerance || r.fault == GoalFault::kGoalTimeExceeded;
+      endGoal(path   ? Result::PATH_TOLERANCE_VIOLATED
+              : goal ? Result::GOAL_TOLERANCE_VIOLATED
+                     : Result::INVALID_GOAL,
+              r.reason, false);
+      return;
+    }
+    case GoalState::kPreempted:
+      preempt(std::string("preempted in the loop") + (r.reason[0] ? ": " : "") + r.reason);
+      return;
+    case GoalState::kActive:
+    case GoalState::kIdle: break;
+  }
+  // A collision whose reaction took the arm ends the active goal whatever it was waiting for; the loop reports
+  // the aborts of the running and the queued trajectory, this covers a goal it does not know (yet).
+  if (new_collision && fb.collision_reacting) {
     endGoal(Result::PATH_TOLERANCE_VIOLATED,
             std::string("aborted: a collision stopped the arm (") + toString(fb.collision_event.kind) + ", magnitude " +
                 std::to_string(fb.collision_event.magnitude) + " > threshold " +
@@ -171,46 +197,21 @@ void FollowTrajectoryAction::onFeedback(const ArmFeedback& fb, const std::string
             false);
     return;
   }
-  if (fb.goal.trajectory_id == a.seq) {
-    switch (fb.goal.state) {
-      case GoalState::kSucceeded: endGoal(Result::SUCCESSFUL, "", true); return;
-      case GoalState::kAborted: {
-        if (fb.collision_aborted_id == a.seq) {  // the arm did not follow the path: a collision stopped it
-          endGoal(Result::PATH_TOLERANCE_VIOLATED,
-                  std::string(fb.goal.reason) + "; call reset_collision before the next goal", false);
-          return;
-        }
-        const bool path = fb.goal.fault == GoalFault::kPathPosition || fb.goal.fault == GoalFault::kPathVelocity;
-        const bool goal = fb.goal.fault == GoalFault::kGoalTolerance || fb.goal.fault == GoalFault::kGoalTimeExceeded;
-        endGoal(path   ? Result::PATH_TOLERANCE_VIOLATED
-                : goal ? Result::GOAL_TOLERANCE_VIOLATED
-                       : Result::INVALID_GOAL,
-                fb.goal.reason, false);
-        return;
-      }
-      case GoalState::kPreempted:
-        preempt(std::string("preempted in the loop") + (fb.goal.reason[0] ? ": " : "") + fb.goal.reason);
-        return;
-      default: break;
+  if (r.state == GoalState::kIdle) {
+    // Not known to the follower: not taken yet, or taken and superseded in the same cycle by a newer command.
+    if (fb.trajectory_seq > a.seq && fb.trajectory_seq == goals_.last_command_seq &&
+        fb.setpoint_seq < fb.trajectory_seq && !isRejection(fb.last_motion_status)) {
+      preempt("preempted by a trajectory on the command topic");
+      return;
     }
-  } else if (fb.goal.state == GoalState::kAborted && fb.goal.discarded_trajectory_id == a.seq) {
-    // The trajectory running before this goal's (queued) one aborted: the arm stops and this one never runs.
-    endGoal(Result::PATH_TOLERANCE_VIOLATED,
-            std::string("the trajectory running before this goal's start was aborted, which discarded this "
-                        "goal's queued trajectory: ") +
-                fb.goal.reason,
-            false);
-    return;
-  } else if (fb.goal.trajectory_id > a.seq) {
-    preempt("replaced by a newer trajectory");
-    return;
-  } else if (fb.trajectory_seq > a.seq && fb.trajectory_seq == goals_.last_command_seq &&
-             fb.setpoint_seq < fb.trajectory_seq && !isRejection(fb.last_motion_status)) {
-    preempt("preempted by a trajectory on the command topic");
-    return;
-  } else if (fb.stop_seq > a.seq) {
-    preempt("preempted by a stop");
-    return;
+    if (fb.goal.trajectory_id > a.seq) {
+      preempt("replaced by a newer trajectory");
+      return;
+    }
+    if (fb.stop_seq > a.seq) {
+      preempt("preempted by a stop");
+      return;
+    }
   }
 
   control_msgs::FollowJointTrajectoryFeedback f;

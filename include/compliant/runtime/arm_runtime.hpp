@@ -38,7 +38,8 @@
 // Collision (the controller's options.collision; collision_options.hpp). With reaction stop or float, in the
 // cycle the controller latches an event the arm stops being driven: a running goal ends kAborted (fault
 // kStopped, the reason names the event; ArmFeedback::collision_aborted_id says which trajectory), the follower
-// plans a stop (a queued trajectory is discarded with it), a reference source is detached. Until the latch is
+// plans a stop (a queued trajectory is discarded with it and ends kAborted too, fault kStopped, in
+// ArmFeedback::ended_goals), a reference source is detached. Until the latch is
 // reset, trajectories and setpoints that reach the loop are refused (kRejectedInvalid, lastRejection() says
 // why) and reference sources are not adopted: the reaction owns the arm, and a target that moved on while it
 // held would pull the arm there when the law resumes. sendCollisionReset() clears the latch; the follower then
@@ -97,7 +98,12 @@ struct ArmFeedback {
   std::uint64_t cycle = 0;                  // loop cycle this describes
   double t = 0.0;                           // [s] loop time
   FollowerMode mode = FollowerMode::kHold;  // the follower's; kStopping during a hand-back stop
-  GoalResult goal;
+  GoalResult goal;                          // the running (or last) trajectory's, as goalResult()
+  // Every trajectory's verdict under its own id (TrajectoryFollower::resultOf, with a collision's abort in
+  // place of the follower's preemption, for the running and the queued trajectory alike): the last
+  // GoalHistory::kCapacity that ended, and the one queued behind the running one (0 = none). Fixed storage.
+  GoalHistory ended_goals;
+  std::uint64_t queued_trajectory_id = 0;
   bool stream_stale = false;
   ControlStatus control_status = ControlStatus::kOk;
   std::uint64_t controller_faults = 0;
@@ -125,6 +131,11 @@ struct ArmFeedback {
   Vector6d external_wrench = Vector6d::Zero();  // F̂ [N; N·m] at the tip, base-aligned (axes of the base frame)
   double contact_scale = 1.0;                   // the threshold scale in force
   std::uint64_t collision_reset_seq = 0, contact_scale_seq = 0;  // last of each the loop applied (0 = none)
+
+  // Trajectory `id`'s verdict (the id sendTrajectory gave): `goal` when it is the running one, kActive
+  // ("queued: …") when it waits behind it, its entry in ended_goals once it ended; kIdle when not known (the
+  // loop has not taken it yet, it was superseded in the cycle it arrived, or it ended kCapacity goals ago).
+  GoalResult resultOf(std::uint64_t id) const;
 };
 
 // A desired-state generator that runs inside the loop (real-time safe: no allocation, lock, I/O or
@@ -340,6 +351,7 @@ class ArmRuntime {
   bool collision_latched_ = false;   // the controller latched an event, not yet reset
   bool collision_held_ = false;      // ... with reaction stop/float: it took the arm (until the reset)
   GoalResult collision_goal_;        // the goal a collision aborted, reported instead of the follower's preemption
+  GoalHistory collision_ends_;       // aborts a collision made of the running and the queued trajectory, by id
   bool runtime_refused_ = false;     // the last motion command was refused here (motion_refusal_), not by the follower
   char motion_refusal_[192] = "";
   char refusal_[256] = "";  // fixed: written in the loop without allocating

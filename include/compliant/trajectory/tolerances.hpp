@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -34,13 +35,35 @@ struct GoalResult {
   GoalState state = GoalState::kIdle;
   GoalFault fault = GoalFault::kNone;
   std::uint64_t trajectory_id = 0;
-  // A path-tolerance abort also discards the trajectory queued behind this one (future start): its id
-  // (TrajectoryBuffer::id), so whoever waits for that trajectory learns that it will never run; 0 = none.
-  std::uint64_t discarded_trajectory_id = 0;
   int joint = -1;          // joint index of the fault, or −1
   double error = 0.0;      // |error| that caused the fault [rad, m, rad/s or m/s]
   double tolerance = 0.0;  // the bound it exceeded
   char reason[192] = {0};  // human-readable, NUL-terminated
+};
+
+// The verdicts of the last kCapacity goals that ended (succeeded, aborted, preempted), each under its own
+// trajectory id: what lets a client read how every trajectory it sent ended, also one that ended without
+// ever running (a queued trajectory discarded by a stop, an abort or a newer command) and one replaced before
+// its verdict was read. Fixed storage, plain data: recording, finding and copying allocate nothing.
+class GoalHistory {
+ public:
+  static constexpr std::size_t kCapacity = 8;
+
+  // Keeps r (an ended goal with an id ≠ 0; others are ignored) as the newest entry; an entry with the same
+  // id is overwritten in place. The oldest entry goes once kCapacity are kept.
+  void record(const GoalResult& r);
+  // Overwrites the entry of r.trajectory_id with r; false (nothing changed) when there is none.
+  bool amend(const GoalResult& r);
+  // Every entry of `other` that this history holds too, overwritten with other's (see amend).
+  void amendFrom(const GoalHistory& other);
+  // The entry of trajectory `id`, or nullptr (never ended, or so long ago that it was overwritten).
+  const GoalResult* find(std::uint64_t id) const;
+  // Entries recorded since construction (a reader that lags by more than kCapacity has missed some).
+  std::uint64_t recorded() const { return recorded_; }
+
+ private:
+  std::array<GoalResult, kCapacity> entries_{};
+  std::uint64_t recorded_ = 0;
 };
 
 // The first joint (in follower order) outside a tolerance.

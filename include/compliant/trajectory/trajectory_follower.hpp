@@ -15,8 +15,14 @@
 //    time that makes the join fit. With a start in
 //    the future, the current plan (hold, trajectory or stream) continues until start_time, as the JTC's
 //    "splice at traj start". A newer command discards a queued (not yet started) trajectory. A path
-//    tolerance abort of the running trajectory discards the queued one too (the arm stops), and says so
-//    in GoalResult::discarded_trajectory_id: the queued trajectory's goal ends with the same abort.
+//    tolerance abort of the running trajectory discards the queued one too (the arm stops).
+//  * Every trajectory ends under its own id (the JTC's contract: each goal a client sent reaches a terminal
+//    state it can read): succeeded or aborted by check(); preempted when a newer trajectory, a stream, a
+//    stop or reset() replaces it (a queued one too: "preempted before its start"); a queued trajectory
+//    discarded by the running one's path abort ends kAborted with that fault, its reason naming the aborted
+//    one. (The JTC aborts its active goal on a path violation, and the active goal is the newest one accepted,
+//    the queued one: ROS 1 joint_trajectory_controller_impl.h, goalCB → preemptActiveGoal, update →
+//    setAborted.) resultOf(id) reads it; the last GoalHistory::kCapacity verdicts are kept.
 //  * After the last point: hold its position. If the last point carries a non-zero velocity or
 //    acceleration (cubic/quintic), the follower first stops smoothly from that state, then holds.
 //  * Partial trajectories: joints the trajectory does not name stop smoothly from their current desired
@@ -131,7 +137,13 @@ class TrajectoryFollower {
   GoalState check(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq, double t);
 
   // ---- Queries (real-time safe) ----
+  // The running (or last) trajectory's result.
   const GoalResult& result() const { return result_; }
+  // Trajectory `id`'s verdict: the running one's result(); kActive ("queued: …") for the queued one; the
+  // entry of one that ended among the last GoalHistory::kCapacity; kIdle when unknown.
+  GoalResult resultOf(std::uint64_t id) const;
+  const GoalHistory& endedGoals() const { return ended_; }
+  std::uint64_t queuedTrajectoryId() const { return has_pending_ ? pending_.id : 0; }
   FollowerMode mode() const;  // kStopping becomes kHold once the stop has come to rest
   bool streamStale() const { return stale_; }
   bool hasQueuedTrajectory() const { return has_pending_; }
@@ -154,6 +166,12 @@ class TrajectoryFollower {
   void activate(const DesiredJointState& from, double t_eff, double start, double delay);
   double streamHorizon(const StreamSetpoint& sp, const DesiredJointState& from, bool with_velocity) const;
   void reject(const char* fmt, ...);
+  // Ends the running goal (if active) preempted, with the printed reason, into ended_.
+  void preemptActive(const char* fmt, ...);
+  // Drops the queued trajectory (if any); it ends preempted with the printed reason, into ended_.
+  void discardQueued(const char* fmt, ...);
+  // Drops the queued trajectory after the running one's abort (result_); it ends aborted alike.
+  void abortQueued();
 
   FollowerConfig cfg_;
   std::size_t n_;
@@ -181,6 +199,7 @@ class TrajectoryFollower {
   double last_setpoint_t_ = 0.0;
 
   GoalResult result_;
+  GoalHistory ended_;  // verdicts of the trajectories that ended, by id
   char rejection_[192] = {0};
   DesiredJointState scratch_;
 };
