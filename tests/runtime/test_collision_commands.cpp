@@ -340,5 +340,66 @@ TEST(CollisionTelemetry, TheCsvCarriesTheExternalTorqueAndTheLatch) {
   EXPECT_EQ(column("arm.stale"), "0");
 }
 
+// Issue 19 item 13 through ArmRuntime's feedback: every trajectory sent ends under its own id. A runs with a
+// path tolerance, B waits queued (a future start), a push drives A off its path: A ends aborted, and so does
+// B, readable as fb.resultOf(B) (before: B's verdict was only a side field of A's result).
+TEST(GoalResults, APathAbortEndsTheQueuedTrajectoryUnderItsOwnId) {
+  Rig rig(false);
+  rig.loop->run(200);
+  JointTrajectory a = rig.move(0.2, 2.0);
+  a.path_tolerance = {{rig.runtime->jointNames()[0], 0.02, 0.0}};
+  std::uint64_t id_a = 0, id_b = 0;
+  ASSERT_TRUE(rig.runtime->sendTrajectory(a, &id_a).ok);
+  rig.loop->run(1);
+  JointTrajectory b = rig.move(-0.1, 1.0);
+  b.start_time = rig.feedback().t + 3.0;
+  ASSERT_TRUE(rig.runtime->sendTrajectory(b, &id_b).ok);
+  rig.loop->run(1);
+  ArmFeedback f = rig.feedback();
+  ASSERT_EQ(f.last_motion_status, CommandStatus::kQueued);
+  EXPECT_EQ(f.queued_trajectory_id, id_b);
+  EXPECT_EQ(f.resultOf(id_b).state, GoalState::kActive) << "queued";
+  EXPECT_EQ(f.resultOf(id_a).state, GoalState::kActive);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(7);
+  tau[0] = 30.0;
+  rig.hw->plant().setExternalTorque(tau);
+  f = rig.runUntil([&](const ArmFeedback& fb) { return fb.resultOf(id_a).state != GoalState::kActive; }, 1500);
+  ASSERT_EQ(f.resultOf(id_a).state, GoalState::kAborted) << f.resultOf(id_a).reason;
+  const GoalResult rb = f.resultOf(id_b);
+  EXPECT_EQ(rb.trajectory_id, id_b);
+  EXPECT_EQ(rb.state, GoalState::kAborted);
+  EXPECT_EQ(rb.fault, GoalFault::kPathPosition);
+  EXPECT_NE(std::string(rb.reason).find("before its start"), std::string::npos) << rb.reason;
+  EXPECT_EQ(f.queued_trajectory_id, 0u);
+  rig.hw->plant().setExternalTorque(Eigen::VectorXd::Zero(7));
+  rig.loop->run(4000);  // past B's start: it never runs, its verdict stays
+  f = rig.feedback();
+  EXPECT_EQ(f.resultOf(id_b).state, GoalState::kAborted);
+  EXPECT_NE(f.mode, FollowerMode::kTrajectory);
+}
+
+// A collision that takes the arm ends the running and the queued trajectory, both aborted naming the event
+// (before: the queued one was discarded by the stop with no verdict of its own).
+TEST(GoalResults, ACollisionEndsTheRunningAndTheQueuedTrajectoryUnderTheirIds) {
+  Rig rig(true, CollisionReaction::kStop);
+  rig.loop->run(200);
+  std::uint64_t id_a = 0, id_b = 0;
+  ASSERT_TRUE(rig.runtime->sendTrajectory(rig.move(0.2, 1.0), &id_a).ok);
+  rig.loop->run(1);
+  JointTrajectory b = rig.move(-0.1, 1.0);
+  b.start_time = rig.feedback().t + 3.0;
+  ASSERT_TRUE(rig.runtime->sendTrajectory(b, &id_b).ok);
+  rig.loop->run(200);
+  ArmFeedback f = rig.pushUntilLatched();
+  ASSERT_TRUE(f.collision);
+  for (const std::uint64_t id : {id_a, id_b}) {
+    const GoalResult r = f.resultOf(id);
+    EXPECT_EQ(r.state, GoalState::kAborted) << id << ": " << r.reason;
+    EXPECT_EQ(r.fault, GoalFault::kStopped);
+    EXPECT_NE(std::string(r.reason).find("collision"), std::string::npos) << r.reason;
+  }
+  EXPECT_EQ(f.collision_aborted_id, id_a);
+}
+
 }  // namespace
 }  // namespace compliant
