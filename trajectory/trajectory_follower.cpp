@@ -186,7 +186,8 @@ void TrajectoryFollower::abortQueued() {
   has_pending_ = false;
   GoalResult r = result_;
   r.trajectory_id = pending_.id;
-  const int n = std::snprintf(r.reason, sizeof(r.reason), "aborted before its start: trajectory %llu, running, was ",
+  const int n = std::snprintf(r.reason, sizeof(r.reason),
+                              "aborted before its start (the running trajectory %llu aborted, the arm stopped): ",
                               static_cast<unsigned long long>(result_.trajectory_id));
   // Then the running one's reason, cut to what fits.
   for (std::size_t i = n > 0 ? static_cast<std::size_t>(n) : 0, k = 0; i + 1 < sizeof(r.reason); ++i, ++k) {

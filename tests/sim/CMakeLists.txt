@@ -47,3 +47,6 @@ compliant_add_test(test_scenario_overrides
 compliant_add_test(test_safety_scenarios
   SOURCES test_safety_scenarios.cpp
   DEPS compliant::sim LABELS scenario)
+compliant_add_test(test_stream_stop_plant
+  SOURCES test_stream_stop_plant.cpp
+  DEPS compliant::sim LABELS unit)

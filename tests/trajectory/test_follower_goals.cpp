@@ -52,7 +52,8 @@ TEST_F(FollowerGoals, PathAbortEndsTheQueuedTrajectoryUnderItsOwnId) {
   EXPECT_EQ(b.fault, GoalFault::kPathPosition);
   EXPECT_EQ(b.joint, 0);
   EXPECT_NEAR(b.error, 0.1, 1e-9);
-  EXPECT_NE(std::string(b.reason).find("aborted before its start: trajectory 7"), std::string::npos) << b.reason;
+  EXPECT_NE(std::string(b.reason).find("aborted before its start (the running trajectory 7 aborted"), std::string::npos)
+      << b.reason;
   EXPECT_NE(std::string(b.reason).find("path"), std::string::npos) << b.reason;
   EXPECT_EQ(f.resultOf(7).state, GoalState::kAborted);
   EXPECT_FALSE(f.hasQueuedTrajectory());

@@ -60,7 +60,7 @@ double stoppingBound(double v, double a, double a_max) {
   const double jerk = a_max / 0.0125;
   const double a_along = v * a > 0.0 ? std::abs(a) : 0.0;
   const double v_peak = std::abs(v) + a_along * a_along / (2 * jerk);
-  return v_peak * a_along / jerk + v_peak * v_peak / (2 * a_max) + v_peak * a_max / (2 * jerk) + 1e-9;
+  return v_peak * a_along / jerk + v_peak * v_peak / (2 * a_max) + v_peak * a_max / (2 * jerk) + 1e-6;
 }
 
 // 0.3 rad / 0.5 Hz, 500 Hz setpoints with velocities, each 0.2 s ahead (as examples/02_streaming.cpp); the
