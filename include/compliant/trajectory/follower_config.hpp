@@ -43,7 +43,9 @@ struct FollowerConfig {
   // position limits are refused under every policy.
   SegmentLimitPolicy segment_limits = SegmentLimitPolicy::kUnchecked;
 
-  double stop_min_duration = 0.05;   // [s] shortest smooth stop (bounds the jerk of a stop from rest)
+  // [s] shortest smooth stop; a quarter of it is how long a stop's deceleration takes to ramp to
+  // max_acceleration (the stops' jerk: max_acceleration / (stop_min_duration / 4), planStopToRest).
+  double stop_min_duration = 0.05;
   double stream_min_horizon = 0.01;  // [s] shortest replan horizon of a streamed setpoint
   double stream_timeout = 0.1;       // [s] watchdog: no setpoint for longer than this → stop, stale flag
 
