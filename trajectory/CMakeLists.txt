@@ -3,6 +3,7 @@ compliant_add_library(trajectory
     spline.cpp
     trajectory_buffer.cpp
     trajectory_follower.cpp
+    follower_goals.cpp
     trajectory_validation.cpp
     tolerances.cpp
     cartesian_frontend.cpp

@@ -44,7 +44,8 @@
 //
 // Split as the JTC's: validation of its input in trajectory_validation.hpp (non-real-time), tolerance
 // checks and result reasons in tolerances.hpp; this class swaps trajectories in, samples them, applies
-// the replacement rules above and runs the stream watchdog.
+// the replacement rules above and runs the stream watchdog (trajectory_follower.cpp); how each trajectory ends
+// and the verdicts by id in follower_goals.cpp.
 //
 // Time: every real-time function takes t, seconds on the loop clock, non-decreasing from call to call.
 // Call reset(q) once before the loop; per cycle: [setTrajectory / setSetpoint], sample(t), check(q, q̇, t).
