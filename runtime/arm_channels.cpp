@@ -147,6 +147,7 @@ int ArmRuntime::takePending(bool motion_waits, PendingCommand (&out)[kCommandKin
   for (int index = motion_waits ? TrajectoryPool::kNone : pool_.takeReady(); index != TrajectoryPool::kNone;
        index = pool_.takeReady()) {
     if (held_ != TrajectoryPool::kNone) {
+      follower_.endUnrun(pool_.sequence(held_), "preempted: superseded by a newer trajectory in the same cycle");
       pool_.release(held_);
       ++status_.trajectories_superseded;
     }

@@ -52,6 +52,15 @@ void TrajectoryFollower::abortQueued() {
   ended_.record(r);
 }
 
+void TrajectoryFollower::endUnrun(std::uint64_t id, const char* why) {
+  GoalResult r;
+  r.state = GoalState::kPreempted;
+  r.fault = GoalFault::kStopped;
+  r.trajectory_id = id;
+  std::snprintf(r.reason, sizeof(r.reason), "%s", why);
+  ended_.record(r);
+}
+
 GoalResult TrajectoryFollower::resultOf(std::uint64_t id) const {
   if (id != 0 && result_.trajectory_id == id) return result_;
   GoalResult r;

@@ -401,5 +401,22 @@ TEST(GoalResults, ACollisionEndsTheRunningAndTheQueuedTrajectoryUnderTheirIds) {
   EXPECT_EQ(f.collision_aborted_id, id_a);
 }
 
+// Two trajectories sent before the loop's next cycle: the newer one runs, the older one, superseded in the
+// channel, ends preempted under its own id (before: it never reached the follower and had no verdict).
+TEST(GoalResults, ATrajectorySupersededInItsCycleEndsPreemptedUnderItsOwnId) {
+  Rig rig(false);
+  rig.loop->run(100);
+  std::uint64_t id_a = 0, id_b = 0;
+  ASSERT_TRUE(rig.runtime->sendTrajectory(rig.move(0.1, 1.0), &id_a).ok);
+  ASSERT_TRUE(rig.runtime->sendTrajectory(rig.move(-0.1, 1.0), &id_b).ok);
+  rig.loop->run(1);
+  const ArmFeedback f = rig.feedback();
+  EXPECT_EQ(f.trajectories_superseded, 1u);
+  EXPECT_EQ(f.resultOf(id_b).state, GoalState::kActive);
+  const GoalResult a = f.resultOf(id_a);
+  EXPECT_EQ(a.state, GoalState::kPreempted);
+  EXPECT_NE(std::string(a.reason).find("superseded"), std::string::npos) << a.reason;
+}
+
 }  // namespace
 }  // namespace compliant

@@ -137,6 +137,10 @@ class TrajectoryFollower {
   // (possibly updated) goal state.
   GoalState check(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq, double t);
 
+  // Records that trajectory `id` (≠ 0) ends preempted, reason `why`, without having reached the follower
+  // (e.g. superseded in its channel by a newer one in the same cycle), so that it too has a verdict.
+  void endUnrun(std::uint64_t id, const char* why);
+
   // ---- Queries (real-time safe) ----
   // The running (or last) trajectory's result.
   const GoalResult& result() const { return result_; }
