@@ -159,7 +159,6 @@ class FrankSim {
       status["mode"] = toString(fb.mode);
       status["goal"] = toString(fb.goal.state);
       status["goal_reason"] = std::string(fb.goal.reason);
-      status["goal_id"] = fb.goal.trajectory_id;  // send_trajectory's number; goal_result(arm, id) reads any
       status["stream_stale"] = fb.stream_stale;
       status["last_motion_status"] = toString(fb.last_motion_status);
       status["rejection"] = std::string(rt.follower().lastRejection());
@@ -266,15 +265,6 @@ class FrankSim {
 
   // Collision monitoring through the arm's runtime channel (applied by the loop in its next cycle): False when
   // the arm's monitoring is off, ValueError for a scale outside (0, inf] or a non-finite ramp.
-  // Trajectory `id`'s verdict (send_trajectory's number), whether it ran, waited queued or was discarded unrun.
-  py::dict goalResult(const std::string& arm, std::uint64_t id) {
-    std::unique_lock<std::mutex> lock(lockWithoutGil());
-    const GoalResult r = run_->loop().arm(armIndex(arm)).status().resultOf(id);
-    py::dict d;
-    d["state"] = toString(r.state);
-    d["reason"] = std::string(r.reason);
-    return d;
-  }
   bool resetCollision(const std::string& arm, double ramp) {
     if (std::isnan(ramp) || std::isinf(ramp)) throw py::value_error("reset_collision: ramp_time must be finite");
     const auto guard = commandLock();
@@ -522,9 +512,6 @@ void bindSim(py::module_& m) {
            py::arg("velocities") = py::none(), py::arg("accelerations") = py::none(), py::arg("start_time") = 0.0,
            "Sends a trajectory: times (m,) [s from start], positions (m, 7) [, velocities, accelerations]. Raises "
            "TrajectoryError with the validation's reason.")
-      .def("goal_result", &FrankSim::goalResult, py::arg("arm"), py::arg("id"),
-           "How trajectory `id` (send_trajectory's number) ended: {state: 'active' | 'succeeded' | 'aborted' | "
-           "'preempted' | 'idle' (unknown: not taken yet, or among more than the last 8 that ended), reason}.")
       .def("send_target_pose", &FrankSim::sendTargetPose, py::arg("arm"), py::arg("position"), py::arg("quaternion"),
            "Tool target, world frame: position (3,) [m], quaternion (4,) w, x, y, z; tracked in the loop by the arm's "
            "PoseTargetSource (attached on the first call, which returns its sequence number; later calls return 0).")
