@@ -15,14 +15,23 @@
 //    time that makes the join fit. With a start in
 //    the future, the current plan (hold, trajectory or stream) continues until start_time, as the JTC's
 //    "splice at traj start". A newer command discards a queued (not yet started) trajectory. A path
-//    tolerance abort of the running trajectory discards the queued one too (the arm stops), and says so
-//    in GoalResult::discarded_trajectory_id: the queued trajectory's goal ends with the same abort.
+//    tolerance abort of the running trajectory discards the queued one too (the arm stops).
+//  * Every trajectory ends under its own id (the JTC's contract: each goal a client sent reaches a terminal
+//    state it can read): succeeded or aborted by check(); preempted when a newer trajectory, a stream, a
+//    stop or reset() replaces it (a queued one too: "preempted before its start"); a queued trajectory
+//    discarded by the running one's path abort ends kAborted with that fault, its reason naming the aborted
+//    one. (The JTC aborts its active goal on a path violation, and the active goal is the newest one accepted,
+//    the queued one: ROS 1 joint_trajectory_controller_impl.h, goalCB → preemptActiveGoal, update →
+//    setAborted.) resultOf(id) reads it; the last GoalHistory::kCapacity verdicts are kept.
 //  * After the last point: hold its position. If the last point carries a non-zero velocity or
 //    acceleration (cubic/quintic), the follower first stops smoothly from that state, then holds.
 //  * Partial trajectories: joints the trajectory does not name stop smoothly from their current desired
 //    state and hold (they do NOT keep following an earlier trajectory). Send every joint to keep them moving.
-//  * Empty trajectory or stop(): all joints stop smoothly from the current desired state (see
-//    fitStopToRest; duration from the velocity and the acceleration limit, synchronised across joints).
+//  * Empty trajectory or stop(): all joints stop smoothly from the current desired state, each along
+//    planStopToRest: jerk-limited ramps (a_max reached in stop_min_duration / 4) to a deceleration plateau at
+//    its acceleration limit, so a joint comes to rest about v²/(2·a_max) from where the stop began, never
+//    faster than max(its velocity limit, its velocity then), as the JTC's stop: hold the current state,
+//    decelerate within the limits. Joints come to rest each in its own time (not synchronised).
 //  * Continuous joints: points are interpolated as given, but the whole trajectory of such a joint is
 //    shifted by a multiple of 2π so that its first remaining point lies within π of the current desired
 //    position (the join takes the short way). Streamed setpoints are wrapped the same way. Hence q* of a
@@ -35,7 +44,8 @@
 //
 // Split as the JTC's: validation of its input in trajectory_validation.hpp (non-real-time), tolerance
 // checks and result reasons in tolerances.hpp; this class swaps trajectories in, samples them, applies
-// the replacement rules above and runs the stream watchdog.
+// the replacement rules above and runs the stream watchdog (trajectory_follower.cpp); how each trajectory ends
+// and the verdicts by id in follower_goals.cpp.
 //
 // Time: every real-time function takes t, seconds on the loop clock, non-decreasing from call to call.
 // Call reset(q) once before the loop; per cycle: [setTrajectory / setSetpoint], sample(t), check(q, q̇, t).
@@ -127,8 +137,18 @@ class TrajectoryFollower {
   // (possibly updated) goal state.
   GoalState check(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& dq, double t);
 
+  // Records that trajectory `id` (≠ 0) ends preempted, reason `why`, without having reached the follower
+  // (e.g. superseded in its channel by a newer one in the same cycle), so that it too has a verdict.
+  void endUnrun(std::uint64_t id, const char* why);
+
   // ---- Queries (real-time safe) ----
+  // The running (or last) trajectory's result.
   const GoalResult& result() const { return result_; }
+  // Trajectory `id`'s verdict: the running one's result(); kActive ("queued: …") for the queued one; the
+  // entry of one that ended among the last GoalHistory::kCapacity; kIdle when unknown.
+  GoalResult resultOf(std::uint64_t id) const;
+  const GoalHistory& endedGoals() const { return ended_; }
+  std::uint64_t queuedTrajectoryId() const { return has_pending_ ? pending_.id : 0; }
   FollowerMode mode() const;  // kStopping becomes kHold once the stop has come to rest
   bool streamStale() const { return stale_; }
   bool hasQueuedTrajectory() const { return has_pending_; }
@@ -142,13 +162,21 @@ class TrajectoryFollower {
   void evaluate(double t, DesiredJointState& out) const;
   void advance(double t);
   void planStop(double t, const DesiredJointState& from);
+  // Joint j's stop to rest from `from` within its limits (planStopToRest); its duration [s].
+  StopProfile stopOf(std::size_t j, const KnotState& from) const;
   // The delay [s] ≥ 0 the points of `traj` (taking effect at t_eff, from the desired state `from`) need for
   // their join to fit the limits: 0 when it fits or limits are unchecked; < 0 (and lastRejection() set) when
   // kReject refuses it.
   double joinDelay(const TrajectoryBuffer& traj, double start, double t_eff, const DesiredJointState& from);
   void activate(const DesiredJointState& from, double t_eff, double start, double delay);
-  double streamHorizon(const StreamSetpoint& sp, const DesiredJointState& from) const;
+  double streamHorizon(const StreamSetpoint& sp, const DesiredJointState& from, bool with_velocity) const;
   void reject(const char* fmt, ...);
+  // Ends the running goal (if active) preempted, with the printed reason, into ended_.
+  void preemptActive(const char* fmt, ...);
+  // Drops the queued trajectory (if any); it ends preempted with the printed reason, into ended_.
+  void discardQueued(const char* fmt, ...);
+  // Drops the queued trajectory after the running one's abort (result_); it ends aborted alike.
+  void abortQueued();
 
   FollowerConfig cfg_;
   std::size_t n_;
@@ -159,23 +187,24 @@ class TrajectoryFollower {
   TrajectoryBuffer active_;   // points of the running trajectory / stream
   TrajectoryBuffer pending_;  // queued trajectory with a future start
   bool has_pending_ = false;
-  double pending_delay_ = 0.0;    // [s] joinDelay of the queued trajectory, computed when it was queued
-  Eigen::VectorXd abs_time_;      // (capacity) [s] loop time of each point of active_
-  std::size_t first_ = 0;         // first point of active_ after t0_
-  double t0_ = 0.0;               // [s] time the plan took effect
-  double t_first_ = 0.0;          // [s] time of point first_ (end of the join segment)
-  double t_end_ = 0.0;            // [s] time of the last point
-  double stop_end_ = 0.0;         // [s] when the stop of stopped / uncommanded joints has come to rest
-  std::vector<char> follow_;      // (n) 1: joint follows active_'s points; 0: runs stop_
-  std::vector<Polynomial> join_;  // (n) current desired → first point, commanded joints, from t0_
-  std::vector<Polynomial> stop_;  // (n) stop to rest, uncommanded joints, from t0_
-  std::vector<Polynomial> tail_;  // (n) after the last point, commanded joints, from t_end_
+  double pending_delay_ = 0.0;     // [s] joinDelay of the queued trajectory, computed when it was queued
+  Eigen::VectorXd abs_time_;       // (capacity) [s] loop time of each point of active_
+  std::size_t first_ = 0;          // first point of active_ after t0_
+  double t0_ = 0.0;                // [s] time the plan took effect
+  double t_first_ = 0.0;           // [s] time of point first_ (end of the join segment)
+  double t_end_ = 0.0;             // [s] time of the last point
+  double stop_end_ = 0.0;          // [s] when the stop of stopped / uncommanded joints has come to rest
+  std::vector<char> follow_;       // (n) 1: joint follows active_'s points; 0: runs stop_
+  std::vector<Polynomial> join_;   // (n) current desired → first point, commanded joints, from t0_
+  std::vector<StopProfile> stop_;  // (n) stop to rest, uncommanded joints, from t0_
+  std::vector<StopProfile> tail_;  // (n) after the last point, commanded joints, from t_end_
 
   // Streaming.
   bool stale_ = false;
   double last_setpoint_t_ = 0.0;
 
   GoalResult result_;
+  GoalHistory ended_;  // verdicts of the trajectories that ended, by id
   char rejection_[192] = {0};
   DesiredJointState scratch_;
 };
