@@ -69,10 +69,11 @@ asan-test:
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j$(JOBS) -L '^(unit|ros)$$' --timeout 600
 
-# make test-full: the whole tree under ASan + UBSan, including the ROS integration test with the node
-# instrumented.
+# make test-full: the whole tree under ASan + UBSan (the simulator's unit tests, the ROS integration test with
+# the node instrumented), but the Python extension, which an uninstrumented interpreter cannot load.
 asan-full-test:
-	cmake -S . -B $(ASAN_FULL_BUILD) $(call generator,$(ASAN_FULL_BUILD)) $(SANITIZER_FLAGS) -DCOMPLIANT_SANITIZE=ON
+	cmake -S . -B $(ASAN_FULL_BUILD) $(call generator,$(ASAN_FULL_BUILD)) $(SANITIZER_FLAGS) -DCOMPLIANT_SANITIZE=ON \
+	  -DCOMPLIANT_BUILD_PYTHON=OFF
 	cmake --build $(ASAN_FULL_BUILD) -j$(JOBS)
 	cd $(ASAN_FULL_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j$(JOBS) -L '^(unit|ros)$$' --timeout 900
