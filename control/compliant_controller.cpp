@@ -34,7 +34,9 @@ CompliantController::CompliantController(const RobotModel& model, ControllerOpti
       options_(completeOptions(std::move(options), model)),
       plan_(makePlan(options_)),
       observer_(options_.rotor_inertia, continuousMask(model), options_.observer_window,
-                options_.observer_integral_clamp, options_.nominal_period),
+                options_.observer_integral_clamp, options_.nominal_period,
+                // The rest hold against sensor drift (friction_observer.hpp); the paper's cycle keeps its observer.
+                options_.cycle_order == CycleOrder::kOurs),
       schedule_(checkedGains(initial_gains, model)),
       limiter_(options_.torque_limit, options_.torque_rate_limit, options_.nominal_period),
       joint_profile_(initial_gains),

@@ -312,7 +312,11 @@ const std::vector<std::string>& knownMetrics() {
                                                  "detection_latency_ms",
                                                  "peak_force_n_<variant>",
                                                  "backoff_mm[_<variant>]",
-                                                 "false_positives"};
+                                                 "false_positives",
+                                                 "<arm>_hold_drift_mrad",
+                                                 "<arm>_hold_excursion_mrad",
+                                                 "<arm>_slip_events",
+                                                 "<arm>_rest_error_rad"};
   return names;
 }
 

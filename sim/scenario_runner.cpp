@@ -29,8 +29,8 @@ bool RunReport::has(const std::string& name) const {
 
 namespace {
 
-constexpr MetricFamily kFamilies[] = {&trackingMetrics, &pinInsertionMetrics, &pushMetrics, &blendingMetrics,
-                                      &collisionMetrics};
+constexpr MetricFamily kFamilies[] = {&trackingMetrics, &pinInsertionMetrics, &pushMetrics,
+                                      &blendingMetrics, &collisionMetrics,    &holdMetrics};
 constexpr std::size_t kCyclesPerProgress = 200;
 
 // Every repetition of every variant (nullptr: the scenario as written).

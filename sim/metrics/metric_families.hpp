@@ -11,6 +11,8 @@
 //   vibration.cpp      fast_torque_rms_nm: RMS of τ_J above 10 Hz (pooled RMS; every scenario reports it)
 //   collision.cpp      false_positives (sum) and the residual band (max) in every scenario; with an obstacle
 //                      detection_latency_ms and peak_force_n[_<variant>] (max)
+//   hold.cpp           <arm>_hold_drift_mrad, _hold_excursion_mrad, _slip_events, _rest_error_rad (max) of an
+//                      arm that holds with nothing else happening
 //   timing.cpp         wall-clock figures and health counts over all runs (RunTiming)
 #pragma once
 
@@ -32,6 +34,7 @@ void pushMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void blendingMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void vibrationMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void collisionMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
+void holdMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void falsePositiveMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 
 // Metrics of the combined ones: observer_rmse_ratio_<pd|pid> = rmse_mm_observer_off / rmse_mm_observer_<…>.

@@ -7,6 +7,22 @@
 // which the controller adds to its command (the paper writes τ_m = … − τ̂f with the opposite sign of τ̂f).
 // The integral is a time integral over a sliding window T with a clamp (anti-windup); L_i = 0 is the PD
 // observer. Real-time safe after construction.
+//
+// The rest hold (rest_hold = true; issue 19): the nominal motor is driven by the torque sensor, so a slow
+// sensor drift b(t) moves its equilibrium by b/K (K the law's stiffness, 2-15 N·m/rad in the combined
+// profile's softest directions), and the observer drags the real motor after it: against stick/slip
+// friction in jumps of F_s / (B·L·(L_p + L_i·T)) ≈ 3 mrad, a creep of tens of mrad a minute at 0.002 N·m/s.
+// Nothing else in the loop sees b (the law's gravity is the model's). So, per joint, once the nominal motor
+// has been slower than v_rest for t_rest, it is held at the angle θa where it came to rest by a tare b̂ in its
+// dynamics, a weak spring and an integral (x = θn − θa):
+//     B·θ̈n = u − τ_J + b̂,   b̂ = b̂₀ − K_a·x + s,   ṡ = −B·k_i·x,   |b̂₀ + s| ≤ b_max,
+// b̂₀ the tare when the hold began. The integral s absorbs a drift (≤ 0.006 N·m/s, 3σ of the realistic plant)
+// with a constant x = ḃ/(B·k_i) ≤ 1 mrad: the nominal stops creeping. The spring K_a keeps the loop stable
+// with no spring in the law (float): B·s³ + D·s² + (K + K_a)·s + B·k_i is Hurwitz for D·K_a > B²·k_i.
+// A push is no drift: the nominal runs off and the hold lets go (|θ̇n| > v_release or |x| > x_release); the
+// spring's K_a·x ≤ 0.09 N·m is all it resisted. On release b̂₀ + s stays (it is the sensor's bias, estimated):
+// the drift stays compensated while moving. The real motor is untouched: τ̂f still pulls it to θn, so the
+// observer keeps cancelling stiction.
 #pragma once
 
 #include <Eigen/Core>
@@ -22,11 +38,13 @@ class FrictionObserver {
   // rotor_inertia: B (n) [kg·m²]; continuous: per joint, whether its angle wraps (θn then follows the
   // measured angle's branch); window: T [s]; integral_clamp: bound on |∫(θn − θ)dt| [rad·s], 0 = no
   // integral term at all (the paper's code, whose clamp e_max stays 0, prior_art.md §1);
-  // nominal_dt: expected period [s] (sizes the window buffer).
+  // nominal_dt: expected period [s] (sizes the window buffer); rest_hold: the rest hold above (off: the paper's
+  // observer, exactly).
   FrictionObserver(const Eigen::VectorXd& rotor_inertia, const std::vector<bool>& continuous, double window,
-                   double integral_clamp, double nominal_dt);
+                   double integral_clamp, double nominal_dt, bool rest_hold = false);
 
-  // θn = q, θ̇n = dq, integral cleared: the observer starts with no error, so nothing jumps.
+  // θn = q, θ̇n = dq, integral cleared, no joint held: the observer starts with no error, so nothing jumps. The
+  // tare b̂ is kept: it estimates the sensor, not the motion.
   void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
 
   // Advances the nominal motor over dt [s] under motor torque u (n) against link torque tau_link (n),
@@ -42,10 +60,27 @@ class FrictionObserver {
   const Eigen::VectorXd& compensation() const { return tau_f_; }
   const Eigen::VectorXd& rotorInertia() const { return rotor_inertia_; }
   const Eigen::VectorXd& integral() const { return clamped_integral_; }  // clamped ∫(θn − θ)dt [rad·s]
+  const Eigen::VectorXd& sensorTare() const { return tare_; }            // b̂ (n) [N·m]
+  bool holding(Eigen::Index joint) const { return hold_anchor_valid_[static_cast<std::size_t>(joint)]; }
+
+  // The rest hold's constants (no option: the values follow from the sensor and the friction, see above).
+  static constexpr double kRestSpeed = 2e-3;      // v_rest [rad/s]: the nominal at rest (drift moves it ≤ 1e-3)
+  static constexpr double kRestTime = 0.2;        // t_rest [s] below v_rest before the hold begins
+  static constexpr double kReleaseSpeed = 10e-3;  // v_release [rad/s]
+  static constexpr double kReleaseOffset = 3e-3;  // x_release [rad]: about the stiction band of the observer
+  static constexpr double kHoldStiffness = 30.0;  // K_a [N·m/rad]: 1/30 of the combined profile's task spring
+  static constexpr double kHoldIntegral = 25.0;   // k_i [1/s²]: B·k_i = 7.5 / 4.5 N·m/(rad·s), τ ≈ 5 s
+  static constexpr double kMaxTare = 2.0;         // b_max [N·m]: a guard on the estimate, 7σ of the offsets
 
  private:
+  void updateRestHold(double dt);
+
   Eigen::VectorXd rotor_inertia_;
   std::vector<bool> continuous_;
+  bool rest_hold_;
+  // Per joint: time at rest [s], θa [rad], b̂₀ + s (the bias estimate) [N·m], b̂ as applied [N·m].
+  Eigen::VectorXd rest_time_, hold_anchor_, bias_, tare_;
+  std::vector<bool> hold_anchor_valid_;  // per joint: held
   double integral_clamp_;
   SlidingWindowIntegral integral_;
   Eigen::VectorXd theta_n_, dtheta_n_, error_, clamped_integral_, tau_f_;
