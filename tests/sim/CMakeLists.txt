@@ -44,6 +44,9 @@ endif()
 compliant_add_test(test_scenario_overrides
   SOURCES test_scenario_overrides.cpp
   DEPS compliant::sim LABELS unit)
+compliant_add_test(test_hold_scenario
+  SOURCES test_hold_scenario.cpp
+  DEPS compliant::sim LABELS scenario)
 compliant_add_test(test_safety_scenarios
   SOURCES test_safety_scenarios.cpp
   DEPS compliant::sim LABELS scenario)
