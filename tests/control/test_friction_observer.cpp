@@ -126,5 +126,45 @@ TEST(FrictionObserver, ResetLeavesNoErrorAndContinuousJointsStayOnTheMeasuredBra
   EXPECT_LT(std::abs(observer.compensation()[0]), 0.3 * 75 * 20 * 0.11);
 }
 
+// The nominal motor alone under a soft spring (K = 3 N·m/rad, D = 1.8 N·m·s/rad: the combined profile's
+// softest joint directions) with the real motor stuck at 0, while the torque sensor drifts at 0.004 N·m/s (2σ
+// of the realistic plant) for 60 s and then, optionally, a 1 N·m push acts for 2 s. Returns θn at the end of
+// the drift and after the push [rad].
+Eigen::Vector2d nominalUnderDrift(bool rest_hold, bool push) {
+  FrictionObserver observer(Eigen::VectorXd::Constant(1, 0.3), {false}, 0.5, 0.005, 0.001, rest_hold);
+  GainSet g(1);
+  g.observer_gain.setConstant(75);
+  g.observer_proportional.setConstant(20);
+  g.observer_integral.setConstant(60);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(1);
+  observer.reset(zero, zero);
+  const double dt = 0.001, K = 3.0, D = 1.8, rate = 0.004;
+  Eigen::Vector2d out(0.0, 0.0);
+  for (int k = 1; k <= 64000; ++k) {
+    const double t = k * dt, push_torque = push && t > 60.0 && t <= 62.0 ? 1.0 : 0.0;
+    const Eigen::VectorXd u =
+        Eigen::VectorXd::Constant(1, -K * observer.nominalPosition()[0] - D * observer.nominalVelocity()[0]);
+    const Eigen::VectorXd tau_link = Eigen::VectorXd::Constant(1, rate * std::min(t, 60.0) - push_torque);
+    observer.integrate(u, tau_link, dt);
+    observer.update(zero, zero, g, dt);
+    if (k == 60000) out[0] = observer.nominalPosition()[0];
+    if (k == 62000) out[1] = observer.nominalPosition()[0];
+  }
+  return out;
+}
+
+TEST(FrictionObserver, RestHoldKeepsTheNominalMotorFromFollowingSensorDriftButYieldsToAPush) {
+  const Eigen::Vector2d free = nominalUnderDrift(false, true), held = nominalUnderDrift(true, true);
+  std::printf(
+      "θn after 60 s of 0.004 N·m/s drift: %.2f mrad free, %.3f mrad held; after a 1 N·m push for 2 s: "
+      "%.1f / %.1f mrad\n",
+      1e3 * free[0], 1e3 * held[0], 1e3 * free[1], 1e3 * held[1]);
+  EXPECT_LT(free[0], -0.05) << "the drift must move the free nominal (0.24 N·m / 3 N·m/rad), or this proves nothing";
+  EXPECT_LT(std::abs(held[0]), 1e-3);
+  // The push (1 N·m / 3 N·m/rad ≈ 0.33 rad at steady state) moves the held nominal as far as the free one.
+  EXPECT_GT(held[1] - held[0], 0.9 * (free[1] - free[0]));
+  EXPECT_LT(held[1] - held[0], 1.1 * (free[1] - free[0]));
+}
+
 }  // namespace
 }  // namespace compliant
