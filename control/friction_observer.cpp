@@ -14,6 +14,7 @@ FrictionObserver::FrictionObserver(const Eigen::VectorXd& rotor_inertia, const s
       rest_hold_(rest_hold),
       rest_time_(Eigen::VectorXd::Zero(rotor_inertia.size())),
       hold_anchor_(rest_time_),
+      hold_torque_(rest_time_),
       bias_(rest_time_),
       tare_(rest_time_),
       hold_anchor_valid_(static_cast<std::size_t>(rotor_inertia.size()), false),
@@ -43,17 +44,18 @@ void FrictionObserver::integrate(const Eigen::VectorXd& u, const Eigen::VectorXd
     dtheta_n_.array() += dt * (u - tau_link).array() / rotor_inertia_.array();
   }
   theta_n_ += dt * dtheta_n_;
-  if (rest_hold_) updateRestHold(dt);
+  if (rest_hold_) updateRestHold(u, dt);
 }
 
-void FrictionObserver::updateRestHold(double dt) {
+void FrictionObserver::updateRestHold(const Eigen::VectorXd& u, double dt) {
   for (Eigen::Index i = 0; i < theta_n_.size(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const double speed = std::abs(dtheta_n_[i]);
     if (hold_anchor_valid_[k]) {
       double x = theta_n_[i] - hold_anchor_[i];
       if (continuous_[k]) x = wrapToPi(x);
-      if (speed > kReleaseSpeed || std::abs(x) > kReleaseOffset) {  // pushed: let go, keep the bias estimate
+      // Pushed, or the target moved: let go, keep the bias estimate.
+      if (speed > kReleaseSpeed || std::abs(x) > kReleaseOffset || std::abs(u[i] - hold_torque_[i]) > kReleaseTorque) {
         hold_anchor_valid_[k] = false;
         rest_time_[i] = 0.0;
         tare_[i] = bias_[i];
@@ -67,6 +69,7 @@ void FrictionObserver::updateRestHold(double dt) {
     if (rest_time_[i] >= kRestTime) {  // at rest: hold the nominal motor where it is
       hold_anchor_valid_[k] = true;
       hold_anchor_[i] = theta_n_[i];
+      hold_torque_[i] = u[i];
     }
   }
 }

@@ -20,7 +20,9 @@
 // with a constant x = ḃ/(B·k_i) ≤ 1 mrad: the nominal stops creeping. The spring K_a keeps the loop stable
 // with no spring in the law (float): B·s³ + D·s² + (K + K_a)·s + B·k_i is Hurwitz for D·K_a > B²·k_i.
 // A push is no drift: the nominal runs off and the hold lets go (|θ̇n| > v_release or |x| > x_release); the
-// spring's K_a·x ≤ 0.09 N·m is all it resisted. On release b̂₀ + s stays (it is the sensor's bias, estimated):
+// spring's K_a·x ≤ 0.03 N·m is all it resisted. Nor is a moving target: at a held θn the law's torque u changes
+// only with the target (drift leaves it alone), so the hold also lets go when |u − u_a| > u_release, u_a the
+// torque when it began. On release b̂₀ + s stays (it is the sensor's bias, estimated):
 // the drift stays compensated while moving. The real motor is untouched: τ̂f still pulls it to θn, so the
 // observer keeps cancelling stiction.
 #pragma once
@@ -67,20 +69,21 @@ class FrictionObserver {
   static constexpr double kRestSpeed = 2e-3;      // v_rest [rad/s]: the nominal at rest (drift moves it ≤ 1e-3)
   static constexpr double kRestTime = 0.2;        // t_rest [s] below v_rest before the hold begins
   static constexpr double kReleaseSpeed = 10e-3;  // v_release [rad/s]
-  static constexpr double kReleaseOffset = 3e-3;  // x_release [rad]: about the stiction band of the observer
+  static constexpr double kReleaseOffset = 1e-3;  // x_release [rad]: 3× the drift's steady x
+  static constexpr double kReleaseTorque = 0.2;   // u_release [N·m]: a target moving at 5 mm/s does it in 0.1 s
   static constexpr double kHoldStiffness = 30.0;  // K_a [N·m/rad]: 1/30 of the combined profile's task spring
-  static constexpr double kHoldIntegral = 25.0;   // k_i [1/s²]: B·k_i = 7.5 / 4.5 N·m/(rad·s), τ ≈ 5 s
+  static constexpr double kHoldIntegral = 100.0;  // k_i [1/s²]: B·k_i = 30 / 18 N·m/(rad·s), x ≤ 0.33 mrad, τ ≈ 1 s
   static constexpr double kMaxTare = 2.0;         // b_max [N·m]: a guard on the estimate, 7σ of the offsets
 
  private:
-  void updateRestHold(double dt);
+  void updateRestHold(const Eigen::VectorXd& u, double dt);
 
   Eigen::VectorXd rotor_inertia_;
   std::vector<bool> continuous_;
   bool rest_hold_;
   // Per joint: time at rest [s], θa [rad], b̂₀ + s (the bias estimate) [N·m], b̂ as applied [N·m].
-  Eigen::VectorXd rest_time_, hold_anchor_, bias_, tare_;
-  std::vector<bool> hold_anchor_valid_;  // per joint: held
+  Eigen::VectorXd rest_time_, hold_anchor_, hold_torque_, bias_, tare_;  // … u_a [N·m]
+  std::vector<bool> hold_anchor_valid_;                                  // per joint: held
   double integral_clamp_;
   SlidingWindowIntegral integral_;
   Eigen::VectorXd theta_n_, dtheta_n_, error_, clamped_integral_, tau_f_;
