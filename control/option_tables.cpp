@@ -60,6 +60,10 @@ OptionTable<ControllerOptions> makeControllerTable() {
                 "bound on the window integral (0: no integral term)")
           .at("observer.integral_clamp")
           .in("law"),
+      option<O>("observer_rest_hold", &O::observer_rest_hold,
+                "hold the nominal motor at rest against torque-sensor drift (our cycle order only)")
+          .at("observer.rest_hold")
+          .in("law"),
       option<O>("flexible_joint_offset", &O::flexible_joint_offset, "τ_q at q* + K_s⁻¹·g (motor-side equilibrium)")
           .in("law"),
       option<O>("motor_angle_from_torque", &O::motor_angle_from_torque,

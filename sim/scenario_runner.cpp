@@ -12,8 +12,8 @@ namespace compliant {
 
 namespace {
 
-constexpr MetricFamily kFamilies[] = {&trackingMetrics, &pinInsertionMetrics, &pushMetrics, &blendingMetrics,
-                                      &collisionMetrics};
+constexpr MetricFamily kFamilies[] = {&trackingMetrics, &pinInsertionMetrics, &pushMetrics,
+                                      &blendingMetrics, &collisionMetrics,    &holdMetrics};
 constexpr std::size_t kCyclesPerProgress = 200;
 
 // Every repetition of every variant (nullptr: the scenario as written).

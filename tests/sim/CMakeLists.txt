@@ -47,6 +47,9 @@ compliant_add_test(test_scenario_overrides
 compliant_add_test(test_options_doc
   SOURCES test_options_doc.cpp
   DEPS compliant::sim LABELS unit)
+compliant_add_test(test_hold_scenario
+  SOURCES test_hold_scenario.cpp
+  DEPS compliant::sim LABELS scenario)
 compliant_add_test(test_safety_scenarios
   SOURCES test_safety_scenarios.cpp
   DEPS compliant::sim LABELS scenario)

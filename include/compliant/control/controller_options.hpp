@@ -47,7 +47,10 @@ struct ControllerOptions {
   bool observer_enabled = true;            // false: τ̂f = 0 and q_fb = q (the "observer off" ablation)
   double observer_window = 0.5;            // T of ∫_{t−T}^{t} [s]; 1 s hunts at rest (config/frank.yaml)
   double observer_integral_clamp = 0.005;  // bound on the window integral [rad·s]
-  bool flexible_joint_offset = false;      // τ_q uses q* + K_s⁻¹·g (motor-side equilibrium)
+  // Hold the nominal motor where it came to rest against the torque sensor's drift (friction_observer.hpp's rest
+  // hold; our cycle order only). Off by default until the experiments' figures are re-measured with it.
+  bool observer_rest_hold = false;
+  bool flexible_joint_offset = false;  // τ_q uses q* + K_s⁻¹·g (motor-side equilibrium)
   // Flexible joints whose robot reports only the link angle: the observer and the feedback use the
   // motor-side angle estimated through the joint spring, θ = q + K_s⁻¹·τ_link (θ̇ likewise), and the task
   // term evaluates FK at the link angle this implies, θn − K_s⁻¹·τ_link.
