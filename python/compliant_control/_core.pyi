@@ -262,7 +262,7 @@ class CompliantController:
     def set_contact_scale(self: CompliantController, k: float) -> bool:
         """Multiplies every collision threshold by k in (0, inf] (inf: detection off) for intentional contact. Returns False (nothing changes) when collision monitoring is off."""
     def set_gains(self: CompliantController, gains: GainSet, ramp_time: float = ...) -> None:
-        ...
+        """Ramps to `gains` over ramp_time [s] (negative: the options' ramp_time). Raises ValueError naming the field, joint and value when the set breaks the gain rules (negative or non-finite per-joint gains, task matrices not symmetric positive semi-definite, an unstable observer, scales outside [0, 1]); the gains in force stay."""
     def start(self: CompliantController, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau_J: numpy.typing.ArrayLike) -> None:
         """Initialises the nominal state to the measured q, dq (n,) [rad, rad/s] and tau_J (n,) [N·m], so a (re)start makes no torque jump; update() calls it itself on its first cycle and after a fault."""
     @property
@@ -500,6 +500,11 @@ class ControllerOptions:
         """bound on the window integral (0: no integral term) [rad·s]; range [0, 10]"""
     @observer_integral_clamp.setter
     def observer_integral_clamp(self, value: float) -> None: ...
+    @property
+    def observer_rest_hold(self) -> bool:
+        """hold the nominal motor at rest against torque-sensor drift (our cycle order only)"""
+    @observer_rest_hold.setter
+    def observer_rest_hold(self, value: bool) -> None: ...
     @property
     def observer_window(self) -> float:
         """T of the observer's window integral [s]; range [0, 60]"""
