@@ -97,6 +97,9 @@ TEST(GainRules, TheCheckAllocatesNothing) {
   const GainSet good = valid();
   std::size_t allocations = 0;
   bool results[2] = {true, false};
+  // The gain table is built on its first use, which is set-up (the controller's constructor checks its gains):
+  // the cycle's calls come after it.
+  (void)checkGains(good, 7);
   {
     test::ScopedAllocationCount count;
     results[0] = checkGains(bad, 7).ok;

@@ -24,6 +24,9 @@ foreach(name control gain_rules collision limits sim gen3 parity env examples in
   set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 300
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;COMPLIANT_BUILD_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
 endforeach()
+# test_package's pip install runs `cmake --build` on this build tree: alone, so that no other test's build or
+# install step (package_consumer, python_install) touches the tree at the same time.
+set_tests_properties(python_package python_install PROPERTIES RUN_SERIAL TRUE)
 # The wall-clock checks of the package (skipped in the runs above), asserted: label "timing", make test-full.
 add_test(NAME python_timing
          COMMAND ${COMPLIANT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider -k gil_is_released
