@@ -14,14 +14,16 @@ compliant_add_test(test_ros_adapter
 compliant_add_test(test_goal_admission SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_goal_admission.cpp
                    DEPS compliant_ros_bridge LABELS ros)
 
-add_test(NAME ros_integration
-         COMMAND ${CMAKE_CURRENT_LIST_DIR}/run_integration.sh ${COMPLIANT_ROS_DEVEL_DIR}/setup.sh
-                 ${CMAKE_CURRENT_BINARY_DIR}/integration)
-set_tests_properties(ros_integration PROPERTIES LABELS ros TIMEOUT 300 RUN_SERIAL TRUE)
-# The integration test's wall-clock figures (/joint_states rate, a slow subscriber, the rospy stream rate,
-# the dynparam latency, the goal abort time) asserted: label "timing", make test-full.
-add_test(NAME ros_integration_timing
-         COMMAND ${CMAKE_COMMAND} -E env COMPLIANT_TIMING_CHECKS=1
-                 ${CMAKE_CURRENT_LIST_DIR}/run_integration.sh ${COMPLIANT_ROS_DEVEL_DIR}/setup.sh
-                 ${CMAKE_CURRENT_BINARY_DIR}/integration_timing)
-set_tests_properties(ros_integration_timing PROPERTIES LABELS timing TIMEOUT 300 RUN_SERIAL TRUE)
+if(TARGET compliant::sim)  # both run frank_sim.launch, whose backend is the simulator
+  add_test(NAME ros_integration
+           COMMAND ${CMAKE_CURRENT_LIST_DIR}/run_integration.sh ${COMPLIANT_ROS_DEVEL_DIR}/setup.sh
+                   ${CMAKE_CURRENT_BINARY_DIR}/integration)
+  set_tests_properties(ros_integration PROPERTIES LABELS ros TIMEOUT 300 RUN_SERIAL TRUE)
+  # The integration test's wall-clock figures (/joint_states rate, a slow subscriber, the rospy stream rate,
+  # the dynparam latency, the goal abort time) asserted: label "timing", make test-full.
+  add_test(NAME ros_integration_timing
+           COMMAND ${CMAKE_COMMAND} -E env COMPLIANT_TIMING_CHECKS=1
+                   ${CMAKE_CURRENT_LIST_DIR}/run_integration.sh ${COMPLIANT_ROS_DEVEL_DIR}/setup.sh
+                   ${CMAKE_CURRENT_BINARY_DIR}/integration_timing)
+  set_tests_properties(ros_integration_timing PROPERTIES LABELS timing TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
