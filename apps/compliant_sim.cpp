@@ -1,11 +1,12 @@
 // compliant_sim: runs the simulated Frank scenarios.
 //   compliant_sim list [--dir DIR] [--data-dir DIR]
-//   compliant_sim run SCENARIO.yaml --out DIR [--seeds N] [--preset ideal|realistic] [--config FILE] [--render]
+//   compliant_sim run SCENARIO.yaml --out DIR [--seeds N] [--preset NAME] [--config FILE] [--render]
 //                 [--no-plots] [--quiet] [--data-dir DIR]
 //
 // --seeds N: N plant draws (seed 1..N), DIR/seed_<k>/ each one run's files, DIR/metrics.json the mean,
 // NAME_p95 and NAME_worst of every metric over the seeds (scenario_runner.hpp: runSeeds). Plots and
-// snapshots are of seed 1. --preset: the plant preset for this run, replacing the file's (every
+// snapshots are of seed 1. --preset: the plant preset for this run (ideal, realistic or a stress preset:
+// soft_springs, stick_slip, large_offsets, stress), replacing the file's (every
 // realistic-effect key of the file is reset to the preset's value; sim/README.md). --config: the controller
 // configuration instead of the scenario's (a path; else relative to the data directory, e.g.
 // config/paper_code.yaml, the paper's published controller as a baseline).
@@ -242,10 +243,9 @@ std::string plot(const fs::path& data, const std::string& dir, const std::string
 }
 
 int usage() {
-  std::cerr
-      << "usage: compliant_sim list [--dir DIR] [--data-dir DIR]\n"
-         "       compliant_sim run SCENARIO.yaml --out DIR [--seeds N] [--preset ideal|realistic] [--config FILE]\n"
-         "                         [--render] [--no-plots] [--quiet] [--data-dir DIR]\n";
+  std::cerr << "usage: compliant_sim list [--dir DIR] [--data-dir DIR]\n"
+               "       compliant_sim run SCENARIO.yaml --out DIR [--seeds N] [--preset NAME] [--config FILE]\n"
+               "                         [--render] [--no-plots] [--quiet] [--data-dir DIR]\n";
   return 2;
 }
 

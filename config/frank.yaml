@@ -21,10 +21,19 @@ options:
   # it reports the link angle. Fed the link angle, the friction observer closes its loop around the joint
   # springs and rings them at 20-26 Hz (sim/README.md "What the realistic plant shows"); fed the motor angle
   # the torque sensor implies, θ = q + K_s⁻¹·τ_J, it does not. The K_s⁻¹·g offset makes the motor-side
-  # equilibrium the one that puts the link at q*. The simulator's rigid (ideal) plant switches both off.
+  # equilibrium the one that puts the link at q*. The same file runs every plant, rigid ones included.
   flexible_joint_offset: true
   motor_angle_from_torque: true
-  joint_stiffness: [4000, 4000, 4000, 4000, 3500, 3500, 3500]   # K_s [N·m/rad] ([CC] defaults, gen3_parameters.md §3.1)
+  # Nobody tells the controller how stiff the joints are (docs/flexible_joints.md). K_s below is where the
+  # estimate starts: the soft end of what a Gen3 may be. On a stiff joint τ_J answers the command within a
+  # cycle, so the estimate's torque-rate term goes through a 20 Hz low-pass (unfiltered it feeds the command's
+  # own derivative back); a joint that rings anyway is told apart by the frequency, and K_s halves (≈ 18 Hz:
+  # softer than assumed) or doubles (≈ 160 Hz: stiffer) within [1000, 512000] N·m/rad.
+  motor_velocity_filter_hz: 20
+  joint_stiffness_adaptation: true
+  joint_stiffness_min: 1000
+  joint_stiffness_max: 512000
+  joint_stiffness: [4000, 4000, 4000, 4000, 3500, 3500, 3500]   # K_s [N·m/rad] to start from ([CC] defaults, gen3_parameters.md §3.1)
   orientation_error: rotation_vector
   velocity_feedforward: true
   null_space_projection: false

@@ -17,6 +17,10 @@
 # Kept from our side, not the paper's: the torque saturation at the URDF effort limits and the finite check
 # (the safety pipeline), gain ramps of ramp_time (its dynamic_reconfigure swaps gains at once), restarts from
 # the measured state, continuous joints compared on one branch (its missing unwrap gives kN·m torques).
+# Run as published: the scenarios apply none of their controller overrides to it (observer ablations, rate
+# limits, reactions) and add no layer of ours; where a scenario measures collisions its detector watches with
+# reaction ignore, which changes no command (tests/sim/test_baseline_as_published.cpp).
+as_published: true
 urdf: ../models/frank.urdf
 arms:
   left: {base_link: left_base_link, tip_link: left_tool_frame}

@@ -4,5 +4,5 @@ compliant_add_library(control
           controller_options.cpp option_tables.cpp compliant_controller.cpp controller_cycle.cpp
           controller_law.cpp controller_guards.cpp
           momentum_observer.cpp collision_detector.cpp collision_monitor.cpp
-          power_force_limits.cpp damping_design.cpp
+          power_force_limits.cpp damping_design.cpp stiffness_adaptation.cpp
   DEPS compliant::model)

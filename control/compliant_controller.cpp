@@ -53,9 +53,13 @@ CompliantController::CompliantController(const RobotModel& model, ControllerOpti
   const auto n = static_cast<Eigen::Index>(model.dof());
   if (options_.collision.enabled) collision_.emplace(model, options_.collision, options_.max_period);
   if (options_.damping_design.enabled) damping_design_.emplace(model, options_.damping_design, options_.rotor_inertia);
+  if (options_.joint_stiffness_adaptation)
+    stiffness_.emplace(options_.joint_stiffness, options_.joint_stiffness_min, options_.joint_stiffness_max,
+                       options_.nominal_period);
+  joint_stiffness_ = options_.joint_stiffness;
   out_.external_torque = Eigen::VectorXd::Zero(n);
-  motor_torque_ = tau_link_ = previous_tau_link_ = last_valid_q_ = motor_q_ = motor_dq_ = link_fb_ = joint_error_ =
-      Eigen::VectorXd::Zero(n);
+  motor_torque_ = tau_link_ = previous_tau_link_ = torque_rate_ = last_valid_q_ = motor_q_ = motor_dq_ = link_fb_ =
+      joint_error_ = Eigen::VectorXd::Zero(n);
   out_.tau = out_.tau_joint = out_.tau_task = out_.tau_friction = out_.gravity = out_.tau_velocity =
       out_.tau_feedforward = Eigen::VectorXd::Zero(n);
   out_.energy_tank = tank_.budget();
@@ -133,6 +137,8 @@ CompliantController::CyclePlan CompliantController::makePlan(const ControllerOpt
 void CompliantController::start(const JointState& state) {
   last_valid_q_ = state.q;
   previous_tau_link_ = options_.torque_sensor_sign * state.tau_J;  // no torque rate seen yet: θ̇ = q̇
+  torque_rate_.setZero();
+  if (stiffness_) stiffness_->reset(previous_tau_link_);
   estimateMotorState(state, options_.nominal_period);
   motor_torque_ = tau_link_;  // no information about the past: zero nominal acceleration
   observer_.reset(motor_q_, motor_dq_);

@@ -91,12 +91,21 @@ bool CompliantController::inputsValid(const JointState& state, const JointTarget
 
 void CompliantController::estimateMotorState(const JointState& state, double dt) {
   tau_link_ = options_.torque_sensor_sign * state.tau_J;
+  if (stiffness_) joint_stiffness_ = stiffness_->update(tau_link_, dt);
   if (!options_.motor_angle_from_torque) {
     motor_q_ = state.q;
     motor_dq_ = state.dq;
   } else {
-    motor_q_ = state.q + tau_link_.cwiseQuotient(options_.joint_stiffness);
-    motor_dq_ = state.dq + (tau_link_ - previous_tau_link_).cwiseQuotient(options_.joint_stiffness) / dt;
+    motor_q_ = state.q + tau_link_.cwiseQuotient(joint_stiffness_);
+    const double fc = options_.motor_velocity_filter_hz;
+    if (std::isinf(fc)) {
+      motor_dq_ = state.dq + (tau_link_ - previous_tau_link_).cwiseQuotient(joint_stiffness_) / dt;
+    } else {
+      const double a = std::exp(-2.0 * M_PI * fc * dt);  // fc = 0: a = 1, the rate stays 0
+      torque_rate_ =
+          a * torque_rate_ + ((1.0 - a) / dt) * (tau_link_ - previous_tau_link_).cwiseQuotient(joint_stiffness_);
+      motor_dq_ = state.dq + torque_rate_;
+    }
   }
   previous_tau_link_ = tau_link_;
 }

@@ -39,7 +39,7 @@ void CompliantController::evaluateKinematics(const JointState& state, const Join
   if (feedback_pass) {
     // The task term looks at the link: with a motor-angle estimate, the link angle it implies.
     const Eigen::VectorXd& q_fb = feedbackPosition();
-    if (plan_.task_at_link_angle) link_fb_ = q_fb - tau_link_.cwiseQuotient(options_.joint_stiffness);
+    if (plan_.task_at_link_angle) link_fb_ = q_fb - tau_link_.cwiseQuotient(joint_stiffness_);
     kin_fb_.compute(
         plan_.task_at_link_angle ? link_fb_ : q_fb,
         KinematicsData::kPose | KinematicsData::kJacobian | (gravity_on_feedback ? KinematicsData::kGravity : 0u));
@@ -75,7 +75,7 @@ void CompliantController::jointImpedance(const GainSet& gains, const JointTarget
   for (Eigen::Index i = 0; i < q_fb.size(); ++i) {
     double e = q_fb[i] - target.q[i];
     if (model_->isContinuous(static_cast<std::size_t>(i))) e = wrapToPi(e);
-    if (options_.flexible_joint_offset) e -= out_.gravity[i] / options_.joint_stiffness[i];
+    if (options_.flexible_joint_offset) e -= out_.gravity[i] / joint_stiffness_[i];
     const double dq_des = options_.velocity_feedforward ? target.dq[i] : 0.0;
     const double bound = options_.max_joint_damping_torque[i];
     const double d =

@@ -69,6 +69,16 @@ OptionTable<ControllerOptions> makeControllerTable() {
       option<O>("motor_angle_from_torque", &O::motor_angle_from_torque,
                 "estimate the motor angle θ = q + K_s⁻¹·τ_link for a robot that reports only q")
           .in("law"),
+      option<O>("motor_velocity_filter_hz", &O::motor_velocity_filter_hz, "Hz", 0, kInf,
+                "low-pass of the K_s⁻¹·τ̇_link part of θ̇ (inf: none, 0: θ̇ = q̇)")
+          .in("law"),
+      option<O>("joint_stiffness_adaptation", &O::joint_stiffness_adaptation,
+                "correct that K_s online when a joint rings (needs motor_angle_from_torque)")
+          .in("law"),
+      option<O>("joint_stiffness_min", &O::joint_stiffness_min, "N·m/rad", 1, 1e7, "lower bound of the adapted K_s")
+          .in("law"),
+      option<O>("joint_stiffness_max", &O::joint_stiffness_max, "N·m/rad", 1, 1e7, "upper bound of the adapted K_s")
+          .in("law"),
       choice<&O::orientation_error>("orientation_error",
                                     {named("rotation_vector", OrientationError::kRotationVector),
                                      named("quaternion", OrientationError::kQuaternion),

@@ -33,10 +33,7 @@ struct SimulatedFrank {
 
     std::vector<compliant::ArmRuntime*> runtimes;
     for (const compliant::ArmSetup& a : setup.arms) {
-      compliant::ControllerOptions options = a.options;
-      // The shipped config is for a real Gen3, whose joints are elastic; this plant's are rigid.
-      compliant::matchJointModel(options, plant_options);
-      controllers.push_back(std::make_unique<compliant::CompliantController>(a.model, options, a.profile(profile)));
+      controllers.push_back(std::make_unique<compliant::CompliantController>(a.model, a.options, a.profile(profile)));
       controllers.back()->setBlendProfiles(a.profile(a.blend_joint_profile), a.profile(a.blend_task_profile));
       arms.push_back(
           std::make_unique<compliant::ArmRuntime>(a.name, *controllers.back(), compliant::followerConfigFor(a.model)));

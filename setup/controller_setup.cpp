@@ -137,6 +137,8 @@ ControllerSetup loadControllerSetupFromString(const std::string& yaml_text, cons
   std::stringstream urdf_xml;
   urdf_xml << urdf_file.rdbuf();
 
+  if (const YAML::Node p = r.child(root, "", "as_published", false); p.IsDefined())
+    setup.as_published = r.boolean(p, "as_published");
   const YAML::Node arms = r.child(root, "", "arms", true);
   if (!arms.IsMap() || arms.size() == 0) r.fail(arms, "arms", "expected a mapping of arm names");
   for (const auto& entry : arms) {

@@ -8,6 +8,31 @@
 
 namespace compliant {
 
+namespace {
+
+// Sliding friction at velocity v with its slope ∂f/∂v: (F_c + (F_s − F_c)·exp(−(v/v_d)²))·tanh(v/v_s) + F_v·v.
+// With F_s = F_c (breakaway_ratio 1) it is the plain tanh Coulomb + viscous model.
+double kineticFriction(const PlantOptions& o, double Fc, double Fs, double Fv, double v, double& slope) {
+  const double th = std::tanh(v / o.stribeck_velocity);
+  const double vd2 = o.stribeck_decay_velocity * o.stribeck_decay_velocity;
+  const double e = std::exp(-(v * v) / vd2);
+  const double F = Fc + (Fs - Fc) * e;
+  slope = F * (1.0 - th * th) / o.stribeck_velocity - (Fs - Fc) * e * 2.0 * v / vd2 * th + Fv;
+  return F * th + Fv * v;
+}
+
+}  // namespace
+
+// The smooth model of joint j at motor velocity v: Stribeck's kinetic curve without sticking; the slope, where
+// the Stribeck fall makes it negative, is kept out of the implicit part (explicit, like the rest).
+void MujocoPlant::smoothFriction(PlantArm& a, std::size_t j, double v) {
+  const double load = options_.load_friction * a.tau_load[j];
+  double slope = 0.0;
+  const double f = kineticFriction(options_, a.coulomb[j] + load, a.breakaway[j] + load, a.viscous[j], v, slope);
+  a.f_lin[j] = f;
+  a.c_lin[j] = std::max(slope, 0.0);
+}
+
 // Stick/slip friction of joint j over one substep at motor velocity v (semi-implicit like the smooth model:
 // the slope goes into dof_damping, the rest is applied explicitly; f_lin, c_lin keep both for the sensor).
 //   stuck: a bristle anchored at θ_a holds the joint, f = k_b(θ − θ_a) + c_b·v, until |k_b(θ − θ_a)| > F_s;
@@ -20,14 +45,7 @@ void MujocoPlant::frictionStep(PlantArm& a, std::size_t j, double theta, double 
   const double Fc = a.coulomb[j] + load, Fs = a.breakaway[j] + load, Fv = a.viscous[j];
   if (!(Fs > 0.0)) a.stuck[j] = 0;  // no dry friction at all: nothing to stick with
   const double k = Fs > 0.0 ? Fs / o.presliding : 0.0, c = a.bristle_c[j];
-  const auto kinetic = [&](double vel, double& slope) {
-    const double th = std::tanh(vel / o.stribeck_velocity);
-    const double e = std::exp(-(vel * vel) / (o.stribeck_decay_velocity * o.stribeck_decay_velocity));
-    const double F = Fc + (Fs - Fc) * e;
-    slope = F * (1.0 - th * th) / o.stribeck_velocity -
-            (Fs - Fc) * e * 2.0 * vel / (o.stribeck_decay_velocity * o.stribeck_decay_velocity) * th + Fv;
-    return F * th + Fv * vel;
-  };
+  const auto kinetic = [&](double vel, double& slope) { return kineticFriction(o, Fc, Fs, Fv, vel, slope); };
   if (!a.stuck[j]) {
     if (std::abs(v) > 2.0 * o.stick_velocity) a.armed[j] = 1;
     if (a.armed[j] && std::abs(v) < o.stick_velocity && Fs > 0.0) {
@@ -55,7 +73,7 @@ void MujocoPlant::frictionStep(PlantArm& a, std::size_t j, double theta, double 
 }
 
 void MujocoPlant::elasticSubstep(PlantArm& a) {
-  const double h = model_->opt.timestep, vs = options_.stribeck_velocity;
+  const double h = model_->opt.timestep;
   for (std::size_t j = 0; j < a.dof_adr.size(); ++j) {
     const int d = a.dof_adr[j];
     const double q = data_->qpos[a.qpos_adr[j]], qd = data_->qvel[d];
@@ -64,10 +82,7 @@ void MujocoPlant::elasticSubstep(PlantArm& a) {
     if (options_.stiction) {
       frictionStep(a, j, th, v);
     } else {
-      const double Fc = a.coulomb[j] + options_.load_friction * a.tau_load[j];
-      const double t = std::tanh(v / vs);
-      a.f_lin[j] = Fc * t + a.viscous[j] * v;
-      a.c_lin[j] = Fc * (1.0 - t * t) / vs + a.viscous[j];
+      smoothFriction(a, j, v);
     }
     const double c = a.c_lin[j];
     // Rotor: spring explicit (its mode, ≤ 30 Hz, is resolved), the friction's slope implicit.
@@ -82,7 +97,6 @@ void MujocoPlant::elasticSubstep(PlantArm& a) {
 }
 
 void MujocoPlant::substep() {
-  const double vs = options_.stribeck_velocity;
   for (auto& a : arms_) {
     if (elastic_) {
       elasticSubstep(a);
@@ -98,17 +112,10 @@ void MujocoPlant::substep() {
         data_->qfrc_applied[d] = -(a.f_lin[j] - a.c_lin[j] * v);
         continue;
       }
-      // Coulomb, plus its load-dependent part (none on the ideal plant: load_friction = 0).
-      const double Fc =
-          options_.load_friction > 0.0 ? a.coulomb[j] + options_.load_friction * a.tau_load[j] : a.coulomb[j];
-      const double th = std::tanh(v / vs);
-      const double f = Fc * th + a.viscous[j] * v;
-      const double c = Fc * (1.0 - th * th) / vs + a.viscous[j];  // ∂f/∂v ≥ 0
-      a.f_lin[j] = f;
-      a.c_lin[j] = c;
+      smoothFriction(a, j, v);
       // Implicit part −c·v⁺ through MuJoCo's (implicit) dof damping, the rest explicitly.
-      model_->dof_damping[d] = c;
-      data_->qfrc_applied[d] = -(f - c * v);
+      model_->dof_damping[d] = a.c_lin[j];
+      data_->qfrc_applied[d] = -(a.f_lin[j] - a.c_lin[j] * v);
     }
   }
   const double step_start = data_->time;  // MuJoCo's own reset after a bad qacc sets it back to 0

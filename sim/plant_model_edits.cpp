@@ -104,10 +104,23 @@ void MujocoPlant::perturbModel() {
   }
   for (PlantArm& a : arms_) {
     const std::size_t n = a.joint_id.size();
-    if ((!a.tendon_id.empty() || elastic_) && o.joint_stiffness_variation > 0.0) {
+    const bool springs = !a.tendon_id.empty() || elastic_;
+    if (springs && o.joint_stiffness_high > 0.0) {
+      // One plausible Gen3: each joint's K_s anywhere in the range, log-uniform (no decade favoured).
+      const double lo = std::log(o.joint_stiffness_low), span = std::log(o.joint_stiffness_high) - lo;
+      for (std::size_t j = 0; j < n; ++j) a.stiffness[j] = std::exp(lo + span * unit(rng));
+    } else if (springs && o.joint_stiffness_variation > 0.0) {
+      for (std::size_t j = 0; j < n; ++j) a.stiffness[j] *= 1.0 + o.joint_stiffness_variation * sym(rng);
+    }
+    if (springs && o.joint_spring_damping_ratio > 0.0) {
+      // D_s from a damping ratio of the rotor on its spring (link held): ζ_s = D_s / (2·√(K_s·B)).
+      for (std::size_t j = 0; j < n; ++j)
+        a.spring_damping[j] = 2.0 * o.joint_spring_damping_ratio * std::sqrt(a.stiffness[j] * a.armature[j]);
+    }
+    if (!a.tendon_id.empty()) {
       for (std::size_t j = 0; j < n; ++j) {
-        a.stiffness[j] *= 1.0 + o.joint_stiffness_variation * sym(rng);
-        if (!a.tendon_id.empty()) model_->tendon_stiffness[a.tendon_id[j]] = a.stiffness[j];
+        model_->tendon_stiffness[a.tendon_id[j]] = a.stiffness[j];
+        model_->tendon_damping[a.tendon_id[j]] = a.spring_damping[j];
       }
     }
     if (o.friction_variation > 0.0) {

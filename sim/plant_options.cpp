@@ -38,7 +38,9 @@ OptionTable<PlantOptions> makePlantTable() {
                                       "MuJoCo's integrator: semi-implicit Euler or implicit")
           .at("integrator")
           .in("model"),
-      option<P>("preset", &P::preset, "ideal or realistic: sets every realistic effect below, the keys override it")
+      option<P>("preset", &P::preset,
+                "ideal, realistic or a stress preset (sim/README.md): sets every realistic effect below, the keys "
+                "override it")
           .in("model"),
       option<P>("coulomb", &P::coulomb, "N·m", 0, kInf, "motor-side Coulomb friction F_c (7); default the Gen3's")
           .in("friction"),
@@ -68,6 +70,15 @@ OptionTable<PlantOptions> makePlantTable() {
       option<P>("distributed_gripper", &P::distributed_gripper, "the 2F-85 as base + two finger linkages")
           .in("realistic"),
       option<P>("joint_stiffness_variation", &P::joint_stiffness_variation, "", 0, 0.9, "K_s × (1 + U(±·))")
+          .in("realistic"),
+      option<P>("joint_stiffness_low", &P::joint_stiffness_low, "N·m/rad", 0, 1e7,
+                "with joint_stiffness_high: K_s per joint drawn log-uniform in [low, high] (0: off)")
+          .in("realistic"),
+      option<P>("joint_stiffness_high", &P::joint_stiffness_high, "N·m/rad", 0, 1e7,
+                "upper end of that draw (0: joint_stiffness and its variation)")
+          .in("realistic"),
+      option<P>("joint_spring_damping_ratio", &P::joint_spring_damping_ratio, "", 0, 2,
+                "ζ_s > 0: D_s = 2·ζ_s·√(K_s·B) per joint (0: joint_spring_damping)")
           .in("realistic"),
       option<P>("latency_cycles", &P::latency_cycles, "", 0, 1, "cycles before a command acts").in("realistic"),
       option<P>("period_jitter", &P::period_jitter, "s", 0, 400,
@@ -137,7 +148,10 @@ void validate(const PlantOptions& o) {
   check(o.torque_sign == 1.0 || o.torque_sign == -1.0, "torque_sign", "1 or -1");
   check(o.period_jitter < 0.5 * o.control_period, "period_jitter_us", "less than half the control period");
   check(!(o.elastic_joints && o.flexible_joints), "elastic_joints", "not together with flexible_joints");
-  check(o.preset == "ideal" || o.preset == "realistic", "preset", "ideal or realistic, got '" + o.preset + "'");
+  check(
+      o.joint_stiffness_high == 0.0 || (o.joint_stiffness_low > 0.0 && o.joint_stiffness_low <= o.joint_stiffness_high),
+      "joint_stiffness_low", "in (0, joint_stiffness_high]");
+  plantPresetFromString(o.preset);
 }
 
 Eigen::VectorXd gen3DefaultCoulomb() { return gen3PerJoint(3.0, 1.25); }
@@ -145,10 +159,27 @@ Eigen::VectorXd gen3DefaultViscous() { return gen3PerJoint(2.416, 1.1); }
 Eigen::VectorXd gen3DefaultJointStiffness() { return gen3PerJoint(4000, 3500); }
 Eigen::VectorXd gen3DefaultSpringDamping() { return gen3PerJoint(1.6, 1.11); }
 
+namespace {
+const std::pair<const char*, PlantPreset> kPresetNames[] = {
+    {"ideal", PlantPreset::kIdeal},
+    {"realistic", PlantPreset::kRealistic},
+    {"soft_springs", PlantPreset::kSoftSprings},
+    {"stick_slip", PlantPreset::kStickSlip},
+    {"large_offsets", PlantPreset::kLargeOffsets},
+    {"stress", PlantPreset::kStress},
+};
+}  // namespace
+
 PlantPreset plantPresetFromString(const std::string& name) {
-  if (name == "ideal") return PlantPreset::kIdeal;
-  if (name == "realistic") return PlantPreset::kRealistic;
-  throw SimError("plant.preset: expected ideal or realistic, got '" + name + "'");
+  for (const auto& [key, preset] : kPresetNames)
+    if (name == key) return preset;
+  throw SimError("plant.preset: expected one of " + plantPresetNames() + ", got '" + name + "'");
+}
+
+std::string plantPresetNames() {
+  std::string names;
+  for (const auto& [key, preset] : kPresetNames) names += (names.empty() ? "" : ", ") + std::string(key);
+  return names;
 }
 
 void applyPlantPreset(PlantOptions& o, PlantPreset preset) {
@@ -175,6 +206,9 @@ void applyPlantPreset(PlantOptions& o, PlantPreset preset) {
   o.stick_velocity = ideal.stick_velocity;
   o.load_friction = ideal.load_friction;
   o.friction_variation = ideal.friction_variation;
+  o.joint_stiffness_low = ideal.joint_stiffness_low;
+  o.joint_stiffness_high = ideal.joint_stiffness_high;
+  o.joint_spring_damping_ratio = ideal.joint_spring_damping_ratio;
   if (preset == PlantPreset::kIdeal) return;
   // The realistic defaults; the source or the reasoning of each is in sim/README.md ("The realistic plant").
   o.elastic_joints = true;  // the flexible plant's rotor + spring, integrated here at one step per period
@@ -191,13 +225,30 @@ void applyPlantPreset(PlantOptions& o, PlantPreset preset) {
   o.torque_drift_std = 0.002;
   o.encoder_resolution = 2.0 * M_PI / 262144.0;  // 18 bit per turn
   o.velocity_filter_hz = 100.0;
-  o.stiction = true;
+  // Joint springs: a plausible Gen3 anywhere between a harmonic drive with a torque sensor in series and the
+  // drive alone (~6.7·10⁴ N·m/rad), each joint drawn apart; lightly damped (ζ_s below).
+  o.joint_stiffness_low = 4000.0;
+  o.joint_stiffness_high = 64000.0;
+  o.joint_spring_damping_ratio = kCalibratedSpringDampingRatio;
+  // Friction: smooth Coulomb + viscous with a Stribeck rise to 1.2·F_c near rest; no stick/slip (no Gen3
+  // measurement shows it: gen3_parameters.md §3.3).
+  o.stiction = false;
   o.breakaway_ratio = 1.2;
   o.stribeck_decay_velocity = 0.02;
   o.presliding = 5e-5;
   o.stick_velocity = 1e-3;
   o.load_friction = 0.05;
   o.friction_variation = 0.20;
+  // The stress presets: the calibrated plant with one effect made harsh (stress: all three, the plant this
+  // project shipped as "realistic" before the calibration).
+  const bool soft = preset == PlantPreset::kSoftSprings || preset == PlantPreset::kStress;
+  if (soft) {  // the paper's controller parameter K_s 4000 / 3500 ±25 % as the plant, D_s 1.6 / 1.11
+    o.joint_stiffness_low = o.joint_stiffness_high = 0.0;
+    o.joint_spring_damping_ratio = 0.0;
+    o.joint_stiffness_variation = 0.25;
+  }
+  if (preset == PlantPreset::kStickSlip || preset == PlantPreset::kStress) o.stiction = true;
+  if (preset == PlantPreset::kLargeOffsets) o.torque_offset_std = 1.0;
 }
 
 std::string plantModelPath(const PlantOptions& options) {
@@ -206,13 +257,6 @@ std::string plantModelPath(const PlantOptions& options) {
   const std::string& p = options.model_path;
   if (p.size() > 4 && p.compare(p.size() - 4, 4, ".xml") == 0) return p.substr(0, p.size() - 4) + "_flexible.xml";
   return p + "_flexible.xml";
-}
-
-bool matchJointModel(ControllerOptions& controller, const PlantOptions& plant) {
-  if (hasJointSprings(plant) || !controller.motor_angle_from_torque) return false;
-  controller.motor_angle_from_torque = false;
-  controller.flexible_joint_offset = false;
-  return true;
 }
 
 }  // namespace compliant

@@ -117,9 +117,26 @@ ControllerOverrides readControllerOverrides(const YamlReader& r, const YAML::Nod
   return o;
 }
 
-ControllerSetup loadScenarioControllerSetup(const Scenario& s, const VariantSpec* variant) {
-  const bool variant_overrides = variant != nullptr && !variant->controller.empty();
-  if (s.controller.empty() && !variant_overrides) return loadControllerSetup(s.controller_config);
+namespace {
+
+// A baseline run as published gets no override; only a collision block (the variant's, else the scenario's)
+// turns its detector on, watching: reaction ignore, which leaves every command as it was.
+ControllerOverrides monitorOnly(const Scenario& s, const VariantSpec* variant) {
+  ControllerOverrides m;
+  m.key = s.controller.key;
+  YAML::Node block;
+  if (s.controller.collision.IsMap()) block = s.controller.collision;
+  if (s.controller.options.IsMap() && s.controller.options["collision"].IsMap())
+    block = s.controller.options["collision"];
+  if (variant != nullptr && variant->controller.collision.IsMap()) block = variant->controller.collision;
+  if (!block.IsMap()) return m;
+  m.collision = YAML::Clone(block);
+  m.collision["reaction"] = "ignore";
+  return m;
+}
+
+// The config with `first`, then `second` (if any), merged in, loaded; an error in an override's key names its line.
+ControllerSetup loadMerged(const Scenario& s, const ControllerOverrides& first, const ControllerOverrides* second) {
   std::ifstream file(s.controller_config);
   if (!file) throw ScenarioError(s.source + ": controller.config: cannot open " + s.controller_config);
   std::stringstream text;
@@ -133,8 +150,8 @@ ControllerSetup loadScenarioControllerSetup(const Scenario& s, const VariantSpec
   if (!doc.IsMap() || !doc["options"].IsMap() || !doc["profiles"].IsMap())
     throw ConfigError(s.controller_config + ": expected a map with options and profiles maps (" + s.source +
                       " overrides them)");
-  apply(doc, s.controller);
-  if (variant_overrides) apply(doc, variant->controller);
+  apply(doc, first);
+  if (second != nullptr) apply(doc, *second);
   YAML::Emitter merged;
   merged << doc;
   const auto slash = s.controller_config.find_last_of('/');
@@ -147,12 +164,25 @@ ControllerSetup loadScenarioControllerSetup(const Scenario& s, const VariantSpec
     const std::string& loader_key = e.key();
     const std::vector<std::string> path = steps(loader_key);
     Located where;
-    if (variant_overrides) where = locate(variant->controller, path);
-    if (where.line == 0) where = locate(s.controller, path);
+    if (second != nullptr) where = locate(*second, path);
+    if (where.line == 0) where = locate(first, path);
     if (where.line == 0) throw;  // the config's own error (the overrides do not touch that key)
     throw ScenarioError(s.source + ":" + std::to_string(where.line) + ": " + where.key + ": " + e.message() + " (as " +
                         s.controller_config + "'s " + loader_key + ")");
   }
+}
+
+}  // namespace
+
+ControllerSetup loadScenarioControllerSetup(const Scenario& s, const VariantSpec* variant) {
+  ControllerSetup plain = loadControllerSetup(s.controller_config);
+  if (plain.as_published) {
+    const ControllerOverrides monitor = monitorOnly(s, variant);
+    return monitor.empty() ? plain : loadMerged(s, monitor, nullptr);
+  }
+  const bool variant_overrides = variant != nullptr && !variant->controller.empty();
+  if (s.controller.empty() && !variant_overrides) return plain;
+  return loadMerged(s, s.controller, variant_overrides ? &variant->controller : nullptr);
 }
 
 }  // namespace compliant

@@ -60,6 +60,12 @@ ScenarioRun::Impl::Impl(const Scenario& scenario, int run, const VariantSpec* v,
   }
 
   mode = (variant && variant->observer != ObserverMode::kDefault) ? variant->observer : s.observer;
+  if (setup.as_published) {
+    mode = ObserverMode::kDefault;
+    notes.push_back(
+        setup.source + " runs as published: the scenario's controller overrides do not apply" +
+        std::string(s.controller.collision.IsMap() ? " (its collision detector watches, reaction ignore)" : ""));
+  }
   buildArms();
 
   // The loop, on the plant's simulated clock. No telemetry ring (the hook records every cycle).
@@ -95,6 +101,24 @@ GainSet ScenarioRun::Impl::forObserverMode(GainSet g) const {
   return g;
 }
 
+// The scenario's own switches on the controller (observer ablation, rate limit, null space, motor angle, a
+// variant's reaction); a baseline run as published gets none of them.
+void ScenarioRun::Impl::applyScenarioOptions(ControllerOptions& opt) const {
+  if (mode == ObserverMode::kOff) opt.observer_enabled = false;
+  if (mode == ObserverMode::kPd || mode == ObserverMode::kPid) opt.observer_enabled = true;
+  if (s.torque_rate_limit > 0.0) opt.torque_rate_limit = s.torque_rate_limit;
+  if (s.null_space_set) opt.null_space_projection = s.null_space_projection;
+  if (s.motor_angle_from_torque >= 0) opt.motor_angle_from_torque = s.motor_angle_from_torque == 1;
+  if (s.motor_angle_from_torque == 1) opt.flexible_joint_offset = true;  // the option needs the K_s⁻¹·g offset
+  if (variant && !variant->collision_reaction.empty()) {
+    const std::string& r = variant->collision_reaction;
+    opt.collision.reaction = r == "ignore"    ? CollisionReaction::kIgnore
+                             : r == "float"   ? CollisionReaction::kFloat
+                             : r == "retract" ? CollisionReaction::kRetract
+                                              : CollisionReaction::kStop;
+  }
+}
+
 // One controller and one ArmRuntime per arm, with the scenario's option overrides (its gain and options
 // overrides are in the set-up already).
 void ScenarioRun::Impl::buildArms() {
@@ -104,24 +128,7 @@ void ScenarioRun::Impl::buildArms() {
     a.setup = &setup.arms[i];
     a.name = a.setup->name;
     ControllerOptions opt = a.setup->options;
-    if (mode == ObserverMode::kOff) opt.observer_enabled = false;
-    if (mode == ObserverMode::kPd || mode == ObserverMode::kPid) opt.observer_enabled = true;
-    if (s.torque_rate_limit > 0.0) opt.torque_rate_limit = s.torque_rate_limit;
-    if (s.null_space_set) opt.null_space_projection = s.null_space_projection;
-    if (s.motor_angle_from_torque >= 0) opt.motor_angle_from_torque = s.motor_angle_from_torque == 1;
-    if (s.motor_angle_from_torque == 1) opt.flexible_joint_offset = true;
-    if (variant && !variant->collision_reaction.empty()) {
-      const std::string& r = variant->collision_reaction;
-      opt.collision.reaction = r == "ignore"    ? CollisionReaction::kIgnore
-                               : r == "float"   ? CollisionReaction::kFloat
-                               : r == "retract" ? CollisionReaction::kRetract
-                                                : CollisionReaction::kStop;
-    }  // the option needs the K_s⁻¹·g offset
-    // The configuration's flexible-joint options follow the plant's joints, unless the scenario sets them.
-    if (s.motor_angle_from_torque < 0 && matchJointModel(opt, s.plant) && i == 0)
-      notes.push_back(
-          "rigid plant: the controllers run with motor_angle_from_torque and flexible_joint_offset off "
-          "(no joint spring to estimate the motor angle across)");
+    if (!setup.as_published) applyScenarioOptions(opt);
     GainSet g = forObserverMode(a.setup->profile(s.profile));
     a.controller = std::make_unique<CompliantController>(a.setup->model, opt, g);
     a.controller->setBlendProfiles(forObserverMode(a.setup->profile(a.setup->blend_joint_profile)),

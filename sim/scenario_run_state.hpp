@@ -121,6 +121,7 @@ struct ScenarioRun::Impl {
 
  private:
   GainSet forObserverMode(GainSet g) const;  // kPd: without the observer's integral
+  void applyScenarioOptions(ControllerOptions& opt) const;
   void buildArms();
   void buildSources();
   void buildSchedule();

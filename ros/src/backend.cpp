@@ -101,15 +101,15 @@ class SimBackend final : public HardwareInterface {
   ros::Subscriber push_sub_;
 };
 
-// ~sim/preset: realistic (default, as every scenario) or ideal (sim/README.md).
+// ~sim/preset: realistic (default, as every scenario), ideal or a stress preset (sim/README.md).
 PlantOptions simPreset(const ros::NodeHandle& p) {
   PlantOptions o;
   o.preset = param<std::string>(p, "preset", "realistic");
   try {
     applyPlantPreset(o, plantPresetFromString(o.preset));
   } catch (const SimError& e) {
-    throw BackendError("sim backend: " + p.resolveName("preset") + ": expected ideal or realistic, got '" + o.preset +
-                       "'");
+    throw BackendError("sim backend: " + p.resolveName("preset") + ": expected one of " + plantPresetNames() +
+                       ", got '" + o.preset + "'");
   }
   return o;
 }
@@ -198,17 +198,6 @@ std::unique_ptr<HardwareInterface> makeBackend(const std::string& name, const ro
   if (hw->clockKind() != ClockKind::kWall)
     throw BackendError("backend '" + name + "' must run on the wall clock (ClockKind::kWall)");
   return hw;
-}
-
-bool matchBackendJointModel(const std::string& name, const ros::NodeHandle& params, ControllerOptions& options) {
-#ifdef COMPLIANT_ROS_HAVE_SIM
-  if (name == "sim") return matchJointModel(options, simPreset(params));
-#else
-  (void)name;
-  (void)params;
-  (void)options;
-#endif
-  return false;
 }
 
 }  // namespace compliant::ros_bridge

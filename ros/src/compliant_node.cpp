@@ -215,9 +215,6 @@ CompliantNode::CompliantNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
     applyCollisionParams(pnh_, o);
     if (o.collision.enabled)
       ROS_INFO("arm '%s': collision monitoring on, reaction %s", p.name.c_str(), toString(o.collision.reaction));
-    if (matchBackendJointModel(backend_name_, ros::NodeHandle(pnh_, backend_name_), o))
-      ROS_INFO_STREAM("arm '" << p.name << "': the " << backend_name_
-                              << " backend's joints are rigid: motor_angle_from_torque and flexible_joint_offset off");
     controllers_.push_back(std::make_unique<CompliantController>(model, o, s.profile(profile)));
     controllers_.back()->setBlendProfiles(s.profile(s.blend_joint_profile), s.profile(s.blend_task_profile));
     FollowerConfig fc =

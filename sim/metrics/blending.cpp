@@ -2,8 +2,7 @@
 // from one cycle to the next, the largest jump of the tool's tracking error from one cycle to the next,
 // and how far that error drifts over the switch (the new profile's own tracking error); per labelled
 // segment (from its ramp's end to the next event) the tool RMSE. Over the whole run: the largest torque step
-// and how many cycles the torque-rate limiter shaped an arm's command (rate_limited_cycles, summed over
-// arms and runs) — the limiter is a guard, so a command that needs it is the defect (issue 19).
+// (rate_limited_cycles, produced by every run, is in vibration.cpp).
 #include <algorithm>
 
 #include "metrics/metric_families.hpp"
@@ -45,14 +44,10 @@ void blendingMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes&) {
     }
     if (!e.label.empty()) out.addSquares("rmse_mm_" + e.label, segment2 * 1e6, segment_n);
   }
-  double max_step_whole_run = 0.0, rate_limited = 0.0;
-  for (const Sample& r : run.samples) {
-    max_step_whole_run = std::max(max_step_whole_run, r.torque_step);
-    rate_limited += r.rate_limited;
-  }
+  double max_step_whole_run = 0.0;
+  for (const Sample& r : run.samples) max_step_whole_run = std::max(max_step_whole_run, r.torque_step);
   out.add("max_torque_step_nm", OverRuns::kMax, max_step);
   out.add("max_torque_step_nm_whole_run", OverRuns::kMax, max_step_whole_run);
-  out.add("rate_limited_cycles", OverRuns::kSum, rate_limited);
   out.add("max_tool_jump_mm", OverRuns::kMax, max_jump * 1e3);
   out.add("max_tool_error_change_mm", OverRuns::kMax, max_drift * 1e3);
 }

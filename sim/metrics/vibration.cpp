@@ -6,7 +6,14 @@
 // (bilinear transform at the control period), forward and then backward (zero phase, fourth order in
 // effect); the first and last 0.5 s of the run are left out (the filter's start and end transients, and the
 // run's own start). Pooled over runs.
+//
+// rate_limited_cycles: how many cycles the torque-rate limiter shaped an arm's command, summed over arms and
+// runs. The limiter is a guard: a command that needs it in free motion is the defect (issue 19, issue 20):
+// rate_limited_free_cycles counts those of them in which nothing touched the arms (the plant's contacts).
+// stiffness_moves: how often the controllers' joint-stiffness estimate moved (joint_stiffness_adaptation),
+// with the estimate each arm ended with in the notes.
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "metrics/metric_families.hpp"
@@ -59,7 +66,28 @@ void filtFilt(const Biquad& f, std::vector<double>& x) {
 
 }  // namespace
 
-void vibrationMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes&) {
+void vibrationMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes) {
+  double rate_limited = 0.0, free = 0.0;
+  for (const Sample& r : run.samples) {
+    rate_limited += r.rate_limited;
+    // Free motion: nothing touches the pin or the obstacle and no disturbance pushes (the plant's truth).
+    const bool touched =
+        r.contact.squaredNorm() > 0.0 || r.applied.squaredNorm() > 0.0 || r.obstacle.squaredNorm() > 0.0;
+    if (!touched) free += r.rate_limited;
+  }
+  out.add("rate_limited_cycles", OverRuns::kSum, rate_limited);
+  out.add("rate_limited_free_cycles", OverRuns::kSum, free);
+  double moves = 0.0;
+  for (const auto& a : run.arms) {
+    if (!a.controller->options().joint_stiffness_adaptation) continue;
+    moves += a.controller->stiffnessMoves();
+    if (a.controller->stiffnessMoves() == 0) continue;
+    std::ostringstream note;
+    note << a.name << ": joint stiffness estimate ended at [" << a.controller->jointStiffness().transpose()
+         << "] N·m/rad";
+    notes.push_back(note.str());
+  }
+  out.add("stiffness_moves", OverRuns::kSum, moves);
   const std::size_t n = run.samples.size();
   const double dt = run.s.plant.control_period;
   const std::size_t edge = static_cast<std::size_t>(kEdgeS / dt);

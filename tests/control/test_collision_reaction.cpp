@@ -13,7 +13,6 @@
 #include "support/gen3.hpp"
 #include "support/planar_arm.hpp"
 #include "support/rigid_arm_plant.hpp"
-#include "support/rigid_joints.hpp"
 
 namespace compliant {
 namespace {
@@ -23,8 +22,7 @@ constexpr double kDt = 0.001;
 
 class CollisionReactionTest : public ::testing::Test {
  public:
-  CollisionReactionTest()
-      : setup(test::forRigidJoints(loadControllerSetup(test::repoPath("config/gen3.yaml")))), arm(setup.arm("arm")) {}
+  CollisionReactionTest() : setup(loadControllerSetup(test::repoPath("config/gen3.yaml"))), arm(setup.arm("arm")) {}
 
   ControllerOptions collisionOptions(CollisionReaction reaction) const {
     ControllerOptions o = arm.options;

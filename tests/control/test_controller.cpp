@@ -9,7 +9,6 @@
 #include "support/gen3.hpp"
 #include "support/planar_arm.hpp"
 #include "support/rigid_arm_plant.hpp"
-#include "support/rigid_joints.hpp"
 
 namespace compliant {
 namespace {
@@ -18,8 +17,7 @@ using test::kGen3Home;
 
 class Gen3Controller : public ::testing::Test {
  public:
-  Gen3Controller()
-      : setup(test::forRigidJoints(loadControllerSetup(test::repoPath("config/gen3.yaml")))), arm(setup.arm("arm")) {}
+  Gen3Controller() : setup(loadControllerSetup(test::repoPath("config/gen3.yaml"))), arm(setup.arm("arm")) {}
 
   CompliantController make(const std::string& profile, ControllerOptions options) const {
     CompliantController c(arm.model, std::move(options), arm.profile(profile));

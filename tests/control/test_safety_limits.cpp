@@ -13,7 +13,6 @@
 #include "support/gen3.hpp"
 #include "support/planar_arm.hpp"
 #include "support/rigid_arm_plant.hpp"
-#include "support/rigid_joints.hpp"
 
 namespace compliant {
 namespace {
@@ -25,9 +24,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 class SafetyLimitsTest : public ::testing::Test {
  public:
   SafetyLimitsTest()
-      : setup(test::forRigidJoints(loadControllerSetup(test::repoPath("config/gen3.yaml")))),
-        arm(setup.arm("arm")),
-        kin(arm.model) {}
+      : setup(loadControllerSetup(test::repoPath("config/gen3.yaml"))), arm(setup.arm("arm")), kin(arm.model) {}
 
   test::RigidArmPlant plant() const {
     test::RigidArmPlant p(arm.model, arm.options.rotor_inertia, arm.options.torque_sensor_sign);

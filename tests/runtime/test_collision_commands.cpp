@@ -19,7 +19,6 @@
 #include "support/gen3.hpp"
 #include "support/planar_arm.hpp"
 #include "support/rigid_arm_plant.hpp"
-#include "support/rigid_joints.hpp"
 
 namespace compliant {
 namespace {
@@ -62,7 +61,7 @@ class RigidArmHardware final : public HardwareInterface {
 };
 
 struct Rig {
-  ControllerSetup setup = test::forRigidJoints(loadControllerSetup(test::repoPath("config/gen3.yaml")));
+  ControllerSetup setup = loadControllerSetup(test::repoPath("config/gen3.yaml"));
   std::unique_ptr<CompliantController> controller;
   std::unique_ptr<ArmRuntime> runtime;
   std::unique_ptr<RigidArmHardware> hw;

@@ -378,7 +378,7 @@ struct CollisionCheck {
 // Frank's right arm with collision monitoring on (reaction stop) on the mock: its residual is what the
 // mock's gravity-free unit joints differ from the model, so the latch follows the scale sent.
 struct CollisionRig {
-  ControllerSetup setup = test::forRigidJoints(loadControllerSetup(test::repoPath("config/frank.yaml")));
+  ControllerSetup setup = loadControllerSetup(test::repoPath("config/frank.yaml"));
   CompliantController controller;
   ArmRuntime arm;
   MockHardware hw;

@@ -13,7 +13,6 @@
 #include "compliant/control/compliant_controller.hpp"
 #include "compliant/setup/controller_setup.hpp"
 #include "support/frank_plant.hpp"
-#include "support/rigid_joints.hpp"
 
 namespace compliant {
 namespace {
@@ -163,9 +162,7 @@ struct Hold {
 // `options` changed by `tweak`, which turns on what a test compares; `s` holds the state read at the start.
 struct ControlledFrank {
   ControlledFrank(bool flexible, const std::string& profile, void (*tweak)(ControllerOptions&, bool), bool flag)
-      : f(plantOptions(flexible)),
-        setup(test::forRigidJoints(loadControllerSetup(test::repoPath("config/frank.yaml")))),
-        s(f.read()) {
+      : f(plantOptions(flexible)), setup(loadControllerSetup(test::repoPath("config/frank.yaml"))), s(f.read()) {
     for (std::size_t i = 0; i < 2; ++i) {
       const ArmSetup& arm = setup.arm(f.plant->arms()[i].name);
       options.push_back(arm.options);

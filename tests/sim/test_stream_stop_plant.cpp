@@ -30,9 +30,7 @@ TEST(StreamStopOnThePlant, TheStopAfterAStreamStaysWithinTheLimitsAndRestsNearWh
   std::vector<std::unique_ptr<ArmRuntime>> arms;
   std::vector<ArmRuntime*> runtimes;
   for (const ArmSetup& a : setup.arms) {
-    ControllerOptions o = a.options;
-    matchJointModel(o, po);
-    controllers.push_back(std::make_unique<CompliantController>(a.model, o, a.profile(a.initial_profile)));
+    controllers.push_back(std::make_unique<CompliantController>(a.model, a.options, a.profile(a.initial_profile)));
     arms.push_back(std::make_unique<ArmRuntime>(a.name, *controllers.back(), followerConfigFor(a.model)));
     runtimes.push_back(arms.back().get());
   }

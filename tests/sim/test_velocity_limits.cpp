@@ -14,7 +14,6 @@
 #include "compliant/runtime/control_loop.hpp"
 #include "compliant/setup/controller_setup.hpp"
 #include "support/frank_plant.hpp"
-#include "support/rigid_joints.hpp"
 
 namespace compliant {
 namespace {
@@ -44,7 +43,7 @@ struct StreamResult {
 StreamResult streamSineThenStop(bool velocity_limiting, double stream_until = 4.0, double total = 9.0,
                                 GainStep step = {}) {
   test::FrankPlant frank;  // rigid joints
-  const ControllerSetup setup = test::forRigidJoints(loadControllerSetup(test::repoPath("config/frank.yaml")));
+  const ControllerSetup setup = loadControllerSetup(test::repoPath("config/frank.yaml"));
   std::vector<std::unique_ptr<CompliantController>> controllers;
   std::vector<std::unique_ptr<ArmRuntime>> arms;
   std::vector<ArmRuntime*> runtimes;

@@ -10,7 +10,6 @@
 #include "compliant/runtime/mock_hardware.hpp"
 #include "compliant/setup/controller_setup.hpp"
 #include "support/planar_arm.hpp"
-#include "support/rigid_joints.hpp"
 
 namespace compliant::test {
 
@@ -30,7 +29,7 @@ struct FrankRig {
 
   explicit FrankRig(ClockKind clock = ClockKind::kSimulated, LoopOptions options = {}, std::size_t max_points = 16,
                     ArmRuntimeOptions arm_options = {})
-      : setup(forRigidJoints(loadControllerSetup(repoPath("config/frank.yaml")))) {
+      : setup(loadControllerSetup(repoPath("config/frank.yaml"))) {
     std::vector<MockArmConfig> mock;
     std::vector<ArmRuntime*> runtimes;
     for (const std::string name : {"left", "right"}) {

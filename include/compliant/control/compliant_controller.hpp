@@ -44,6 +44,7 @@
 #include "compliant/control/friction_observer.hpp"
 #include "compliant/control/gain_schedule.hpp"
 #include "compliant/control/gains.hpp"
+#include "compliant/control/stiffness_adaptation.hpp"
 #include "compliant/control/torque_limiter.hpp"
 #include "compliant/core/error.hpp"
 #include "compliant/core/joint_state.hpp"
@@ -125,6 +126,9 @@ class CompliantController {
   // ---- Inspection ----
   const RobotModel& model() const { return *model_; }
   const ControllerOptions& options() const { return options_; }
+  // K_s of the motor-angle estimate and the K_s⁻¹·g offset in use: joint_stiffness, or its online correction.
+  const Eigen::VectorXd& jointStiffness() const { return joint_stiffness_; }
+  int stiffnessMoves() const { return stiffness_ ? stiffness_->moves() : 0; }
   const GainSet& activeGains() const { return schedule_.active(); }
   const GainSchedule& gainSchedule() const { return schedule_; }
   // The last setGains() (or setBlend()) check: ok, or the reason it was refused (field, joint, value).
@@ -231,13 +235,16 @@ class CompliantController {
   TorqueLimiter limiter_;
   GainSet joint_profile_, task_profile_, blend_scratch_;
   KinematicsData kin_fb_, kin_des_, kin_gravity_;
-  Eigen::VectorXd motor_torque_;        // u of the nominal motor, without friction compensation (n): the
-                                        // torque applied over the last period, or (paper_code) this cycle's law
-  Eigen::VectorXd tau_link_;            // link-side joint torque, sensor sign applied (n)
-  Eigen::VectorXd last_valid_q_;        // for the safe command when the state is unusable (n)
-  Eigen::VectorXd previous_tau_link_;   // τ_link of the last cycle, for the motor-velocity estimate (n)
-  Eigen::VectorXd motor_q_, motor_dq_;  // motor-side angle and velocity the observer sees (n)
-  Eigen::VectorXd link_fb_;             // link angle implied by q_fb, for the task term (n)
+  Eigen::VectorXd motor_torque_;       // u of the nominal motor, without friction compensation (n): the
+                                       // torque applied over the last period, or (paper_code) this cycle's law
+  Eigen::VectorXd tau_link_;           // link-side joint torque, sensor sign applied (n)
+  Eigen::VectorXd last_valid_q_;       // for the safe command when the state is unusable (n)
+  Eigen::VectorXd previous_tau_link_;  // τ_link of the last cycle, for the motor-velocity estimate (n)
+  Eigen::VectorXd torque_rate_;        // the low-passed K_s⁻¹·τ̇_link of that estimate (n)
+  Eigen::VectorXd joint_stiffness_;    // K_s the motor-angle estimate and the offset use: the option's, or adapted
+  std::optional<StiffnessAdaptation> stiffness_;  // joint_stiffness_adaptation
+  Eigen::VectorXd motor_q_, motor_dq_;            // motor-side angle and velocity the observer sees (n)
+  Eigen::VectorXd link_fb_;                       // link angle implied by q_fb, for the task term (n)
   // The spring errors of the last command (joint, task), for the bound on stiffening power.
   Eigen::VectorXd joint_error_;  // (n) [rad]
   Vector6d task_error_ = Vector6d::Zero();

@@ -55,6 +55,15 @@ struct ControllerOptions {
   // motor-side angle estimated through the joint spring, θ = q + K_s⁻¹·τ_link (θ̇ likewise), and the task
   // term evaluates FK at the link angle this implies, θn − K_s⁻¹·τ_link.
   bool motor_angle_from_torque = false;
+  // The torque-rate part of that θ̇, K_s⁻¹·τ̇_link, through a first-order low-pass of this corner [Hz]: inf
+  // passes it unfiltered, 0 drops it (θ̇ = q̇). On a stiff joint τ_link answers the command within a cycle,
+  // so the unfiltered rate feeds the command's own derivative back (docs/flexible_joints.md).
+  double motor_velocity_filter_hz = std::numeric_limits<double>::infinity();
+  // K̂ of that estimate corrected online from how the joints ring, within [min, max], starting from
+  // joint_stiffness (stiffness_adaptation.hpp); needs motor_angle_from_torque.
+  bool joint_stiffness_adaptation = false;
+  double joint_stiffness_min = 1000.0;    // [N·m/rad]
+  double joint_stiffness_max = 512000.0;  // [N·m/rad]
   OrientationError orientation_error = OrientationError::kRotationVector;
   bool velocity_feedforward = true;         // false: q̇* = ẋ* = 0 in the damping terms (passive)
   bool null_space_projection = false;       // project τ_q into the task null space

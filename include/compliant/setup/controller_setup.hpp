@@ -8,6 +8,7 @@
 //   profiles: { <name>: { joint_stiffness, joint_damping, task_stiffness, task_damping [, L, Lp, Li] } }
 //   initial_profile: <name>
 //   blend: { joint: <profile>, task: <profile> }
+//   as_published: true | false   (optional, default false: a baseline that runs exactly as written)
 // A per-joint list may be a single number, meaning "the same for every joint"; a 6×6 task gain may be
 // 6 numbers (the diagonal) or 36 (row-major).
 #pragma once
@@ -38,6 +39,9 @@ struct ControllerSetup {
   std::string source;     // the YAML file it came from
   std::string urdf_path;  // resolved
   std::vector<ArmSetup> arms;
+  // A baseline run exactly as its file says (config/paper_code.yaml): whoever runs it (the scenarios) applies
+  // none of its overrides and adds none of our layers; a collision detector may watch it, never act.
+  bool as_published = false;
 
   const ArmSetup& arm(const std::string& name) const;  // throws ConfigError naming the known ones
 };

@@ -159,6 +159,7 @@ class MujocoPlant final : public HardwareInterface {
   // Friction of joint j at motor angle theta, velocity v over one substep: f_lin[j] (at v) and c_lin[j] (the
   // slope the integrator treats implicitly).
   void frictionStep(PlantArm& a, std::size_t j, double theta, double v);  // stiction model
+  void smoothFriction(PlantArm& a, std::size_t j, double v);              // Stribeck, no sticking
   void elasticSubstep(PlantArm& a);                                       // elastic_joints: rotors + springs
   void sampleSensors();  // encoder + velocity filter at the end of a period
   // The physics of one period: `steps` substeps of h [s], the friction and the link torque they applied.

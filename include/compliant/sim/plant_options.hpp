@@ -81,6 +81,12 @@ struct PlantOptions {
   bool distributed_gripper = false;
   std::vector<std::string> gripper_bodies = {"left_robotiq_2f85", "right_robotiq_2f85"};
   double joint_stiffness_variation = 0.0;  // flexible: K_s × (1 + U(±·)) per joint
+  // K_s per joint drawn log-uniform in [low, high] per robot (replaces joint_stiffness and its variation);
+  // 0: off. The calibrated plant's range: sim/README.md "The realistic plant".
+  double joint_stiffness_low = 0.0;   // [N·m/rad]
+  double joint_stiffness_high = 0.0;  // [N·m/rad]
+  // > 0: D_s = 2·ζ_s·√(K_s·B) per joint after the draw (replaces joint_spring_damping).
+  double joint_spring_damping_ratio = 0.0;
   // The low-level loop.
   int latency_cycles = 0;        // 0 or 1: a command written at cycle k acts from cycle k + latency_cycles
   double period_jitter = 0.0;    // [s] each period lasts control_period + U(±period_jitter); time() shows it
@@ -100,9 +106,14 @@ struct PlantOptions {
   double friction_variation = 0.0;        // per-joint × (1 + U(±·)) of F_c (and F_s) and, drawn apart, F_v
 };
 
-enum class PlantPreset { kIdeal, kRealistic };
-// "ideal" / "realistic" → the preset; throws SimError otherwise.
+// kRealistic is the calibrated default; the others are stress cases built on it (sim/README.md).
+enum class PlantPreset { kIdeal, kRealistic, kSoftSprings, kStickSlip, kLargeOffsets, kStress };
+// "ideal", "realistic", "soft_springs", "stick_slip", "large_offsets", "stress" → the preset; throws SimError
+// otherwise.
 PlantPreset plantPresetFromString(const std::string& name);
+std::string plantPresetNames();  // "ideal, realistic, ..." for messages and usage lines
+// ζ_s of the calibrated plant's joint springs (sim/README.md "The realistic plant": why this value).
+inline constexpr double kCalibratedSpringDampingRatio = 0.05;
 // kIdeal: the realistic-effect fields back to their ideal defaults (flexible_joints false).
 // kRealistic: every effect on with its documented default (sim/README.md), flexible joints included.
 // Leaves model paths, period, seeds, noise σ and the mismatch knobs of the ideal plant (payloads,
@@ -111,13 +122,6 @@ void applyPlantPreset(PlantOptions& options, PlantPreset preset);
 
 // Whether the plant's joints have springs between motor and link (elastic_joints or flexible_joints).
 inline bool hasJointSprings(const PlantOptions& o) { return o.elastic_joints || o.flexible_joints; }
-
-// The controller options that match the plant's joints. `motor_angle_from_torque` estimates the motor angle
-// across the joint spring, θ = q + K_s⁻¹·τ_J: right for a Gen3 (the shipped configs use it) and for every
-// plant with springs, wrong for a rigid one, where τ_J answers the command within the same period and the
-// estimate feeds the command's own derivative back (the pin insertion fails, sim/README.md). On a rigid plant
-// it is switched off, with the K_s⁻¹·g offset that belongs to it; returns whether anything changed.
-bool matchJointModel(ControllerOptions& controller, const PlantOptions& plant);
 
 // The MJCF a PlantOptions loads: model_path, or its flexible variant when flexible_joints is set.
 std::string plantModelPath(const PlantOptions& options);

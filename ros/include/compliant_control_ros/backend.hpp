@@ -45,10 +45,5 @@ std::vector<std::string> registeredBackends();
 std::unique_ptr<HardwareInterface> makeBackend(const std::string& name, const ros::NodeHandle& params,
                                                const std::vector<ArmDescription>& arms);
 
-// The controller options that match the backend's joints: the sim backend's `~sim/preset: ideal` is a rigid
-// plant, on which the motor-angle estimate of the shipped configs (motor_angle_from_torque) is switched off
-// (sim/README.md); its default `realistic` and every real Gen3 have elastic joints. Returns whether it
-// changed anything. Throws BackendError for an unknown preset.
-bool matchBackendJointModel(const std::string& name, const ros::NodeHandle& params, ControllerOptions& options);
 
 }  // namespace compliant::ros_bridge
