@@ -1,6 +1,6 @@
 """Command line of the generator (tools/generate_models.py).
 
-    generate_models.py                 write the seven files into models/
+    generate_models.py                 write the eight files into models/
     generate_models.py --check         ... then read them back and run the self-test (check.py)
     generate_models.py --out DIR       write into DIR instead
     generate_models.py --verify        generate into a temporary folder, self-test, and compare byte for
@@ -17,7 +17,7 @@ from .kinematics import Tree
 
 MODELS = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "models"))
 URDFS = ("gen3.urdf", "gen3_2f85.urdf", "frank.urdf")
-MJCFS = ("frank.xml", "frank_flexible.xml", "frank_collision.xml", "gen3.xml")
+MJCFS = ("frank.xml", "frank_flexible.xml", "frank_collision.xml", "frank_pick.xml", "gen3.xml")
 FILES = URDFS + MJCFS
 
 
@@ -38,6 +38,8 @@ def generate(d, folder):
     _write(folder, "frank.xml", mjcf.mjcf_text(d, frank, "frank.xml", q_home))
     # the collision scenario's plant: frank.xml plus the padded forearm (its own slide joint, so its own keyframe)
     _write(folder, "frank_collision.xml", mjcf.mjcf_text(d, frank, "frank_collision.xml", q_home, obstacle=True))
+    # the pick-and-insert scenario's plant: moving right fingers, the pin a free body in its fixture (pick.py)
+    _write(folder, "frank_pick.xml", mjcf.mjcf_text(d, frank, "frank_pick.xml", q_home, is_pick=True, pin_yaw=yaw))
     rotors = keyframe.rotor_equilibrium(d, tree, frank, q_home)
     _write(folder, "frank_flexible.xml", mjcf.mjcf_text(d, frank, "frank_flexible.xml", q_home, rotors))
     # the one-arm plant: gen3_2f85.urdf's tree (config/gen3.yaml's model), keyframe at the Kinova home pose

@@ -44,6 +44,22 @@ MJCF_FLEXIBLE_JOINTS = (
 MJCF_FLEXIBLE_KEY_NOTE = (
     "\n    Rotors at their static equilibrium theta = q + g(q) / K_s (the generator's own gravity of frank.urdf).")
 
+MJCF_GRIPPER_RIGID = (
+    "  - Gripper: rigid, fingers are boxes welded to right_/left_robotiq_2f85 and frozen at a 29 mm opening;\n"
+    "    the right one holds the pin rigidly (right_pin is a jointless child body). The pin is massless.\n"
+)
+
+MJCF_GRIPPER_PICK = (
+    "  - Grippers: the left one rigid as in frank.xml. The right one's two fingers (finger + pad box each,\n"
+    "    bodies right_finger_a / _b) slide along the gripper's y axis (right_finger_<a|b>_slide = the pad face's\n"
+    "    distance from the axis, 0 .. %(half_stroke)g m: the 85 mm stroke), coupled by an equality (the 2F-85's\n"
+    "    linkage) and driven by one position actuator right_gripper (ctrl = half opening [m], kp %(kp)g N/m,\n"
+    "    force limit 2 x %(grip_force)g N: the coupling shares it between the pads, so each squeezes with up to\n"
+    "    %(grip_force)g N), as the gripper's own driver drives it; the torque controller does not see them.\n"
+    "  - The pin is a free body (solid steel, %(pin_mass).4f kg) standing in pin_fixture on the table: its head on\n"
+    "    the fixture's top face, its shaft in a %(bore_mm)g mm square through-bore. Pads on the head: class grip.\n"
+)
+
 MJCF_HEADER = """<!--
   %(file)s: MuJoCo 2.2 plant of Frank (Ridgeback + locked Ewellix lift + two Kinova Gen3 with rigid Robotiq
   2F-85), a table and a pin-in-hole task. Written to match models/frank.urdf: body names = URDF link names,
@@ -62,9 +78,7 @@ MJCF_HEADER = """<!--
     table, floor). MuJoCo 2.2's dynamic broad phase cost ~6 us per step for Frank's 31 bodies even with
     nothing near; the pairs cost a bounding-sphere test each. Arm links and the platform never collide.
     (contype/conaffinity bits give the same set should someone switch collision to "all".)
-  - Gripper: rigid, fingers are boxes welded to right_/left_robotiq_2f85 and frozen at a 29 mm opening;
-    the right one holds the pin rigidly (right_pin is a jointless child body). The pin is massless.
-  - Pin: head box 29 x 29 x 24 mm, shaft r 4.0 mm, %(shaft_mm).1f mm long below the head including a 3 mm
+%(gripper_note)s  - Pin: head box 29 x 29 x 24 mm, shaft r 4.0 mm, %(shaft_mm).1f mm long below the head including a 3 mm
     chamfer that narrows to r 2.45 mm at the tip. The chamfer is an exact cone frustum: one convex mesh
     (inline vertices, %(sides)d sides) holding the cone and the last %(clear_mm)g mm of the cylinder, so the
     cone-shaft edge is inside one convex hull, not a seam between two geoms. The rest of the shaft is a

@@ -9,14 +9,14 @@ import math
 
 import numpy as np
 
-from . import flexible, headers, meshes, scene
+from . import flexible, headers, meshes, pick, scene
 from .spatial import is_identity_quat, quat_rpy, rot_rpy
 from .text import fmt, fmtv
 
 IND = "  "
 
 
-def _header(d, name, is_flexible):
+def _header(d, name, is_flexible, is_pick=False):
     dt = d["plant"]["timestep"]["flexible" if is_flexible else "rigid"]
     pin, hole = d["scene"]["pin"], d["scene"]["hole"]
     if is_flexible:
@@ -28,7 +28,13 @@ def _header(d, name, is_flexible):
     else:
         joints, key_note = headers.MJCF_RIGID_JOINTS, ""
     polygon = math.cos(math.pi / hole["ring_boxes"])
-    return headers.MJCF_HEADER % dict(
+    gripper_note = headers.MJCF_GRIPPER_RIGID
+    if is_pick:
+        pk = d["pick"]
+        gripper_note = headers.MJCF_GRIPPER_PICK % dict(
+            half_stroke=pk["fingers"]["half_stroke"], kp=pk["fingers"]["kp"], grip_force=pk["fingers"]["grip_force"],
+            pin_mass=pick.pin_mass_properties(d)[0], bore_mm=2000 * pk["fixture"]["bore_half"])
+    return headers.MJCF_HEADER % dict(gripper_note=gripper_note,
         file=name, sources="\n  ".join(headers.SOURCE_NOTE.split("\n")), joints=joints,
         dt_ms=dt * 1000, substeps="1 substep" if dt == 0.001 else "%d substeps" % round(0.001 / dt),
         shaft_mm=pin["shaft_length"] * 1000, sides=pin["chamfer_sides"], clear_mm=pin["capsule_clear"] * 1000,
@@ -54,7 +60,7 @@ def _assets(d, task=True):
     return out
 
 
-def _defaults(d, is_flexible, task=True):
+def _defaults(d, is_flexible, task=True, is_pick=False):
     """Geom, contact and joint classes; task: also the pin/hole classes and the collision-bit comment."""
     c = d["scene"]["contact"]
     env, ph = c["env"], c["pinhole"]
@@ -83,6 +89,8 @@ def _defaults(d, is_flexible, task=True):
            IND * 3 + '<default class="block_face"><geom contype="0" conaffinity="2"/></default>',
            IND * 3 + '<default class="bore"><geom contype="0" conaffinity="4"/></default>',
            IND * 2 + '</default>']
+        if is_pick:
+            out += pick.grip_default_xml(d, IND * 2)
     for cls in ("large", "small"):
         arm = d["gen3"]["actuator_classes"][cls]["armature"]
         out.append(IND * 2 + '<default class="%s"><joint type="hinge" axis="0 0 1" armature="%s" damping="0" frictionloss="0"/></default>'
@@ -122,8 +130,8 @@ def _inertial(inertial, ind):
 class _BodyWriter:
     """Writes the body tree depth first and records the qpos order (a rotor before its link joint)."""
 
-    def __init__(self, d, robot, is_flexible):
-        self.d, self.robot, self.flexible = d, robot, is_flexible
+    def __init__(self, d, robot, is_flexible, is_pick=False):
+        self.d, self.robot, self.flexible, self.pick = d, robot, is_flexible, is_pick
         self.out, self.qpos_order = [], []
 
     def body(self, link, joint, depth):
@@ -147,11 +155,17 @@ class _BodyWriter:
         L = self.robot.links[link]
         if L.inertial:
             self.out.append(_inertial(L.inertial, b + IND))
+        moving = self.pick and link == "right_robotiq_2f85"  # frank_pick.xml: its fingers are bodies below
         for s in L.shapes:
+            if moving and s.get("name", "").startswith(("finger_", "pad_")):
+                continue
             self.out.append(_geom(s, "gripper" if L.collide else "visual", (link + "_" + s["name"]) if "name" in s else None, b + IND))
         if link.endswith("tool_frame"):
             self.out.append(b + IND + '<site name="%s" size="0.005" rgba="0 0.6 1 0.8"/>' % link.replace("tool_frame", "tool"))
-        if link == "right_robotiq_2f85":
+        if moving:
+            self.out += pick.finger_bodies_xml(self.d, "right_", b + IND)
+            self.qpos_order += ["right_finger_%s_slide" % f for f in pick.FINGERS]
+        elif link == "right_robotiq_2f85":
             self.out += scene.pin_xml(self.d, b + IND)
         for child in self.robot.children(link):
             if self.flexible and child.type != "fixed":
@@ -161,14 +175,16 @@ class _BodyWriter:
         self.out.append(b + "</body>")
 
 
-def mjcf_text(d, robot, name, q_home, rotors=None, obstacle=False):
+def mjcf_text(d, robot, name, q_home, rotors=None, obstacle=False, is_pick=False, pin_yaw=0.0):
     """The MJCF file `name` as text. q_home: the keyframe's link angles; rotors: the flexible plant's rotor
-    angles (None for the rigid plant); obstacle: add the padded forearm of the collision scenario."""
+    angles (None for the rigid plant); obstacle: add the padded forearm of the collision scenario; is_pick: the
+    pick-and-insert scene (moving right fingers, the pin a free body in its fixture; pick.py), the pin's head
+    turned by pin_yaw [rad] to face the fingers at home."""
     is_flexible = rotors is not None
     dt = d["plant"]["timestep"]["flexible" if is_flexible else "rigid"]
     ground = scene.ground_z(d)
-    model = "frank_flexible" if is_flexible else ("frank_collision" if obstacle else "frank")
-    out = ['<mujoco model="%s">' % model, _header(d, name, is_flexible),
+    model = "frank_flexible" if is_flexible else ("frank_collision" if obstacle else ("frank_pick" if is_pick else "frank"))
+    out = ['<mujoco model="%s">' % model, _header(d, name, is_flexible, is_pick),
            IND + '<compiler angle="radian" inertiafromgeom="false"/>',
            IND + '<option timestep="%s" integrator="implicit" gravity="0 0 %s" cone="elliptic" collision="predefined"/>'
            % (fmt(dt), fmt(-d["plant"]["gravity"]["value"])),
@@ -181,7 +197,7 @@ def mjcf_text(d, robot, name, q_home, rotors=None, obstacle=False):
            IND * 2 + '<map znear="0.01"/>',
            IND + "</visual>"]
     out += _assets(d)
-    out += _defaults(d, is_flexible)
+    out += _defaults(d, is_flexible, is_pick=is_pick)
     w = IND * 2
     # no light casts shadows: MuJoCo's shadow maps give shadow acne on the millimetre-sized pin/hole geometry
     out += ["", IND + "<worldbody>",
@@ -190,28 +206,41 @@ def mjcf_text(d, robot, name, q_home, rotors=None, obstacle=False):
             w + '<light name="fill" pos="1.8 -1.6 2.2" dir="-0.6 0.5 -0.6" diffuse="0.2 0.2 0.2" specular="0 0 0" castshadow="false"/>',
             w + '<geom name="floor" class="env" type="plane" size="4 4 0.05" pos="0 0 %s" material="floor"/>' % fmt(ground),
             scene.camera_xml("overview", d["scene"]["cameras"]["overview"], w)]
-    bodies = _BodyWriter(d, robot, is_flexible)
+    bodies = _BodyWriter(d, robot, is_flexible, is_pick)
     bodies.body(robot.root(), None, 2)
     out += bodies.out
     out += scene.table_xml(d, w) + scene.hole_block_xml(d, w)
+    extra_q, gripper_ctrl = {}, None
+    if is_pick:
+        out += pick.fixture_xml(d, w) + pick.free_pin_xml(d, pin_yaw, w)
+        bodies.qpos_order.append("pin_free")
+        extra_q, gripper_ctrl = pick.key_extra(d, pin_yaw)
     if obstacle:
         out += scene.obstacle_xml(d, w)
         bodies.qpos_order.append("obstacle_slide")
         q_home = dict(q_home, obstacle_slide=0.0)
-    out += [IND + "</worldbody>", ""] + scene.contact_xml(d, IND) + [""]
+    out += [IND + "</worldbody>", ""] + (pick.contact_xml(d, IND) if is_pick else scene.contact_xml(d, IND)) + [""]
+    gripper_actuator = None
+    if is_pick:
+        equality, gripper_actuator = pick.gripper_xml(d, IND)
+        out += equality + [""]
     if obstacle:
         out += scene.obstacle_contact_xml(d, IND) + [""]
-    links = [j for j in bodies.qpos_order if not j.endswith("_rotor") and j != "obstacle_slide"]
+    links = [j for j in bodies.qpos_order if not j.endswith(("_rotor", "_slide", "_free"))]
     if is_flexible:
         out += flexible.tendons(d, robot, links, IND) + [""]
     out.append(IND + "<actuator>")
     out += [IND * 2 + '<motor name="%s_motor" joint="%s" gear="1" ctrllimited="false"/>'
             % (jn, jn + "_rotor" if is_flexible else jn) for jn in links]
+    if gripper_actuator:
+        out.append(gripper_actuator)
     out += [IND + "</actuator>", ""]
     key = dict(q_home, **(rotors or {}))
+    qpos = " ".join(" ".join(fmt(v) for v in extra_q[j]) if j in extra_q else repr(key[j]) for j in bodies.qpos_order)
+    ctrl = "" if gripper_ctrl is None else ' ctrl="%s"' % " ".join(["0"] * len(links) + [fmt(gripper_ctrl)])
     out += [IND + "<keyframe>",
             IND * 2 + "<!-- qpos order: %s -->" % " ".join(bodies.qpos_order),
-            IND * 2 + '<key name="home" qpos="%s"/>' % " ".join(repr(key[j]) for j in bodies.qpos_order),
+            IND * 2 + '<key name="home" qpos="%s"%s/>' % (qpos, ctrl),
             IND + "</keyframe>",
             "</mujoco>"]
     return "\n".join(out) + "\n"

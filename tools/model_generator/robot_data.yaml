@@ -272,3 +272,37 @@ keyframe:
   outboard_bonus: 0.3
   outboard_min: 0.1             # m
   decimals: 12                  # rad, rounding of the written angles (see keyframe.py)
+
+pick:
+  # models/frank_pick.xml: the pin picked from a fixture by the right 2F-85 (pick.py; made up for this project).
+  pin_material:
+    source: "chosen: the pin is solid steel (7850 kg/m^3); its mass follows from the volume of head, shaft and
+      chamfer: 0.170 kg (the 29 x 29 x 24 mm head alone is 0.158 kg)"
+    density: 7850.0
+  fingers:
+    source: "chosen: Robotiq 2F-85 (gen3_parameters.md §6: 85 mm stroke, 20-235 N grip force): half_stroke = 85 mm / 2;
+      grip force 60 N per pad (a low-to-middle driver setting: with pad friction 1.0 it holds 120 N along the
+      pin, four times the largest insertion force the routine presses with, and the 1.7 N weight many times
+      over); kp so that the closed target 14.5 mm inside the head's face asks for 290 N, i.e. the force limit
+      acts, not the spring; finger bodies 20 g each (not in the controller's URDF: 0.04 kg of unmodelled mass
+      beside the gripper's 0.9 kg), damping near critical for kp on the coupled 40 g"
+    half_stroke: 0.0425
+    grip_force: 60.0
+    kp: 20000.0
+    damping: 60.0
+    mass: 0.02
+    inertia: 1.0e-06
+  grip_contact:
+    source: "chosen: pads on the steel head: friction 1.0 (rubber pad on steel), a hard contact like the pin/hole one
+      but with a 4 ms time constant (the light pad behind it); solimp reached within 0.5 mm"
+    friction: [1.0, 0.005, 0.0001]
+    solref: [0.004, 1]
+    solimp: [0.99, 0.999, 0.0005, 0.5, 2]
+  fixture:
+    source: "chosen: a 40 x 40 x 40 mm block on the table, 140 mm from the hole towards Frank (within easy reach of
+      the right arm), with a 12 mm square through-bore: the 8 mm shaft hangs in it with 2 mm play per side, the
+      head rests on the top face, the tip 9.8 mm above the table"
+    xy: [0.18, -0.42]
+    half_height: 0.02
+    block_half: 0.02
+    bore_half: 0.006
