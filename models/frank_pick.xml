@@ -276,14 +276,14 @@
       <geom name="hole_ring_11" class="bore" type="box" size="0.0036999999999999997 0.0032636211638110745 0.0165" pos="0.006841600689897062 -0.003950000000000003 -0.0165" quat="-0.9659258262890682 0 0 0.258819045102521" material="block"/>
       <camera name="insertion" pos="0.22 0.05 0.07" xyaxes="-0.221621 0.975133 0.000000 -0.210991 -0.047952 0.976311" fovy="30"/>
     </body>
-    <body name="pin_fixture" pos="0.18 -0.42 0.54">
+    <body name="pin_fixture" pos="0.46 -0.42 0.54">
       <site name="pin_fixture_top" pos="0 0 0" size="0.002" rgba="0 1 0 1"/>
       <geom name="pin_fixture_0" class="block_face" type="box" size="0.02 0.007 0.02" pos="0 0.013 -0.02" material="block"/>
       <geom name="pin_fixture_1" class="block_face" type="box" size="0.02 0.007 0.02" pos="0 -0.013 -0.02" material="block"/>
       <geom name="pin_fixture_2" class="block_face" type="box" size="0.007 0.006 0.02" pos="0.013 0 -0.02" material="block"/>
       <geom name="pin_fixture_3" class="block_face" type="box" size="0.007 0.006 0.02" pos="-0.013 0 -0.02" material="block"/>
     </body>
-    <body name="pin" pos="0.18 -0.42 0.564" quat="0 0.923879532511 0.382683432365 0">
+    <body name="pin" pos="0.46 -0.42 0.564" quat="0 0.923879532511 0.382683432365 0">
       <!-- a free body: solid steel, its mass from its volume (an unmodelled payload for the controller) -->
       <freejoint name="pin_free"/>
       <inertial pos="0 0 0.013803308" mass="0.169961" diaginertia="2.7182151e-05 2.7182151e-05 2.2298563e-05"/>
@@ -554,6 +554,6 @@
 
   <keyframe>
     <!-- qpos order: right_joint_1 right_joint_2 right_joint_3 right_joint_4 right_joint_5 right_joint_6 right_joint_7 right_finger_a_slide right_finger_b_slide left_joint_1 left_joint_2 left_joint_3 left_joint_4 left_joint_5 left_joint_6 left_joint_7 pin_free -->
-    <key name="home" qpos="0.413333209829 0.443520222685 -0.312126630758 2.190361497621 -1.39212472973 -1.618758036965 -0.245899045469 0.0425 0.0425 -0.52263254476 0.440843299793 0.262508625714 2.208379738615 1.26915640988 -1.527933342105 0.270348858754 0.18 -0.42 0.564 0 0.923879532511 0.382683432365 0" ctrl="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0.0425"/>
+    <key name="home" qpos="0.413333209829 0.443520222685 -0.312126630758 2.190361497621 -1.39212472973 -1.618758036965 -0.245899045469 0.0425 0.0425 -0.52263254476 0.440843299793 0.262508625714 2.208379738615 1.26915640988 -1.527933342105 0.270348858754 0.46 -0.42 0.564 0 0.923879532511 0.382683432365 0" ctrl="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0.0425"/>
   </keyframe>
 </mujoco>

@@ -58,6 +58,7 @@ void MujocoPlant::configure() {
     addPointMass(model_, bodyId(p.body), p.mass, p.com);
   }
   body_pos0_.assign(model_->body_pos, model_->body_pos + 3 * model_->nbody);
+  gripper_speed_.assign(arms_.size(), kGripperSpeed);
   data_ = mj_makeData(model_);
   reset("", {});
 }
@@ -120,6 +121,10 @@ void MujocoPlant::reset(const std::string& key, const std::vector<Eigen::VectorX
     }
     for (int act : a.actuator_id) data_->ctrl[act] = 0.0;  // the motor drives the rotor, never the link
   }
+  for (auto& a : arms_) {  // the gripper's driver holds the opening it starts at (the keyframe's ctrl)
+    if (a.gripper_actuator >= 0) a.gripper_target = data_->ctrl[a.gripper_actuator];
+  }
+  gripper_speed_.assign(arms_.size(), kGripperSpeed);
   for (auto& a : arms_) {
     // The actuator was holding the arm before the first command: with latency, the first period gets g(q).
     a.u_cmd = options_.latency_cycles > 0 ? a.tau_link : a.u;
@@ -137,6 +142,17 @@ void MujocoPlant::reset(const std::string& key, const std::vector<Eigen::VectorX
   loop_rng_.seed(options_.seed ^ 0x9e3779b9u);
   unit_.reset();
   diverged_ = false;
+}
+
+void MujocoPlant::setGripper(std::size_t arm, double opening, double speed) {
+  if (!hasGripper(arm) || !std::isfinite(opening) || !(speed > 0.0)) return;
+  PlantArm& a = arms_[arm];
+  a.gripper_target = std::clamp(0.5 * opening, 0.0, a.gripper_ctrl_max);
+  gripper_speed_[arm] = speed;
+}
+
+double MujocoPlant::gripperOpening(std::size_t arm) const {
+  return hasGripper(arm) ? 2.0 * data_->qpos[arms_[arm].gripper_qpos_adr] : 0.0;
 }
 
 void MujocoPlant::offsetBody(int b, const Eigen::Vector3d& offset) {
@@ -187,6 +203,15 @@ void MujocoPlant::advance(double dt) {
     if (options_.load_friction > 0.0) a.tau_load = a.tau_link.cwiseAbs();
     a.tau_link.setZero();
   }
+  // The gripper's driver moves its position target at its speed (half of it per pad): the pads close on a
+  // part at that speed, then squeeze with the actuator's force limit.
+  for (std::size_t i = 0; i < arms_.size(); ++i) {
+    const PlantArm& a = arms_[i];
+    if (a.gripper_actuator < 0) continue;
+    const double step = 0.5 * gripper_speed_[i] * steps * h;
+    double& c = data_->ctrl[a.gripper_actuator];
+    c += std::clamp(a.gripper_target - c, -step, step);
+  }
   try {
     integratePeriod(steps, h);
   } catch (const SimError& e) {  // a divergence, or a MuJoCo error: this mjData is spoilt until reset()
@@ -209,18 +234,39 @@ void MujocoPlant::applyForce(int body, const Eigen::Vector3d& force, const Eigen
 
 void MujocoPlant::clearForces() { mju_zero(data_->xfrc_applied, 6 * model_->nbody); }
 
+namespace {
+// The force of contact c that geom1 exerts on geom2, world frame [N] (mj_contactForce gives it in the contact
+// frame, whose rows are the normal and the tangents).
+Eigen::Vector3d contactForceWorld(const mjModel* m, const mjData* d, int c) {
+  const mjContact& con = d->contact[c];
+  mjtNum f[6];
+  mj_contactForce(m, d, c, f);
+  Eigen::Vector3d fw = Eigen::Vector3d::Zero();
+  for (int r = 0; r < 3; ++r)
+    fw += f[r] * Eigen::Vector3d(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
+  return fw;
+}
+}  // namespace
+
 Eigen::Vector3d MujocoPlant::contactForceOn(int body) const {
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& con = data_->contact[c];
     const int b1 = model_->geom_bodyid[con.geom1], b2 = model_->geom_bodyid[con.geom2];
     if (b1 != body && b2 != body) continue;
-    mjtNum f[6];
-    mj_contactForce(model_, data_, c, f);
-    // f is in the contact frame (rows of con.frame: normal, tangents); it is the force geom1 exerts on geom2.
-    Eigen::Vector3d fw = Eigen::Vector3d::Zero();
-    for (int r = 0; r < 3; ++r)
-      fw += f[r] * Eigen::Vector3d(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
+    const Eigen::Vector3d fw = contactForceWorld(model_, data_, c);
+    total += (b2 == body) ? fw : Eigen::Vector3d(-fw);
+  }
+  return total;
+}
+
+Eigen::Vector3d MujocoPlant::contactForceBetween(int body, int other) const {
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    const int b1 = model_->geom_bodyid[con.geom1], b2 = model_->geom_bodyid[con.geom2];
+    if (!((b1 == body && b2 == other) || (b1 == other && b2 == body))) continue;
+    const Eigen::Vector3d fw = contactForceWorld(model_, data_, c);
     total += (b2 == body) ? fw : Eigen::Vector3d(-fw);
   }
   return total;

@@ -150,6 +150,17 @@ PlantArm bindArm(mjModel* m, const PlantOptions& o, const ArmDescription& desc, 
       a.spring_damping[j] = m->tendon_damping[t];
     }
   }
+  // The gripper's driver: a position actuator on a slide joint (frank_pick.xml), else none.
+  const std::string gripper = desc.name + "_gripper";
+  const int g = mj_name2id(m, mjOBJ_ACTUATOR, gripper.c_str());
+  if (g >= 0) {
+    const int jid = m->actuator_trnid[2 * g];
+    if (m->actuator_trntype[g] != mjTRN_JOINT || m->jnt_type[jid] != mjJNT_SLIDE || !m->actuator_ctrllimited[g])
+      throw SimError("MJCF actuator '" + gripper + "': expected a ctrl-limited actuator on a slide joint");
+    a.gripper_actuator = g;
+    a.gripper_qpos_adr = m->jnt_qposadr[jid];
+    a.gripper_ctrl_max = m->actuator_ctrlrange[2 * g + 1];
+  }
   a.u = a.tau_f = a.tau_link = a.dq_prev = a.f_lin = a.c_lin = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
   a.u_cmd = a.u_next = a.torque_offset = a.torque_drift = a.anchor = a.q_enc = a.dq_filt = a.tau_load = a.u;
   if (o.elastic_joints) a.rotor_q = a.rotor_dq = a.u;

@@ -150,9 +150,13 @@ void parseTarget(const Ctx& c, const YAML::Node& a, const std::string& key, ArmT
     t.mirror_of = c.text(a["of"], key + ".of");
   } else if (kind == "pin_insertion") {
     t.kind = TargetKind::kPinInsertion;
+  } else if (kind == "pin_pick_insert") {
+    t.kind = TargetKind::kPinPickInsert;
   } else {
-    c.fail(a["target"], key + ".target",
-           "expected hold, joint_waypoints, sine, cartesian_waypoints, mirror or pin_insertion, got '" + kind + "'");
+    c.fail(
+        a["target"], key + ".target",
+        "expected hold, joint_waypoints, sine, cartesian_waypoints, mirror, pin_insertion or pin_pick_insert, got '" +
+            kind + "'");
   }
 }
 
@@ -197,10 +201,42 @@ void parsePin(const Ctx& c, const YAML::Node& p, PinInsertionSpec& s) {
   }
 }
 
+void parsePick(const Ctx& c, const YAML::Node& p, PinPickSpec& s) {
+  c.allowKeys(p, "pin_pick",
+              {"pin_body", "fixture_body", "grasp_depth_mm", "pregrasp_mm", "lift_mm", "above_hole_mm", "retract_mm",
+               "speed", "slow_speed", "open_time", "grip_time", "release_time", "open_mm", "tag_sigma_mm", "tag_seed"});
+  struct Field {
+    const char* key;
+    double PinPickSpec::*value;
+    double lo, hi;
+  };
+  static constexpr Field kFields[] = {
+      {"grasp_depth_mm", &PinPickSpec::grasp_depth_mm, 0.0, 50},
+      {"pregrasp_mm", &PinPickSpec::pregrasp_mm, 0.0, 300},
+      {"lift_mm", &PinPickSpec::lift_mm, 0.0, 300},
+      {"above_hole_mm", &PinPickSpec::above_hole_mm, 0.0, 300},
+      {"retract_mm", &PinPickSpec::retract_mm, 0.0, 300},
+      {"speed", &PinPickSpec::speed, 0.001, 1.0},
+      {"slow_speed", &PinPickSpec::slow_speed, 0.001, 1.0},
+      {"open_time", &PinPickSpec::open_time, 0.0, 60},
+      {"grip_time", &PinPickSpec::grip_time, 0.0, 60},
+      {"release_time", &PinPickSpec::release_time, 0.0, 60},
+      {"open_mm", &PinPickSpec::open_mm, 0.0, 200},
+      {"tag_sigma_mm", &PinPickSpec::tag_sigma_mm, 0.0, 20},
+  };
+  for (const Field& f : kFields) {
+    if (p[f.key]) s.*f.value = c.number(p[f.key], std::string("pin_pick.") + f.key, f.lo, f.hi);
+  }
+  if (p["pin_body"]) s.pin_body = c.text(p["pin_body"], "pin_pick.pin_body");
+  if (p["fixture_body"]) s.fixture_body = c.text(p["fixture_body"], "pin_pick.fixture_body");
+  if (p["tag_seed"]) s.tag_seed = static_cast<std::uint32_t>(c.number(p["tag_seed"], "pin_pick.tag_seed", 0, 4e9));
+}
+
 }  // namespace
 
 const std::vector<std::string>& knownMetrics() {
   static const std::vector<std::string> names = {"success_rate",
+                                                 "grasp_success_rate",
                                                  "insertion_depth_mm",
                                                  "min_insertion_depth_mm",
                                                  "rmse_cm_x",
@@ -262,7 +298,7 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
   c.allowKeys(
       doc, "",
       {"name", "description", "duration", "repetitions", "log_decimation", "controller", "plant", "initial", "arms",
-       "pin_insertion", "disturbances", "obstacle", "schedule", "variants", "metrics", "metric_options"});
+       "pin_insertion", "pin_pick", "disturbances", "obstacle", "schedule", "variants", "metrics", "metric_options"});
   if (!doc["name"]) c.fail(doc, "name", "required");
   s.name = c.text(doc["name"], "name");
   if (doc["description"]) s.description = c.text(doc["description"], "description");
@@ -320,6 +356,12 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
         s.has_pin_insertion = true;
         s.pin.arm = k;
       }
+      if (t.kind == TargetKind::kPinPickInsert) {  // the free pin of models/frank_pick.xml
+        s.has_pin_pick = true;
+        s.pin.arm = k;
+        s.pin.tip_site = "pin_tip";
+        s.pin.pin_body = "pin";
+      }
       if (t.kind == TargetKind::kMirror && (t.mirror_of == k || (t.mirror_of != "left" && t.mirror_of != "right"))) {
         c.fail(kv.second["of"], "arms." + k + ".of", "expected the other arm, got '" + t.mirror_of + "'");
       }
@@ -327,9 +369,13 @@ Scenario loadScenario(const std::string& path, const std::string& root_in) {
     }
   }
   if (doc["pin_insertion"]) {
-    if (!s.has_pin_insertion)
-      c.fail(doc["pin_insertion"], "pin_insertion", "given, but no arm has target: pin_insertion");
+    if (!s.has_pin_insertion && !s.has_pin_pick)
+      c.fail(doc["pin_insertion"], "pin_insertion", "given, but no arm has target: pin_insertion or pin_pick_insert");
     parsePin(c, doc["pin_insertion"], s.pin);
+  }
+  if (doc["pin_pick"]) {
+    if (!s.has_pin_pick) c.fail(doc["pin_pick"], "pin_pick", "given, but no arm has target: pin_pick_insert");
+    parsePick(c, doc["pin_pick"], s.pick);
   }
   if (const YAML::Node n = doc["disturbances"]) {
     if (!n.IsSequence()) c.fail(n, "disturbances", "expected a list, got " + c.describe(n));

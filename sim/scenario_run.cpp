@@ -187,9 +187,57 @@ void ScenarioRun::Impl::buildSources() {
         a.source = std::move(src);
         break;
       }
+      case TargetKind::kPinPickInsert: buildPickSource(i); break;
     }
     if (a.source) a.runtime->setReferenceSource(a.source.get());
   }
+}
+
+// The pin's and the hole's poses as the robot's tags give them: the plant's, plus an error drawn per
+// repetition (PinPickSpec::tag_sigma_mm, per axis). The plant stays as the MJCF has it.
+void ScenarioRun::Impl::buildPickSource(std::size_t i) {
+  const PinInsertionSpec& p = s.pin;
+  const PinPickSpec& k = s.pick;
+  tip_site = plant->siteId(p.tip_site);
+  const int hole_site = plant->siteId(p.hole_site);
+  pin_body = plant->bodyId(k.pin_body);
+  hole_body = plant->bodyId(p.hole_body);
+  fixture_top_z = plant->bodyPosition(plant->bodyId(k.fixture_body)).z();
+  const Eigen::Vector3d pin_frame = plant->bodyPosition(pin_body), hole = plant->sitePosition(hole_site);
+  const double tip_in_pin = (plant->sitePosition(tip_site) - pin_frame).norm();  // the pin's drawing
+  std::mt19937 rng(k.tag_seed + 1000u * static_cast<unsigned>(index));
+  std::normal_distribution<double> tag(0.0, k.tag_sigma_mm * 1e-3);
+  const Eigen::Vector3d pin_err(tag(rng), tag(rng), tag(rng));
+  const Eigen::Vector3d hole_err(tag(rng), tag(rng), tag(rng));
+  real_hole_z = hole.z();
+  std::ostringstream note;
+  note << "run " << index << ": tag errors pin (" << pin_err.x() * 1e3 << ", " << pin_err.y() * 1e3 << ", "
+       << pin_err.z() * 1e3 << ") mm, hole (" << hole_err.x() * 1e3 << ", " << hole_err.y() * 1e3 << ", "
+       << hole_err.z() * 1e3 << ") mm";
+  notes.push_back(note.str());
+  Arm& a = arms[i];
+  auto src = std::make_unique<PinPickInsertSource>(a.setup->model, s.plant.control_period, p, k,
+                                                   a.setup->options.torque_sensor_sign, pin_frame + pin_err,
+                                                   hole + hole_err, tip_in_pin);
+  pick = src.get();
+  pin_arm = static_cast<int>(i);
+  a.source = std::move(src);
+}
+
+// The pick's gripper command to the gripper's driver, its declared contact, and the outcome from the plant's
+// truth (whether the lift took the pin out of the fixture, the depth when the gripper opened).
+void ScenarioRun::Impl::drivePick() {
+  const auto ai = static_cast<std::size_t>(pin_arm);
+  plant->setGripper(ai, pick->gripperCommand());
+  const bool expect = pick->contactExpected();
+  if (s.pin.contact_scale > 0.0 && expect != pin_contact_declared) {
+    arms[ai].controller->setContactScale(expect ? s.pin.contact_scale : 1.0);
+    pin_contact_declared = expect;
+  }
+  const double tip_z = plant->sitePosition(tip_site).z();
+  if (grasped < 0 && pick->phase() == PinPickInsertSource::kCarry) grasped = tip_z > fixture_top_z + 0.005 ? 1 : 0;
+  if (depth_at_release < 0.0 && pick->phase() >= PinPickInsertSource::kRelease)
+    depth_at_release = std::max(0.0, real_hole_z - tip_z);
 }
 
 // Every event's gain set built now; the ones due at the start go out before the first cycle.
@@ -316,6 +364,7 @@ void ScenarioRun::Impl::record(const ControlLoop& l) {
     arms[static_cast<std::size_t>(pin_arm)].controller->setContactScale(s.pin.contact_scale);
     pin_contact_declared = true;
   }
+  if (pick != nullptr) drivePick();
   if (!options.record) {
     hook_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
     return;
@@ -353,6 +402,13 @@ void ScenarioRun::Impl::record(const ControlLoop& l) {
     rec.phase = pin->phase();
     rec.fz_est = pin->forceEstimateZ();
     rec.contact = plant->contactForceOn(pin_body);
+    rec.tip_depth = real_hole_z - plant->sitePosition(tip_site).z();
+    max_depth = std::max(max_depth, rec.tip_depth);
+    max_force = std::max(max_force, rec.contact.norm());
+  } else if (pick != nullptr) {
+    rec.phase = pick->phase();
+    rec.fz_est = pick->forceEstimateZ();
+    rec.contact = plant->contactForceBetween(pin_body, hole_body);
     rec.tip_depth = real_hole_z - plant->sitePosition(tip_site).z();
     max_depth = std::max(max_depth, rec.tip_depth);
     max_force = std::max(max_force, rec.contact.norm());

@@ -16,6 +16,7 @@
 #include "compliant/runtime/control_loop.hpp"
 #include "compliant/setup/controller_setup.hpp"
 #include "compliant/sim/mujoco_plant.hpp"
+#include "compliant/sim/pin_pick_insert_source.hpp"
 #include "compliant/sim/scenario_run.hpp"
 #include "compliant/sim/scenario_targets.hpp"
 
@@ -34,9 +35,10 @@ struct ArmRecord {
 // allocates when a sample is added).
 struct Sample {
   double t = 0.0;  // [s]
-  int phase = -1;  // PinInsertionSource::Phase, −1 without one
+  int phase = -1;  // PinInsertionSource::Phase (PinPickInsertSource::Phase), −1 without one
   ArmRecord arm[2];
-  Eigen::Vector3d contact = Eigen::Vector3d::Zero();     // contact force on the pin (MuJoCo), world [N]
+  // contact force on the pin (MuJoCo), world [N]: all of it; with the pick, the hole block's only
+  Eigen::Vector3d contact = Eigen::Vector3d::Zero();
   double fz_est = 0.0;                                   // from joint torques through Jᵀ, world z [N]
   Eigen::Vector3d dist_point = Eigen::Vector3d::Zero();  // first disturbance's application point, world [m]
   Eigen::Vector3d applied = Eigen::Vector3d::Zero();     // force applied by the disturbances, world [N]
@@ -104,10 +106,17 @@ struct ScenarioRun::Impl {
   // Pin insertion: the source (owned by its arm) and the plant's truth for the metrics.
   PinInsertionSource* pin = nullptr;
   int pin_arm = -1, tip_site = -1, pin_body = -1;
-  double real_hole_z = 0.0;                 // world [m]
-  bool pin_contact_declared = false;        // pin_insertion.contact_scale applied
-  int obstacle_body = -1;                   // MuJoCo body of scenario.obstacle, −1 without one
-  bool obstacle_in = false;                 // moved to its MJCF place
+  double real_hole_z = 0.0;           // world [m]
+  bool pin_contact_declared = false;  // pin_insertion.contact_scale applied
+  // Pick and insert (target pin_pick_insert): the source (owned by its arm) and the plant's truth; it shares
+  // pin_arm, tip_site, pin_body, real_hole_z, max_depth and max_force with the pin insertion.
+  PinPickInsertSource* pick = nullptr;
+  int hole_body = -1;
+  double fixture_top_z = 0.0;      // world [m]
+  int grasped = -1;                // when the lift ended: 1 the pin came out of the fixture, 0 not; −1 not yet
+  double depth_at_release = -1.0;  // the tip below the real hole top when the gripper opened [m]; < 0 not yet
+  int obstacle_body = -1;          // MuJoCo body of scenario.obstacle, −1 without one
+  bool obstacle_in = false;        // moved to its MJCF place
   double max_depth = 0.0, max_force = 0.0;  // [m], [N]
   // The first disturbance's static response predicted by the controller's linearised spring [m]; < 0: none.
   double expected_tool = -1.0, expected_point = -1.0;
@@ -123,6 +132,8 @@ struct ScenarioRun::Impl {
   GainSet forObserverMode(GainSet g) const;  // kPd: without the observer's integral
   void buildArms();
   void buildSources();
+  void buildPickSource(std::size_t arm);  // target pin_pick_insert
+  void drivePick();                       // the cycle hook's part for it
   void buildSchedule();
   void predictStaticResponse();
   void sendDue(double t);

@@ -12,7 +12,7 @@ namespace compliant {
 
 namespace {
 
-constexpr MetricFamily kFamilies[] = {&trackingMetrics, &pinInsertionMetrics, &pushMetrics,
+constexpr MetricFamily kFamilies[] = {&trackingMetrics, &pinInsertionMetrics, &pinPickMetrics, &pushMetrics,
                                       &blendingMetrics, &collisionMetrics,    &holdMetrics};
 constexpr std::size_t kCyclesPerProgress = 200;
 

@@ -1,6 +1,5 @@
 #include "compliant/sim/scenario_targets.hpp"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -209,16 +208,10 @@ PinInsertionSource::PinInsertionSource(const RobotModel& model, double period, c
     : tracker_(model, period, WorldPoseTracker::defaultOptions()),
       kin_(model),
       spec_(spec),
-      sensor_sign_(torque_sensor_sign),
+      force_(model.dof(), torque_sensor_sign, spec.force_filter_hz),
+      search_(spec),
       est_hole_(estimated_hole_top),
-      tip_in_tool_(tip_in_tool),
-      w_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.dof()))) {}
-
-void PinInsertionSource::enter(Phase p, double t) {
-  phase_ = p;
-  phase_t0_ = t;
-  from_ = tip_des_;
-}
+      tip_in_tool_(tip_in_tool) {}
 
 void PinInsertionSource::begin(double t, const JointState&, const DesiredJointState& current) {
   t0_ = t_prev_ = t;
@@ -226,11 +219,11 @@ void PinInsertionSource::begin(double t, const JointState&, const DesiredJointSt
   kin_.compute(current.q, KinematicsData::kPose);
   tool0_ = tracker_.base() * kin_.tipPose();
   start_tip_ = tool0_ * tip_in_tool_;
-  tip_des_ = from_ = start_tip_;
+  tip_des_ = start_tip_;
   phase_ = kApproach;
   phase_t0_ = t;
-  z_contact_ = f_filt_ = f_tare_ = 0.0;
-  searched_ = false;
+  force_.reset();
+  search_.reset();
 }
 
 void PinInsertionSource::reference(double t_loop, const JointState& measured, DesiredJointState& out) {
@@ -241,85 +234,33 @@ void PinInsertionSource::reference(double t_loop, const JointState& measured, De
   kin_.compute(measured.q, KinematicsData::kAll);
   const Eigen::Isometry3d tool = tracker_.base() * kin_.tipPose();
   const Eigen::Vector3d tip = tool * tip_in_tool_;
-  {
-    const Jacobian& J = kin_.jacobian();
-    w_ = kin_.gravityTorque() - sensor_sign_ * measured.tau_J;
-    A_.noalias() = J * J.transpose();
-    A_.diagonal().array() += 1e-4;
-    w6_.noalias() = J * w_;
-    const Eigen::Matrix<double, 6, 1> F = A_.ldlt().solve(w6_);
-    const double fz = (tracker_.base().linear() * F.head<3>()).z();
-    const double alpha = dt / (dt + 1.0 / (2.0 * M_PI * spec_.force_filter_hz));
-    f_filt_ += alpha * (fz - f_filt_);
-  }
+  force_.update(kin_, tracker_.base().linear(), measured.tau_J, dt);
 
   const PinInsertionSpec& p = spec_;
   const Eigen::Vector3d hover = est_hole_ + Eigen::Vector3d(0, 0, p.hover_mm * 1e-3);
-  const double elapsed = t - phase_t0_;
-  const double v = p.descend_speed_mm_s * 1e-3;
   switch (phase_) {
     case kApproach: {
       double s, ds, dds;
       minimumJerk(t / p.approach_time, s, ds, dds);
       tip_des_ = start_tip_ + s * (hover - start_tip_);
-      if (t >= p.approach_time) enter(kSettle, t);
+      if (t >= p.approach_time) {
+        phase_ = kSettle;
+        phase_t0_ = t;
+      }
       break;
     }
     case kSettle:
       tip_des_ = hover;
-      if (elapsed >= p.settle_time) {
-        f_tare_ = f_filt_;
-        enter(kDescend, t);
+      if (t - phase_t0_ >= p.settle_time) {
+        force_.tare();
+        search_.start(est_hole_, tip_des_, t);
+        phase_ = kDescend;
       }
       break;
-    case kDescend:
-      tip_des_.z() -= v * dt;
-      if (std::abs(f_filt_ - f_tare_) > p.force_threshold_n) {
-        z_contact_ = tip.z();
-        enter(kSearch, t);
-        tip_des_.z() = z_contact_ - p.press_mm * 1e-3;
-        from_ = tip_des_;
-      } else if (tip.z() < est_hole_.z() - p.success_depth_mm * 1e-3) {
-        z_contact_ = est_hole_.z();  // slid in along the chamfer without reaching the threshold
-        enter(kInsert, t);
-      }
+    default:
+      search_.update(t, dt, tip, force_.z(), tip_des_);
+      phase_ = static_cast<Phase>(kDescend + search_.step());
       break;
-    case kSearch: {
-      if (tip.z() < z_contact_ - p.entry_drop_mm * 1e-3) {
-        tip_des_.x() = tip.x();
-        tip_des_.y() = tip.y();
-        enter(kInsert, t);
-        break;
-      }
-      if (elapsed < 0.3) break;  // let the press force settle before judging
-      searched_ = true;
-      const double ts = elapsed - 0.3;
-      // After the last step the reference dwells there for kSearchDwell: the tip lags its reference (the task
-      // spring against friction) and may reach the hole, and drop in, only then.
-      constexpr double kSearchDwell = 0.5;  // [s]
-      const int k = std::min(static_cast<int>(ts / p.spiral_step_time), p.spiral_steps - 1);
-      if (ts >= p.spiral_steps * p.spiral_step_time + kSearchDwell) {
-        enter(kFailed, t);
-        break;
-      }
-      auto point = [&](int i) {
-        const double th = i * p.spiral_step_deg * M_PI / 180.0;
-        const double r = p.spiral_r0_mm * 1e-3 * std::exp(p.spiral_growth * th);
-        return Eigen::Vector2d(est_hole_.x() + r * std::cos(th), est_hole_.y() + r * std::sin(th));
-      };
-      const double frac = std::min(1.0, (ts - k * p.spiral_step_time) / p.spiral_step_time);
-      const Eigen::Vector2d a0 = (k == 0) ? Eigen::Vector2d(from_.x(), from_.y()) : point(k - 1);
-      const Eigen::Vector2d xy = a0 + frac * (point(k) - a0);
-      tip_des_.x() = xy.x();
-      tip_des_.y() = xy.y();
-      break;
-    }
-    case kInsert:
-      tip_des_.z() = std::max(tip_des_.z() - v * dt, z_contact_ - p.insert_depth_mm * 1e-3);
-      if (tip_des_.z() <= z_contact_ - p.insert_depth_mm * 1e-3 + 1e-9) enter(kHoldIn, t);
-      break;
-    case kHoldIn:
-    case kFailed: break;
   }
   goal_.linear() = tool0_.linear();
   goal_.translation() = tip_des_ - goal_.linear() * tip_in_tool_;

@@ -22,7 +22,7 @@ constexpr double kSlipRad = 0.5e-3;    // [rad] within one window
 
 void holdMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes&) {
   const Scenario& s = run.s;
-  if (!s.disturbances.empty() || s.has_obstacle || s.has_pin_insertion || !s.schedule.empty()) return;
+  if (!s.disturbances.empty() || s.has_obstacle || s.has_pin_insertion || s.has_pin_pick || !s.schedule.empty()) return;
   const double t_hold = std::max(s.settle_time, kMinHoldStart);
   if (run.samples.empty() || run.samples.back().t < t_hold + kWindow) return;
   for (std::size_t i = 0; i < run.recordedArms(); ++i) {

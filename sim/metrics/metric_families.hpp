@@ -4,6 +4,8 @@
 //                      (mean), and the derived observer_rmse_ratio_<pd|pid>
 //   pin_insertion.cpp  success_rate, insertion_depth_mm (mean), min_insertion_depth_mm (min),
 //                      rmse_cm_<x|y|z> (pooled RMS in the window), max_contact_force_n (max), searches (sum)
+//   pin_pick.cpp       the same names for target pin_pick_insert (success judged when the gripper opens, the
+//                      force the hole block's only, the window from the lift-off) and grasp_success_rate (mean)
 //   pushes.cpp         peaks and return errors of the first disturbance (max), the predicted spring
 //                      responses and a mirroring arm's follow error (mean)
 //   blending.cpp       torque steps and tool-error jumps around schedule events (max), rate_limited_cycles
@@ -31,6 +33,7 @@ using MetricFamily = void (*)(const ScenarioRun::Impl& run, MetricSet& out, Note
 
 void trackingMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void pinInsertionMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
+void pinPickMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void pushMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void blendingMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void vibrationMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);

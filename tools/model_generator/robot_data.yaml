@@ -299,10 +299,10 @@ pick:
     solref: [0.004, 1]
     solimp: [0.99, 0.999, 0.0005, 0.5, 2]
   fixture:
-    source: "chosen: a 40 x 40 x 40 mm block on the table, 140 mm from the hole towards Frank (within easy reach of
-      the right arm), with a 12 mm square through-bore: the 8 mm shaft hangs in it with 2 mm play per side, the
+    source: "chosen: a 40 x 40 x 40 mm block on the table, 140 mm from the hole away from Frank (towards Frank the
+      right elbow, joint 4, reaches its 2.57 rad limit before the pre-grasp), with a 12 mm square through-bore: the 8 mm shaft hangs in it with 2 mm play per side, the
       head rests on the top face, the tip 9.8 mm above the table"
-    xy: [0.18, -0.42]
+    xy: [0.46, -0.42]
     half_height: 0.02
     block_half: 0.02
     bore_half: 0.006

@@ -88,6 +88,11 @@ struct PlantArm {
   Eigen::VectorXd q_enc, dq_filt;           // encoder reading at the last period's end [rad], filtered q̇ [rad/s]
   Eigen::VectorXd tau_load;                 // |τ_link| of the last period, for the load-dependent friction [N·m]
   Eigen::VectorXd rotor_q, rotor_dq;        // elastic_joints: rotor angle [rad] and velocity [rad/s] (n)
+  // The arm's gripper, when the MJCF has a position actuator `<arm>_gripper` on a slide joint whose coordinate
+  // is half the opening between the pads (models/frank_pick.xml); −1 / unused without one.
+  int gripper_actuator = -1, gripper_qpos_adr = -1;
+  double gripper_ctrl_max = 0.0;  // half of the full stroke [m]
+  double gripper_target = 0.0;    // half opening the driver moves towards [m]
 };
 
 struct MujocoMessages;  // sim/mujoco_messages.hpp
@@ -124,6 +129,14 @@ class MujocoPlant final : public HardwareInterface {
   int siteId(const std::string& name) const;  // throws SimError
 
   // ---- Real-time safe ----
+  // The gripper of arm `arm` (the 2F-85's own driver, not the torque loop): it moves the pads towards an
+  // opening of `opening` [m] (clamped to the stroke) at `speed` [m/s] of opening, through the MJCF's position
+  // actuator `<arm>_gripper`, whose force limit is the grip force. No effect on an arm without one.
+  void setGripper(std::size_t arm, double opening, double speed = kGripperSpeed);
+  bool hasGripper(std::size_t arm) const { return arm < arms_.size() && arms_[arm].gripper_actuator >= 0; }
+  double gripperOpening(std::size_t arm) const;  // measured distance between the pads [m]; 0 without a gripper
+  // The 2F-85's closing speed at the driver's middle setting (20-150 mm/s) [m/s].
+  static constexpr double kGripperSpeed = 0.1;
   bool read(std::vector<JointState>& states) override;
   bool write(const std::vector<Eigen::VectorXd>& torques) override;
   double time() const override { return data_->time; }
@@ -134,6 +147,8 @@ class MujocoPlant final : public HardwareInterface {
   void clearForces();
   // Sum of the contact forces that other geoms exert on the geoms of `body` (world frame) [N].
   Eigen::Vector3d contactForceOn(int body) const;
+  // Sum of the contact forces that the geoms of body `other` exert on the geoms of `body` (world frame) [N].
+  Eigen::Vector3d contactForceBetween(int body, int other) const;
   Eigen::Vector3d sitePosition(int site) const;
   Eigen::Vector3d bodyPosition(int body) const;
   Eigen::Matrix3d siteRotation(int site) const;
@@ -186,6 +201,7 @@ class MujocoPlant final : public HardwareInterface {
   double nominal_timestep_ = 0.001;  // [s] control_period / substeps
   double last_period_ = 0.0;         // [s]
   std::uint64_t lost_cycles_ = 0;
+  std::vector<double> gripper_speed_;         // per arm, the opening speed of the last setGripper [m/s]
   bool sensors_sampled_ = false;              // encoder / filter state valid (after reset)
   std::unique_ptr<MujocoMessages> messages_;  // MuJoCo's warnings to this plant
   bool diverged_ = false;                     // since the last reset(): advance() throws, read() refuses

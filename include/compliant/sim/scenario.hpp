@@ -17,6 +17,8 @@
 //   arms: {<arm>: {target: hold | joint_waypoints | sine | cartesian_waypoints | mirror | pin_insertion, ...}}
 //         (cartesian_waypoints: waypoints [{t, offset}], max_speed [m/s], default 0.25)
 //   pin_insertion: {...}            (the routine's parameters, see PinInsertionSpec)
+//   pin_pick: {...}                 (target pin_pick_insert: the pick and the planner, see PinPickSpec; its
+//                                    insertion from the hover on takes pin_insertion's keys)
 //   disturbances: [{body, force: [3], offset: [3] (body frame), start, end}]
 //   schedule: [{t, arm: left|right|both, profile | blend, ramp, label, contact_scale}]
 //             contact_scale: k > 0 or inf — CompliantController::setContactScale(k) from that cycle on, in
@@ -47,7 +49,7 @@ class ScenarioError : public ConfigError {
   using ConfigError::ConfigError;
 };
 
-enum class TargetKind { kHold, kJointWaypoints, kSine, kCartesianWaypoints, kMirror, kPinInsertion };
+enum class TargetKind { kHold, kJointWaypoints, kSine, kCartesianWaypoints, kMirror, kPinInsertion, kPinPickInsert };
 enum class ObserverMode { kDefault, kOff, kPd, kPid };
 
 struct JointWaypoint {
@@ -104,6 +106,27 @@ struct PinInsertionSpec {
   // intentional contact); ≤ 0: the detector keeps its scale.
   double contact_scale = -1.0;
   std::uint32_t hole_seed = 7;
+};
+
+// The pick of target pin_pick_insert (PinPickInsertSource): the pin stands in its fixture, the planner knows
+// its pose and the hole's from tags (with an error), moves the tool like a motion planner (minimum-jerk
+// segments, peak speeds below), opens and closes the gripper through its driver.
+struct PinPickSpec {
+  std::string pin_body = "pin";  // free body; its frame is the head's top face, z along the pin
+  std::string fixture_body = "pin_fixture";
+  double grasp_depth_mm = 10.0;  // the head's top face this far below the tool frame in the grasp
+  double pregrasp_mm = 60.0;     // pre-grasp this far above the grasp
+  double lift_mm = 60.0;         // straight up out of the fixture (the shaft hangs 30 mm in it)
+  double above_hole_mm = 40.0;   // the carry ends this far above the hover point
+  double retract_mm = 60.0;      // straight up after the release
+  double speed = 0.15;           // [m/s] peak tool speed of the free-space moves (approach, carry)
+  double slow_speed = 0.03;      // [m/s] peak tool speed near the parts (to the grasp, lift, to the hover)
+  double open_time = 0.5;        // [s] gripper opening before the approach
+  double grip_time = 1.0;        // [s] from the close command to the lift (the pads close and squeeze)
+  double release_time = 1.0;     // [s] from the open command to the retract
+  double open_mm = 85.0;         // gripper opening commanded to open (the 2F-85's full stroke)
+  double tag_sigma_mm = 1.0;     // tag position error, per axis, of the pin's and the hole's estimate
+  std::uint32_t tag_seed = 11;
 };
 
 struct DisturbanceSpec {
@@ -185,6 +208,8 @@ struct Scenario {
   std::map<std::string, ArmTargetSpec> targets;    // per arm; missing = hold
   bool has_pin_insertion = false;
   PinInsertionSpec pin;
+  bool has_pin_pick = false;  // target pin_pick_insert: `pin` holds its insertion, `pick` the rest
+  PinPickSpec pick;
   std::vector<DisturbanceSpec> disturbances;
   bool has_obstacle = false;
   ObstacleSpec obstacle;
@@ -193,7 +218,7 @@ struct Scenario {
   std::vector<std::string> metrics;
 
   double return_delay = 2.0;         // [s] after a disturbance ends, for return errors
-  double rmse_window_start = 0.0;    // [s] into each run
+  double rmse_window_start = 0.0;    // [s] into each run (pin_pick_insert: after the lift-off)
   double rmse_window_length = 24.0;  // [s]
   double settle_time = 0.0;          // [s] ignored at the start of each run for RMSE metrics
 };

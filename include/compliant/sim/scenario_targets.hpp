@@ -24,6 +24,7 @@
 #include "compliant/model/kinematics.hpp"
 #include "compliant/runtime/arm_runtime.hpp"
 #include "compliant/runtime/latest_value.hpp"
+#include "compliant/sim/hole_search.hpp"
 #include "compliant/sim/scenario.hpp"
 #include "compliant/trajectory/cartesian_frontend.hpp"
 
@@ -118,8 +119,7 @@ class MirrorSource final : public ReferenceSource {
 
 // The pin-insertion routine of Mitchell et al. 2025 (RAMP), as the robot runs it: it knows its pin (tip
 // in the tool frame), believes the hole is at `estimated_hole_top` (world), and senses only q and the
-// joint torques. Contact force, as the paper estimates it (quasi-static, world-aligned, low-passed):
-//     Jᵀ F_ext = g(q) − τ_link  →  F̂ = (J Jᵀ + λ²I)⁻¹ J (g − τ_link)
+// joint torques (ContactForceEstimate); from the hover point on it runs HoleSearch (hole_search.hpp).
 class PinInsertionSource final : public ReferenceSource {
  public:
   enum Phase : int { kApproach = 0, kSettle, kDescend, kSearch, kInsert, kHoldIn, kFailed };
@@ -132,32 +132,24 @@ class PinInsertionSource final : public ReferenceSource {
 
   // Inspection (loop thread, e.g. the recorder in the cycle hook).
   Phase phase() const { return phase_; }
-  double forceEstimateZ() const { return f_filt_ - f_tare_; }  // F̂z, world, low-passed, tared at the hover [N]
-  bool searched() const { return searched_; }
-  double contactHeight() const { return z_contact_; }  // tip z at contact, world [m]
+  double forceEstimateZ() const { return force_.z(); }  // F̂z, world, low-passed, tared at the hover [N]
+  bool searched() const { return search_.searched(); }
+  double contactHeight() const { return search_.contactHeight(); }  // tip z at contact, world [m]
   const Eigen::Vector3d& tipDesired() const { return tip_des_; }
 
  private:
-  void enter(Phase p, double t);
-
   WorldPoseTracker tracker_;
   KinematicsData kin_;
   PinInsertionSpec spec_;
-  double sensor_sign_;
+  // F̂z, tared at the end of the hover in free air (torque-sensor offsets and the gravity-model error make
+  // it read up to ~4 N with nothing touching on the realistic plant).
+  ContactForceEstimate force_;
+  HoleSearch search_;
   Eigen::Vector3d est_hole_, tip_in_tool_;
   Eigen::Isometry3d tool0_ = Eigen::Isometry3d::Identity(), goal_ = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d start_tip_ = Eigen::Vector3d::Zero(), tip_des_ = Eigen::Vector3d::Zero(),
-                  from_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d start_tip_ = Eigen::Vector3d::Zero(), tip_des_ = Eigen::Vector3d::Zero();
   Phase phase_ = kApproach;
-  double t0_ = 0.0, t_prev_ = 0.0, phase_t0_ = 0.0, z_contact_ = 0.0, f_filt_ = 0.0;
-  // F̂z at the end of the hover, in free air, subtracted before the contact threshold, as a robot program
-  // zeroes its force estimate before contact: torque-sensor offsets and the gravity-model error make the
-  // estimate read up to ~4 N with nothing touching on the realistic plant [N].
-  double f_tare_ = 0.0;
-  bool searched_ = false;
-  Eigen::Matrix<double, 6, 6> A_ = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> w6_ = Eigen::Matrix<double, 6, 1>::Zero();
-  Eigen::VectorXd w_;
+  double t0_ = 0.0, t_prev_ = 0.0, phase_t0_ = 0.0;
 };
 
 // A tool pose target from outside the loop (a learned policy, a teleoperation thread, the Python binding):
