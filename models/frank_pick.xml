@@ -27,11 +27,11 @@
     nothing near; the pairs cost a bounding-sphere test each. Arm links and the platform never collide.
     (contype/conaffinity bits give the same set should someone switch collision to "all".)
   - Grippers: the left one rigid as in frank.xml. The right one's two fingers (finger + pad box each,
-    bodies right_finger_a / _b) slide along the gripper's y axis (right_finger_<a|b>_slide = the pad face's
-    distance from the axis, 0 .. 0.0425 m: the 85 mm stroke), coupled by an equality (the 2F-85's
-    linkage) and driven by one position actuator right_gripper (ctrl = half opening [m], kp 20000 N/m,
-    force limit 2 x 60 N: the coupling shares it between the pads, so each squeezes with up to
-    60 N), as the gripper's own driver drives it; the torque controller does not see them.
+    bodies right_finger_a / _b, 0.0612 kg each, taken from the gripper's base) slide along the
+    gripper's y axis (right_finger_<a|b>_slide = the pad face's distance from the axis, 0 .. 0.0425 m:
+    the 85 mm stroke), each driven by a position actuator right_gripper_<a|b> (ctrl = half opening [m], kp
+    20000 N/m, force limit 60 N: the grip force), as the gripper's own driver drives them; the
+    torque controller does not see them.
   - The pin is a free body (solid steel, 0.1700 kg) standing in pin_fixture on the table: its head on
     the fixture's top face, its shaft in a 12 mm square through-bore. Pads on the head: class grip.
   - Pin: head box 29 x 29 x 24 mm, shaft r 4.0 mm, 30.2 mm long below the head including a 3 mm
@@ -161,17 +161,17 @@
                               <body name="right_end_effector_link" pos="0 0 -0.061525" quat="6.123233995736766e-17 1 0 0">
                                 <body name="right_robotiq_2f85" pos="0 0 0" quat="0.7073882691671998 0 0 0.706825181105366">
                                   <!-- right_gripper_base_joint: rigid Robotiq 2F-85 (no finger joints); inertial ~ menagerie 2f85 base, see README -->
-                                  <inertial pos="0 -2.70394e-05 0.0354675" mass="0.9" fullinertia="0.000260285 0.000225381 0.000152708 0 0 0"/>
+                                  <inertial pos="0 -2.70394e-05 0.0354675" mass="0.7776" fullinertia="0.00022488624 0.000194729184 0.000131939712 0 0 0"/>
                                   <geom name="right_robotiq_2f85_housing" class="gripper" type="box" size="0.0325 0.0425 0.0325" pos="0 0 0.0325" material="gripper"/>
                                   <body name="right_finger_a">
-                                    <joint name="right_finger_a_slide" type="slide" axis="0 1 0" limited="true" range="0 0.0425" damping="60"/>
-                                    <inertial pos="0 0.003175 0.13032" mass="0.02" diaginertia="1e-06 1e-06 1e-06"/>
+                                    <joint name="right_finger_a_slide" type="slide" axis="0 1 0" limited="true" range="0 0.0425" damping="70"/>
+                                    <inertial pos="0 0.003175 0.13032" mass="0.0612" diaginertia="1e-05 1e-05 1e-05"/>
                                     <geom name="right_robotiq_2f85_finger_a" class="gripper" type="box" size="0.011 0.006 0.0233" pos="0 0.0115 0.0883" material="gripper"/>
                                     <geom name="right_robotiq_2f85_pad_a" class="grip" type="box" size="0.011 0.003175 0.01875" pos="0 0.003175 0.13032" material="gripper"/>
                                   </body>
                                   <body name="right_finger_b">
-                                    <joint name="right_finger_b_slide" type="slide" axis="0 -1 0" limited="true" range="0 0.0425" damping="60"/>
-                                    <inertial pos="0 -0.003175 0.13032" mass="0.02" diaginertia="1e-06 1e-06 1e-06"/>
+                                    <joint name="right_finger_b_slide" type="slide" axis="0 -1 0" limited="true" range="0 0.0425" damping="70"/>
+                                    <inertial pos="0 -0.003175 0.13032" mass="0.0612" diaginertia="1e-05 1e-05 1e-05"/>
                                     <geom name="right_robotiq_2f85_finger_b" class="gripper" type="box" size="0.011 0.006 0.0233" pos="0 -0.0115 0.0883" material="gripper"/>
                                     <geom name="right_robotiq_2f85_pad_b" class="grip" type="box" size="0.011 0.003175 0.01875" pos="0 -0.003175 0.13032" material="gripper"/>
                                   </body>
@@ -529,11 +529,6 @@
     <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="pin_fixture_3"/>
   </contact>
 
-  <equality>
-    <!-- the 2F-85's linkage: both fingers at the same opening -->
-    <joint name="right_fingers_coupled" joint1="right_finger_b_slide" joint2="right_finger_a_slide" polycoef="0 1 0 0 0"/>
-  </equality>
-
   <actuator>
     <motor name="right_joint_1_motor" joint="right_joint_1" gear="1" ctrllimited="false"/>
     <motor name="right_joint_2_motor" joint="right_joint_2" gear="1" ctrllimited="false"/>
@@ -549,11 +544,12 @@
     <motor name="left_joint_5_motor" joint="left_joint_5" gear="1" ctrllimited="false"/>
     <motor name="left_joint_6_motor" joint="left_joint_6" gear="1" ctrllimited="false"/>
     <motor name="left_joint_7_motor" joint="left_joint_7" gear="1" ctrllimited="false"/>
-    <position name="right_gripper" joint="right_finger_a_slide" kp="20000" ctrllimited="true" ctrlrange="0 0.0425" forcelimited="true" forcerange="-120 120"/>
+    <position name="right_gripper_a" joint="right_finger_a_slide" kp="20000" ctrllimited="true" ctrlrange="0 0.0425" forcelimited="true" forcerange="-60 60"/>
+    <position name="right_gripper_b" joint="right_finger_b_slide" kp="20000" ctrllimited="true" ctrlrange="0 0.0425" forcelimited="true" forcerange="-60 60"/>
   </actuator>
 
   <keyframe>
     <!-- qpos order: right_joint_1 right_joint_2 right_joint_3 right_joint_4 right_joint_5 right_joint_6 right_joint_7 right_finger_a_slide right_finger_b_slide left_joint_1 left_joint_2 left_joint_3 left_joint_4 left_joint_5 left_joint_6 left_joint_7 pin_free -->
-    <key name="home" qpos="0.413333209829 0.443520222685 -0.312126630758 2.190361497621 -1.39212472973 -1.618758036965 -0.245899045469 0.0425 0.0425 -0.52263254476 0.440843299793 0.262508625714 2.208379738615 1.26915640988 -1.527933342105 0.270348858754 0.46 -0.42 0.564 0 0.923879532511 0.382683432365 0" ctrl="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0.0425"/>
+    <key name="home" qpos="0.413333209829 0.443520222685 -0.312126630758 2.190361497621 -1.39212472973 -1.618758036965 -0.245899045469 0.0425 0.0425 -0.52263254476 0.440843299793 0.262508625714 2.208379738615 1.26915640988 -1.527933342105 0.270348858754 0.46 -0.42 0.564 0 0.923879532511 0.382683432365 0" ctrl="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0.0425 0.0425"/>
   </keyframe>
 </mujoco>

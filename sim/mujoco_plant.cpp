@@ -122,7 +122,7 @@ void MujocoPlant::reset(const std::string& key, const std::vector<Eigen::VectorX
     for (int act : a.actuator_id) data_->ctrl[act] = 0.0;  // the motor drives the rotor, never the link
   }
   for (auto& a : arms_) {  // the gripper's driver holds the opening it starts at (the keyframe's ctrl)
-    if (a.gripper_actuator >= 0) a.gripper_target = data_->ctrl[a.gripper_actuator];
+    if (!a.gripper_actuators.empty()) a.gripper_target = data_->ctrl[a.gripper_actuators.front()];
   }
   gripper_speed_.assign(arms_.size(), kGripperSpeed);
   for (auto& a : arms_) {
@@ -152,7 +152,10 @@ void MujocoPlant::setGripper(std::size_t arm, double opening, double speed) {
 }
 
 double MujocoPlant::gripperOpening(std::size_t arm) const {
-  return hasGripper(arm) ? 2.0 * data_->qpos[arms_[arm].gripper_qpos_adr] : 0.0;
+  double opening = 0.0;  // each slide is one pad's distance from the axis
+  if (hasGripper(arm))
+    for (int adr : arms_[arm].gripper_qpos_adr) opening += data_->qpos[adr];
+  return opening;
 }
 
 void MujocoPlant::offsetBody(int b, const Eigen::Vector3d& offset) {
@@ -207,10 +210,11 @@ void MujocoPlant::advance(double dt) {
   // part at that speed, then squeeze with the actuator's force limit.
   for (std::size_t i = 0; i < arms_.size(); ++i) {
     const PlantArm& a = arms_[i];
-    if (a.gripper_actuator < 0) continue;
     const double step = 0.5 * gripper_speed_[i] * steps * h;
-    double& c = data_->ctrl[a.gripper_actuator];
-    c += std::clamp(a.gripper_target - c, -step, step);
+    for (int act : a.gripper_actuators) {
+      double& c = data_->ctrl[act];
+      c += std::clamp(a.gripper_target - c, -step, step);
+    }
   }
   try {
     integratePeriod(steps, h);

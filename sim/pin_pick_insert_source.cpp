@@ -60,7 +60,8 @@ void PinPickInsertSource::reference(double t_loop, const JointState& measured, D
   t_prev_ = t_loop;
   const double t = t_loop - t0_;
   kin_.compute(measured.q, KinematicsData::kAll);
-  const Eigen::Vector3d tip = (tracker_.base() * kin_.tipPose()) * tip_in_tool_;  // believed: FK and the grasp
+  tip_ = (tracker_.base() * kin_.tipPose()) * tip_in_tool_;  // believed: FK and the grasp
+  const Eigen::Vector3d& tip = tip_;
   force_.update(kin_, tracker_.base().linear(), measured.tau_J, dt);
 
   const PinPickSpec& k = pick_;

@@ -150,15 +150,16 @@ PlantArm bindArm(mjModel* m, const PlantOptions& o, const ArmDescription& desc, 
       a.spring_damping[j] = m->tendon_damping[t];
     }
   }
-  // The gripper's driver: a position actuator on a slide joint (frank_pick.xml), else none.
+  // The gripper's driver: position actuators `<arm>_gripper…` on the fingers' slide joints (frank_pick.xml).
   const std::string gripper = desc.name + "_gripper";
-  const int g = mj_name2id(m, mjOBJ_ACTUATOR, gripper.c_str());
-  if (g >= 0) {
+  for (int g = 0; g < m->nu; ++g) {
+    const char* name = mj_id2name(m, mjOBJ_ACTUATOR, g);
+    if (name == nullptr || std::string(name).rfind(gripper, 0) != 0) continue;
     const int jid = m->actuator_trnid[2 * g];
     if (m->actuator_trntype[g] != mjTRN_JOINT || m->jnt_type[jid] != mjJNT_SLIDE || !m->actuator_ctrllimited[g])
-      throw SimError("MJCF actuator '" + gripper + "': expected a ctrl-limited actuator on a slide joint");
-    a.gripper_actuator = g;
-    a.gripper_qpos_adr = m->jnt_qposadr[jid];
+      throw SimError(std::string("MJCF actuator '") + name + "': expected a ctrl-limited actuator on a slide joint");
+    a.gripper_actuators.push_back(g);
+    a.gripper_qpos_adr.push_back(m->jnt_qposadr[jid]);
     a.gripper_ctrl_max = m->actuator_ctrlrange[2 * g + 1];
   }
   a.u = a.tau_f = a.tau_link = a.dq_prev = a.f_lin = a.c_lin = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));

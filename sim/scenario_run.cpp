@@ -209,6 +209,7 @@ void ScenarioRun::Impl::buildPickSource(std::size_t i) {
   std::normal_distribution<double> tag(0.0, k.tag_sigma_mm * 1e-3);
   const Eigen::Vector3d pin_err(tag(rng), tag(rng), tag(rng));
   const Eigen::Vector3d hole_err(tag(rng), tag(rng), tag(rng));
+  real_hole = hole;
   real_hole_z = hole.z();
   std::ostringstream note;
   note << "run " << index << ": tag errors pin (" << pin_err.x() * 1e3 << ", " << pin_err.y() * 1e3 << ", "
@@ -235,9 +236,15 @@ void ScenarioRun::Impl::drivePick() {
     pin_contact_declared = expect;
   }
   const double tip_z = plant->sitePosition(tip_site).z();
-  if (grasped < 0 && pick->phase() == PinPickInsertSource::kCarry) grasped = tip_z > fixture_top_z + 0.005 ? 1 : 0;
-  if (depth_at_release < 0.0 && pick->phase() >= PinPickInsertSource::kRelease)
-    depth_at_release = std::max(0.0, real_hole_z - tip_z);
+  if (grasped < 0 && pick->phase() == PinPickInsertSource::kCarry) {
+    grasped = tip_z > fixture_top_z + 0.005 ? 1 : 0;
+    grasp_offset = plant->sitePosition(tip_site) - pick->believedTip();
+  }
+  // In the hole means on its axis too: a pin lying on the table is below the hole's top as well.
+  if (depth_at_release < 0.0 && pick->phase() >= PinPickInsertSource::kRelease) {
+    const Eigen::Vector2d off = (plant->sitePosition(tip_site) - real_hole).head<2>();
+    depth_at_release = off.norm() < 1e-3 ? std::max(0.0, real_hole_z - tip_z) : 0.0;
+  }
 }
 
 // Every event's gain set built now; the ones due at the start go out before the first cycle.

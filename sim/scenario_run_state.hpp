@@ -112,11 +112,14 @@ struct ScenarioRun::Impl {
   // pin_arm, tip_site, pin_body, real_hole_z, max_depth and max_force with the pin insertion.
   PinPickInsertSource* pick = nullptr;
   int hole_body = -1;
-  double fixture_top_z = 0.0;      // world [m]
-  int grasped = -1;                // when the lift ended: 1 the pin came out of the fixture, 0 not; −1 not yet
-  double depth_at_release = -1.0;  // the tip below the real hole top when the gripper opened [m]; < 0 not yet
-  int obstacle_body = -1;          // MuJoCo body of scenario.obstacle, −1 without one
-  bool obstacle_in = false;        // moved to its MJCF place
+  double fixture_top_z = 0.0;                           // world [m]
+  Eigen::Vector3d real_hole = Eigen::Vector3d::Zero();  // the hole's top centre, world [m]
+  int grasped = -1;  // when the lift ended: 1 the pin came out of the fixture, 0 not; −1 not yet
+  Eigen::Vector3d grasp_offset = Eigen::Vector3d::Zero();  // then: real tip − believed tip, world [m]
+  // The tip below the real hole top when the gripper opened, 0 off the hole's axis by 1 mm or more [m]; < 0 not yet
+  double depth_at_release = -1.0;
+  int obstacle_body = -1;                   // MuJoCo body of scenario.obstacle, −1 without one
+  bool obstacle_in = false;                 // moved to its MJCF place
   double max_depth = 0.0, max_force = 0.0;  // [m], [N]
   // The first disturbance's static response predicted by the controller's linearised spring [m]; < 0: none.
   double expected_tool = -1.0, expected_point = -1.0;

@@ -46,6 +46,9 @@ void pinPickMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes) 
        << (success ? "inserted" : "NOT inserted") << ", depth at release " << depth * 1e3 << " mm, phase "
        << run.pick->phase() << (run.pick->searched() ? ", spiral search used" : ", no search needed")
        << ", lift-off at " << lift << " s";
+  if (run.grasped == 1)
+    note << ", tip off the planned grasp by (" << run.grasp_offset.x() * 1e3 << ", " << run.grasp_offset.y() * 1e3
+         << ", " << run.grasp_offset.z() * 1e3 << ") mm";
   if (lift >= 0.0 && w1 > last + 1e-9) note << ", RMSE WINDOW CUT: the run ends at " << last << " s, before " << w1;
   notes.push_back(note.str());
 }

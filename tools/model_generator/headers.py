@@ -51,11 +51,11 @@ MJCF_GRIPPER_RIGID = (
 
 MJCF_GRIPPER_PICK = (
     "  - Grippers: the left one rigid as in frank.xml. The right one's two fingers (finger + pad box each,\n"
-    "    bodies right_finger_a / _b) slide along the gripper's y axis (right_finger_<a|b>_slide = the pad face's\n"
-    "    distance from the axis, 0 .. %(half_stroke)g m: the 85 mm stroke), coupled by an equality (the 2F-85's\n"
-    "    linkage) and driven by one position actuator right_gripper (ctrl = half opening [m], kp %(kp)g N/m,\n"
-    "    force limit 2 x %(grip_force)g N: the coupling shares it between the pads, so each squeezes with up to\n"
-    "    %(grip_force)g N), as the gripper's own driver drives it; the torque controller does not see them.\n"
+    "    bodies right_finger_a / _b, %(finger_kg)g kg each, taken from the gripper's base) slide along the\n"
+    "    gripper's y axis (right_finger_<a|b>_slide = the pad face's distance from the axis, 0 .. %(half_stroke)g m:\n"
+    "    the 85 mm stroke), each driven by a position actuator right_gripper_<a|b> (ctrl = half opening [m], kp\n"
+    "    %(kp)g N/m, force limit %(grip_force)g N: the grip force), as the gripper's own driver drives them; the\n"
+    "    torque controller does not see them.\n"
     "  - The pin is a free body (solid steel, %(pin_mass).4f kg) standing in pin_fixture on the table: its head on\n"
     "    the fixture's top face, its shaft in a %(bore_mm)g mm square through-bore. Pads on the head: class grip.\n"
 )

@@ -32,7 +32,7 @@ def _header(d, name, is_flexible, is_pick=False):
     if is_pick:
         pk = d["pick"]
         gripper_note = headers.MJCF_GRIPPER_PICK % dict(
-            half_stroke=pk["fingers"]["half_stroke"], kp=pk["fingers"]["kp"], grip_force=pk["fingers"]["grip_force"],
+            finger_kg=pk["fingers"]["mass"], half_stroke=pk["fingers"]["half_stroke"], kp=pk["fingers"]["kp"], grip_force=pk["fingers"]["grip_force"],
             pin_mass=pick.pin_mass_properties(d)[0], bore_mm=2000 * pk["fixture"]["bore_half"])
     return headers.MJCF_HEADER % dict(gripper_note=gripper_note,
         file=name, sources="\n  ".join(headers.SOURCE_NOTE.split("\n")), joints=joints,
@@ -153,9 +153,9 @@ class _BodyWriter:
                 self.out.append(b + IND + '<joint name="%s" class="%s" limited="false"/>' % (joint.name, joint.cls))
             self.qpos_order.append(joint.name)
         L = self.robot.links[link]
-        if L.inertial:
-            self.out.append(_inertial(L.inertial, b + IND))
         moving = self.pick and link == "right_robotiq_2f85"  # frank_pick.xml: its fingers are bodies below
+        if L.inertial:
+            self.out.append(_inertial(pick.gripper_base_inertial(self.d, L.inertial) if moving else L.inertial, b + IND))
         for s in L.shapes:
             if moving and s.get("name", "").startswith(("finger_", "pad_")):
                 continue
@@ -220,10 +220,6 @@ def mjcf_text(d, robot, name, q_home, rotors=None, obstacle=False, is_pick=False
         bodies.qpos_order.append("obstacle_slide")
         q_home = dict(q_home, obstacle_slide=0.0)
     out += [IND + "</worldbody>", ""] + (pick.contact_xml(d, IND) if is_pick else scene.contact_xml(d, IND)) + [""]
-    gripper_actuator = None
-    if is_pick:
-        equality, gripper_actuator = pick.gripper_xml(d, IND)
-        out += equality + [""]
     if obstacle:
         out += scene.obstacle_contact_xml(d, IND) + [""]
     links = [j for j in bodies.qpos_order if not j.endswith(("_rotor", "_slide", "_free"))]
@@ -232,12 +228,12 @@ def mjcf_text(d, robot, name, q_home, rotors=None, obstacle=False, is_pick=False
     out.append(IND + "<actuator>")
     out += [IND * 2 + '<motor name="%s_motor" joint="%s" gear="1" ctrllimited="false"/>'
             % (jn, jn + "_rotor" if is_flexible else jn) for jn in links]
-    if gripper_actuator:
-        out.append(gripper_actuator)
+    if is_pick:
+        out += pick.gripper_actuators_xml(d, IND * 2)
     out += [IND + "</actuator>", ""]
     key = dict(q_home, **(rotors or {}))
     qpos = " ".join(" ".join(fmt(v) for v in extra_q[j]) if j in extra_q else repr(key[j]) for j in bodies.qpos_order)
-    ctrl = "" if gripper_ctrl is None else ' ctrl="%s"' % " ".join(["0"] * len(links) + [fmt(gripper_ctrl)])
+    ctrl = "" if gripper_ctrl is None else ' ctrl="%s"' % " ".join(["0"] * len(links) + [fmt(gripper_ctrl)] * 2)
     out += [IND + "<keyframe>",
             IND * 2 + "<!-- qpos order: %s -->" % " ".join(bodies.qpos_order),
             IND * 2 + '<key name="home" qpos="%s"%s/>' % (qpos, ctrl),

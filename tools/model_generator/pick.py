@@ -2,9 +2,12 @@
 body standing in a fixture on the table, and their contact pairs (the rest of the scene is frank.xml's).
 
 The right gripper's two fingers (finger box + pad box each) are bodies on slide joints along the gripper's
-y axis, coupled by an equality (the 2F-85's linkage closes both fingers together, centring the part) and
-driven by one position actuator, as the gripper's own driver drives it; the torque controller never sees
-them. Slide coordinate = half the opening between the pads' inner faces [m]. The left gripper stays rigid.
+y axis, each driven by a position actuator whose force limit is the grip force, both given the same target
+by the gripper's own driver (the simulator's setGripper); the torque controller never sees them. Slide
+coordinate = the pad face's distance from the gripper's axis = half the opening [m]. The fingers carry the
+2F-85's finger linkages' mass, taken from the gripper's base so the gripper weighs what frank.urdf says.
+(An equality coupling the two slides, the 2F-85's linkage, is not used: MuJoCo's soft equality gave way
+under the grip force and let one pad pass into the head.) The left gripper stays rigid.
 Data file section `pick`. Lengths in m.
 """
 import math
@@ -153,20 +156,24 @@ def grip_default_xml(d, ind):
             ind + "</default>"]
 
 
-def gripper_xml(d, ind):
-    """The equality that couples the fingers and the position actuator `right_gripper` (ctrl = half opening
-    [m]; the force limit is twice the grip force, since the coupling shares it between the two pads)."""
+def gripper_actuators_xml(d, ind):
+    """The position actuators right_gripper_a / _b of the two slides (ctrl = half opening [m], force limit = the
+    grip force each pad squeezes with)."""
     pk = d["pick"]["fingers"]
-    return ([ind + "<equality>",
-             ind * 2 + "<!-- the 2F-85's linkage: both fingers at the same opening -->",
-             ind * 2 + '<joint name="right_fingers_coupled" joint1="right_finger_b_slide" joint2="right_finger_a_slide" polycoef="0 1 0 0 0"/>',
-             ind + "</equality>"],
-            ind * 2 + '<position name="right_gripper" joint="right_finger_a_slide" kp="%s" ctrllimited="true" ctrlrange="0 %s" forcelimited="true" forcerange="%s %s"/>'
-            % (fmt(pk["kp"]), fmt(pk["half_stroke"]), fmt(-2 * pk["grip_force"]), fmt(2 * pk["grip_force"])))
+    return [ind + '<position name="right_gripper_%s" joint="right_finger_%s_slide" kp="%s" ctrllimited="true" ctrlrange="0 %s" forcelimited="true" forcerange="%s %s"/>'
+            % (f, f, fmt(pk["kp"]), fmt(pk["half_stroke"]), fmt(-pk["grip_force"]), fmt(pk["grip_force"])) for f in FINGERS]
+
+
+def gripper_base_inertial(d, inertial):
+    """The gripper's base without the two fingers: mass less 2 finger masses, inertia scaled alike."""
+    from .robot import Inertial
+    m, fm = inertial.mass, d["pick"]["fingers"]["mass"]
+    k = (m - 2 * fm) / m
+    return Inertial(round(m - 2 * fm, 12), inertial.com, tuple(round(v * k, 15) for v in inertial.inertia), inertial.rpy)
 
 
 def key_extra(d, yaw):
-    """qpos of the fingers (open) and of the free pin, in their qpos order; ctrl of the gripper (open)."""
+    """qpos of the fingers (open) and of the free pin, in their qpos order; ctrl of each finger (open)."""
     pk = d["pick"]["fingers"]
     pos, quat = pin_home(d, yaw)
     return ({"right_finger_a_slide": [pk["half_stroke"]], "right_finger_b_slide": [pk["half_stroke"]],

@@ -281,17 +281,17 @@ pick:
     density: 7850.0
   fingers:
     source: "chosen: Robotiq 2F-85 (gen3_parameters.md §6: 85 mm stroke, 20-235 N grip force): half_stroke = 85 mm / 2;
-      grip force 60 N per pad (a low-to-middle driver setting: with pad friction 1.0 it holds 120 N along the
-      pin, four times the largest insertion force the routine presses with, and the 1.7 N weight many times
-      over); kp so that the closed target 14.5 mm inside the head's face asks for 290 N, i.e. the force limit
-      acts, not the spring; finger bodies 20 g each (not in the controller's URDF: 0.04 kg of unmodelled mass
-      beside the gripper's 0.9 kg), damping near critical for kp on the coupled 40 g"
+      grip force 60 N per pad (a low-to-middle driver setting: with pad friction 1.0 the two pads hold 120 N
+      along the pin, several times the largest insertion force, and its 1.7 N weight many times over); kp so
+      that the closed target 14.5 mm inside the head's face asks for 290 N, i.e. the force limit acts, not the
+      spring; each finger the mass of one 2F-85 finger linkage, 0.0612 kg (gen3_parameters.md §6.2 [MM], the
+      realistic plant's distributed gripper), damping critical for kp on it (2 sqrt(kp m) = 70 N s/m)"
     half_stroke: 0.0425
     grip_force: 60.0
     kp: 20000.0
-    damping: 60.0
-    mass: 0.02
-    inertia: 1.0e-06
+    damping: 70.0
+    mass: 0.0612
+    inertia: 1.0e-05
   grip_contact:
     source: "chosen: pads on the steel head: friction 1.0 (rubber pad on steel), a hard contact like the pin/hole one
       but with a 4 ms time constant (the light pad behind it); solimp reached within 0.5 mm"

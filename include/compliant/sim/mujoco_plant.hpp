@@ -88,9 +88,9 @@ struct PlantArm {
   Eigen::VectorXd q_enc, dq_filt;           // encoder reading at the last period's end [rad], filtered q̇ [rad/s]
   Eigen::VectorXd tau_load;                 // |τ_link| of the last period, for the load-dependent friction [N·m]
   Eigen::VectorXd rotor_q, rotor_dq;        // elastic_joints: rotor angle [rad] and velocity [rad/s] (n)
-  // The arm's gripper, when the MJCF has a position actuator `<arm>_gripper` on a slide joint whose coordinate
-  // is half the opening between the pads (models/frank_pick.xml); −1 / unused without one.
-  int gripper_actuator = -1, gripper_qpos_adr = -1;
+  // The arm's gripper, when the MJCF has position actuators `<arm>_gripper…` (one per finger) on slide joints
+  // whose coordinate is a pad's distance from the gripper's axis (models/frank_pick.xml); empty without one.
+  std::vector<int> gripper_actuators, gripper_qpos_adr;
   double gripper_ctrl_max = 0.0;  // half of the full stroke [m]
   double gripper_target = 0.0;    // half opening the driver moves towards [m]
 };
@@ -131,9 +131,9 @@ class MujocoPlant final : public HardwareInterface {
   // ---- Real-time safe ----
   // The gripper of arm `arm` (the 2F-85's own driver, not the torque loop): it moves the pads towards an
   // opening of `opening` [m] (clamped to the stroke) at `speed` [m/s] of opening, through the MJCF's position
-  // actuator `<arm>_gripper`, whose force limit is the grip force. No effect on an arm without one.
+  // actuators `<arm>_gripper…`, whose force limit is the grip force. No effect on an arm without them.
   void setGripper(std::size_t arm, double opening, double speed = kGripperSpeed);
-  bool hasGripper(std::size_t arm) const { return arm < arms_.size() && arms_[arm].gripper_actuator >= 0; }
+  bool hasGripper(std::size_t arm) const { return arm < arms_.size() && !arms_[arm].gripper_actuators.empty(); }
   double gripperOpening(std::size_t arm) const;  // measured distance between the pads [m]; 0 without a gripper
   // The 2F-85's closing speed at the driver's middle setting (20-150 mm/s) [m/s].
   static constexpr double kGripperSpeed = 0.1;

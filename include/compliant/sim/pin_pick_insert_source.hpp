@@ -66,6 +66,7 @@ class PinPickInsertSource final : public ReferenceSource {
   bool searched() const { return search_.searched(); }
   bool failed() const { return failed_; }                           // the spiral ended without the pin dropping in
   double contactHeight() const { return search_.contactHeight(); }  // tip z at contact, world [m]
+  const Eigen::Vector3d& believedTip() const { return tip_; }       // FK(q) through the planned grasp, world [m]
 
  private:
   // A straight move of the tip's reference from where it is now to `to` (world [m]) at peak speed v [m/s].
@@ -78,7 +79,8 @@ class PinPickInsertSource final : public ReferenceSource {
   PinPickSpec pick_;
   ContactForceEstimate force_;
   HoleSearch search_;
-  Eigen::Vector3d est_pin_, est_hole_, tip_in_tool_;  // tip_in_tool_: the pin's tip in the planned grasp
+  Eigen::Vector3d est_pin_, est_hole_, tip_in_tool_,
+      tip_ = Eigen::Vector3d::Zero();  // tip_in_tool_: the pin's tip in the planned grasp
   Eigen::Isometry3d tool0_ = Eigen::Isometry3d::Identity(), goal_ = Eigen::Isometry3d::Identity();
   // The reference of the point tip_in_tool_ (world [m]: the pin's tip once grasped) and the current segment.
   Eigen::Vector3d tip_des_ = Eigen::Vector3d::Zero(), from_ = Eigen::Vector3d::Zero(), to_ = Eigen::Vector3d::Zero();
