@@ -34,6 +34,8 @@
     torque controller does not see them.
   - The pin is a free body (solid steel, 0.1700 kg) standing in pin_fixture on the table: its head on
     the fixture's top face, its shaft in a 12 mm square through-bore. Pads on the head: class grip.
+  - impratio 10 (frank.xml: MuJoCo's 1): the contacts' friction 10 times stiffer than their normal;
+    with 1 the pin crept up through the pads while pressed on the block (3 mm in 10 s at 20 N, 120 N to hold it).
   - Pin: head box 29 x 29 x 24 mm, shaft r 4.0 mm, 30.2 mm long below the head including a 3 mm
     chamfer that narrows to r 2.45 mm at the tip. The chamfer is an exact cone frustum: one convex mesh
     (inline vertices, 32 sides) holding the cone and the last 2 mm of the cylinder, so the
@@ -60,7 +62,7 @@
   - base_link is the world origin; the floor plane is at z = -0.0259 (Ridgeback wheel radius below the axle [RB]).
 -->
   <compiler angle="radian" inertiafromgeom="false"/>
-  <option timestep="0.001" integrator="implicit" gravity="0 0 -9.81" cone="elliptic" collision="predefined"/>
+  <option timestep="0.001" integrator="implicit" gravity="0 0 -9.81" cone="elliptic" impratio="10" collision="predefined"/>
   <size njmax="1000" nconmax="200"/>
   <visual>
     <global offwidth="1280" offheight="960"/>

@@ -58,6 +58,8 @@ MJCF_GRIPPER_PICK = (
     "    torque controller does not see them.\n"
     "  - The pin is a free body (solid steel, %(pin_mass).4f kg) standing in pin_fixture on the table: its head on\n"
     "    the fixture's top face, its shaft in a %(bore_mm)g mm square through-bore. Pads on the head: class grip.\n"
+    "  - impratio %(impratio)g (frank.xml: MuJoCo's 1): the contacts' friction %(impratio)g times stiffer than their normal;\n"
+    "    with 1 the pin crept up through the pads while pressed on the block (3 mm in 10 s at 20 N, 120 N to hold it).\n"
 )
 
 MJCF_HEADER = """<!--

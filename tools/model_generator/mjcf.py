@@ -32,7 +32,7 @@ def _header(d, name, is_flexible, is_pick=False):
     if is_pick:
         pk = d["pick"]
         gripper_note = headers.MJCF_GRIPPER_PICK % dict(
-            finger_kg=pk["fingers"]["mass"], half_stroke=pk["fingers"]["half_stroke"], kp=pk["fingers"]["kp"], grip_force=pk["fingers"]["grip_force"],
+            impratio=pk["impratio"]["value"], finger_kg=pk["fingers"]["mass"], half_stroke=pk["fingers"]["half_stroke"], kp=pk["fingers"]["kp"], grip_force=pk["fingers"]["grip_force"],
             pin_mass=pick.pin_mass_properties(d)[0], bore_mm=2000 * pk["fixture"]["bore_half"])
     return headers.MJCF_HEADER % dict(gripper_note=gripper_note,
         file=name, sources="\n  ".join(headers.SOURCE_NOTE.split("\n")), joints=joints,
@@ -184,10 +184,11 @@ def mjcf_text(d, robot, name, q_home, rotors=None, obstacle=False, is_pick=False
     dt = d["plant"]["timestep"]["flexible" if is_flexible else "rigid"]
     ground = scene.ground_z(d)
     model = "frank_flexible" if is_flexible else ("frank_collision" if obstacle else ("frank_pick" if is_pick else "frank"))
+    impratio = ' impratio="%s"' % fmt(d["pick"]["impratio"]["value"]) if is_pick else ""
     out = ['<mujoco model="%s">' % model, _header(d, name, is_flexible, is_pick),
            IND + '<compiler angle="radian" inertiafromgeom="false"/>',
-           IND + '<option timestep="%s" integrator="implicit" gravity="0 0 %s" cone="elliptic" collision="predefined"/>'
-           % (fmt(dt), fmt(-d["plant"]["gravity"]["value"])),
+           IND + '<option timestep="%s" integrator="implicit" gravity="0 0 %s" cone="elliptic"%s collision="predefined"/>'
+           % (fmt(dt), fmt(-d["plant"]["gravity"]["value"]), impratio),
            # The pin in the 12-box bore is the most contact there is (the search runs give the same numbers to
            # the last digit with 1000 / 200 as with 4000 / 1000); MuJoCo zeroes the whole arena on every reset.
            IND + '<size njmax="1000" nconmax="200"/>',

@@ -292,6 +292,12 @@ pick:
     damping: 70.0
     mass: 0.0612
     inertia: 1.0e-05
+  impratio:
+    source: "chosen: MuJoCo's ratio of frictional to normal constraint impedance in frank_pick.xml (frank.xml keeps
+      MuJoCo's 1): with 1 the pin crept 3 mm up through the pads while the insertion pressed it on the block
+      for 10 s at ~20 N, against 120 N of static friction; 10 (MuJoCo's documented remedy for slip in grasps
+      with elliptic cones) keeps the grasp still"
+    value: 10
   grip_contact:
     source: "chosen: pads on the steel head: friction 1.0 (rubber pad on steel), a hard contact like the pin/hole one
       but with a 4 ms time constant (the light pad behind it); solimp reached within 0.5 mm"
