@@ -56,3 +56,8 @@ compliant_add_test(test_safety_scenarios
 compliant_add_test(test_stream_stop_plant
   SOURCES test_stream_stop_plant.cpp
   DEPS compliant::sim LABELS unit)
+# The pick-and-insert scenario (issue 20): the gripper's driver, and ten repetitions on the ideal and the
+# realistic plant.
+compliant_add_test(test_pin_pick_insert
+  SOURCES test_pin_pick_insert.cpp
+  DEPS compliant::sim LABELS scenario)
