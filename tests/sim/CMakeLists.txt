@@ -56,8 +56,8 @@ compliant_add_test(test_safety_scenarios
 compliant_add_test(test_stream_stop_plant
   SOURCES test_stream_stop_plant.cpp
   DEPS compliant::sim LABELS unit)
-# The pick-and-insert scenario (issue 20): the gripper's driver, and ten repetitions on the ideal and the
-# realistic plant.
+# The pick-and-insert scenario (issue 20): the gripper's driver, ten repetitions on the ideal and the
+# realistic plant; own executable, since its loop is counted for allocations.
 compliant_add_test(test_pin_pick_insert
-  SOURCES test_pin_pick_insert.cpp
+  SOURCES test_pin_pick_insert.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   DEPS compliant::sim LABELS scenario)

@@ -1,12 +1,13 @@
 // The paper's experiment as the paper ran it (scenarios/pin_pick_insert.yaml, issue 20 item 3): the gripper's
 // driver on the plant, and the whole pick-carry-insert routine, ten repetitions, on the ideal plant and on the
-// scenario's realistic one (seed 1). About 35 s on one core.
+// scenario's realistic one (seed 1), and its loop counted for allocations. About 35 s on one core.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "compliant/sim/pin_pick_insert_source.hpp"
 #include "compliant/sim/scenario_runner.hpp"
+#include "support/allocation_counter.hpp"
 #include "support/frank_plant.hpp"
 
 namespace compliant {
@@ -46,6 +47,25 @@ TEST(PickPlant, TheGripperDriverMovesThePadsAtItsSpeedAndOnlyWhereThereIsOne) {
   EXPECT_FALSE(rigid.plant->hasGripper(1));
   rigid.plant->setGripper(1, 0.0);
   EXPECT_EQ(rigid.plant->gripperOpening(1), 0.0);
+}
+
+// The whole routine in the loop (the source, the gripper's driver, the hook's contact declarations and
+// outcome bookkeeping) allocates nothing: the first 25 s of a repetition on the realistic plant, from the
+// first cycle through the grasp, the carry and the hole's search.
+TEST(PinPickInsert, TheRoutineAllocatesNothing) {
+  const Scenario s = test::loadRepoScenario("pin_pick_insert");
+  ScenarioRun run(s, 0);
+  constexpr std::size_t kCycles = 25000;
+  std::size_t ran = 0, allocations = 0;
+  {
+    test::ScopedAllocationCount count;
+    ran = run.advance(kCycles);
+    allocations = count.count();
+  }
+  EXPECT_EQ(ran, kCycles);
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(run.loop().stats().controller_faults, 0u);
+  EXPECT_NEAR(run.plant().gripperOpening(1), 0.029, 1e-3);  // the pads on the 29 mm head: it was grasped
 }
 
 RunReport run(Scenario s) {
