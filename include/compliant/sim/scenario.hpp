@@ -14,7 +14,8 @@
 //   plant: {model, friction_scale, coulomb, viscous, stribeck_velocity, rotor_inertia, torque_noise_std, seed,
 //           substeps, payload: {body, mass, com}}
 //   initial: {keyframe: home, left: [7], right: [7]}
-//   arms: {<arm>: {target: hold | joint_waypoints | sine | cartesian_waypoints | mirror | pin_insertion, ...}}
+//   arms: {<arm>: {target: hold | joint_waypoints | sine | cartesian_waypoints | mirror | pin_insertion |
+//                          pin_pick_insert, ...}}
 //         (cartesian_waypoints: waypoints [{t, offset}], max_speed [m/s], default 0.25)
 //   pin_insertion: {...}            (the routine's parameters, see PinInsertionSpec)
 //   pin_pick: {...}                 (target pin_pick_insert: the pick and the planner, see PinPickSpec; its

@@ -10,6 +10,7 @@
 //   PinInsertionSource       the paper's pin insertion: approach, settle, descend until the force estimated
 //                            from the joint torques exceeds a threshold, spiral search, insert, hold
 //   PoseTargetSource         the latest tool pose (world) sent from outside the loop (a policy, Python)
+// (PinPickInsertSource, the pin picked from its fixture first, has its own header: pin_pick_insert_source.hpp.)
 //
 // Cartesian targets go through trajectory/'s CartesianFrontEnd (damped least squares + null-space posture +
 // joint velocity and position limits), wrapped by WorldPoseTracker for the world frame. Everything is sized
