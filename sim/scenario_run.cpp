@@ -417,8 +417,10 @@ void ScenarioRun::Impl::record(const ControlLoop& l) {
     rec.fz_est = pick->forceEstimateZ();
     rec.contact = plant->contactForceBetween(pin_body, hole_body);
     rec.tip_depth = real_hole_z - plant->sitePosition(tip_site).z();
-    max_depth = std::max(max_depth, rec.tip_depth);
-    max_force = std::max(max_force, rec.contact.norm());
+    if (rec.phase < PinPickInsertSource::kRelease) {  // the arm's insertion, not the released pin landing
+      max_depth = std::max(max_depth, rec.tip_depth);
+      max_force = std::max(max_force, rec.contact.norm());
+    }
   }
   hook_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
 }

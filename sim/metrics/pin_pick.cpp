@@ -4,7 +4,8 @@
 // rmse_window_length (the paper's 24 s), pooled over the runs. An insertion succeeds when the tip is
 // success_depth_mm below the real hole's top as the gripper opens (after that the released pin drops in by
 // its weight, which says nothing about the arm); contact force: the hole block on the pin only (the pads'
-// squeeze and the fixture are not the insertion's).
+// squeeze and the fixture are not the insertion's), until the gripper opens (the released pin's landing on the
+// block is not the arm's force either).
 #include <iomanip>
 #include <sstream>
 

@@ -99,11 +99,11 @@ TEST(PinPickInsert, TenOfTenOnTheIdealPlant) {
   EXPECT_LT(r.value("rmse_cm_x"), 0.2);
   EXPECT_LT(r.value("rmse_cm_y"), 0.1);
   EXPECT_LT(r.value("rmse_cm_z"), 0.35);
-  EXPECT_LT(r.value("max_contact_force_n"), 150.0);  // measured 87 N
+  EXPECT_LT(r.value("max_contact_force_n"), 60.0);  // measured 22 N
 }
 
 // The scenario as written (the realistic plant, seed 1): measured 8 of 10 (the two failures: the spiral stalls
-// in stiction on the block's top), RMSE 0.16 / 0.11 / 0.34 cm, 80 N.
+// in stiction on the block's top), RMSE 0.16 / 0.11 / 0.34 cm, 34 N.
 TEST(PinPickInsert, OnTheRealisticPlant) {
   const Scenario s = test::loadRepoScenario("pin_pick_insert");
   ASSERT_EQ(s.plant.preset, "realistic");
@@ -113,7 +113,7 @@ TEST(PinPickInsert, OnTheRealisticPlant) {
   EXPECT_LT(r.value("rmse_cm_x"), 0.41);  // below the paper's real-robot figures
   EXPECT_LT(r.value("rmse_cm_y"), 0.53);
   EXPECT_LT(r.value("rmse_cm_z"), 1.20);
-  EXPECT_LT(r.value("max_contact_force_n"), 150.0);
+  EXPECT_LT(r.value("max_contact_force_n"), 80.0);
 }
 
 }  // namespace
