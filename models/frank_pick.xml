@@ -31,7 +31,8 @@
     gripper's y axis (right_finger_<a|b>_slide = the pad face's distance from the axis, 0 .. 0.0425 m:
     the 85 mm stroke), each driven by a position actuator right_gripper_<a|b> (ctrl = half opening [m], kp
     20000 N/m, force limit 60 N: the grip force), as the gripper's own driver drives them; the
-    torque controller does not see them.
+    torque controller does not see them. A hard equality keeps the two equal (the 2F-85's linkage: the
+    fingers close together and, not backdrivable, the closed pair does not slide sideways).
   - The pin is a free body (solid steel, 0.1700 kg) standing in pin_fixture on the table: its head on
     the fixture's top face, its shaft in a 12 mm square through-bore. Pads on the head: class grip.
   - impratio 10 (frank.xml: MuJoCo's 1): the contacts' friction 10 times stiffer than their normal;
@@ -98,8 +99,8 @@
       <default class="block_face"><geom contype="0" conaffinity="2"/></default>
       <default class="bore"><geom contype="0" conaffinity="4"/></default>
     </default>
-    <default class="grip"><geom contype="3" conaffinity="1" condim="3" friction="1 0.005 0.0001" solref="0.004 1" solimp="0.99 0.999 0.0005 0.5 2"/>
-      <pair condim="3" friction="1 1 0.005 0.0001 0.0001" solref="0.004 1" solimp="0.99 0.999 0.0005 0.5 2"/>
+    <default class="grip"><geom contype="3" conaffinity="1" condim="3" friction="1 0.005 0.0001" solref="0.002 1" solimp="0.99 0.999 0.0005 0.5 2"/>
+      <pair condim="3" friction="1 1 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.99 0.999 0.0005 0.5 2"/>
     </default>
     <default class="large"><joint type="hinge" axis="0 0 1" armature="0.4" damping="0" frictionloss="0"/></default>
     <default class="small"><joint type="hinge" axis="0 0 1" armature="0.22" damping="0" frictionloss="0"/></default>
@@ -530,6 +531,11 @@
     <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="pin_fixture_2"/>
     <pair class="env" geom1="right_robotiq_2f85_pad_b" geom2="pin_fixture_3"/>
   </contact>
+
+  <equality>
+    <!-- the 2F-85's linkage: both fingers at the same opening, not backdrivable -->
+    <joint name="right_fingers_coupled" joint1="right_finger_b_slide" joint2="right_finger_a_slide" polycoef="0 1 0 0 0" solref="0.002 1" solimp="0.99 0.9999 0.0005 0.5 2"/>
+  </equality>
 
   <actuator>
     <motor name="right_joint_1_motor" joint="right_joint_1" gear="1" ctrllimited="false"/>

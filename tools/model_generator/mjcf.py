@@ -221,6 +221,8 @@ def mjcf_text(d, robot, name, q_home, rotors=None, obstacle=False, is_pick=False
         bodies.qpos_order.append("obstacle_slide")
         q_home = dict(q_home, obstacle_slide=0.0)
     out += [IND + "</worldbody>", ""] + (pick.contact_xml(d, IND) if is_pick else scene.contact_xml(d, IND)) + [""]
+    if is_pick:
+        out += pick.equality_xml(d, IND) + [""]
     if obstacle:
         out += scene.obstacle_contact_xml(d, IND) + [""]
     links = [j for j in bodies.qpos_order if not j.endswith(("_rotor", "_slide", "_free"))]

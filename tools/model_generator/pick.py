@@ -4,10 +4,12 @@ body standing in a fixture on the table, and their contact pairs (the rest of th
 The right gripper's two fingers (finger box + pad box each) are bodies on slide joints along the gripper's
 y axis, each driven by a position actuator whose force limit is the grip force, both given the same target
 by the gripper's own driver (the simulator's setGripper); the torque controller never sees them. Slide
-coordinate = the pad face's distance from the gripper's axis = half the opening [m]. The fingers carry the
-2F-85's finger linkages' mass, taken from the gripper's base so the gripper weighs what frank.urdf says.
-(An equality coupling the two slides, the 2F-85's linkage, is not used: MuJoCo's soft equality gave way
-under the grip force and let one pad pass into the head.) The left gripper stays rigid.
+coordinate = the pad face's distance from the gripper's axis = half the opening [m]. An equality keeps the
+two slides equal: the 2F-85's linkage, which closes both fingers together and, not backdrivable, does not let
+the closed pads slide sideways together (with two force-limited actuators alone the grasped pin moved freely
+along the pads' normal: both squeeze at their limit, nothing holds the pair's position). The equality is
+hard (2 ms, 0.99..0.9999): with MuJoCo's default it gave way. The fingers carry the 2F-85's finger linkages'
+mass, taken from the gripper's base so the gripper weighs what frank.urdf says. The left gripper stays rigid.
 Data file section `pick`. Lengths in m.
 """
 import math
@@ -154,6 +156,15 @@ def grip_default_xml(d, ind):
             ind + '  <pair condim="3" friction="%s" solref="%s" solimp="%s"/>'
             % (fmtv(scene.pair_friction(g["friction"])), fmtv(g["solref"]), fmtv(g["solimp"])),
             ind + "</default>"]
+
+
+def equality_xml(d, ind):
+    e = d["pick"]["finger_coupling"]
+    return [ind + "<equality>",
+            ind * 2 + "<!-- the 2F-85's linkage: both fingers at the same opening, not backdrivable -->",
+            ind * 2 + '<joint name="right_fingers_coupled" joint1="right_finger_b_slide" joint2="right_finger_a_slide" polycoef="0 1 0 0 0" solref="%s" solimp="%s"/>'
+            % (fmtv(e["solref"]), fmtv(e["solimp"])),
+            ind + "</equality>"]
 
 
 def gripper_actuators_xml(d, ind):

@@ -299,11 +299,17 @@ pick:
       with elliptic cones) keeps the grasp still"
     value: 10
   grip_contact:
-    source: "chosen: pads on the steel head: friction 1.0 (rubber pad on steel), a hard contact like the pin/hole one
-      but with a 4 ms time constant (the light pad behind it); solimp reached within 0.5 mm"
+    source: "chosen: pads on the steel head: friction 1.0 (rubber pad on steel) and the pin/hole contact's hard
+      solref / solimp (2 ms, 0.99..0.999 within 0.5 mm)"
     friction: [1.0, 0.005, 0.0001]
-    solref: [0.004, 1]
+    solref: [0.002, 1]
     solimp: [0.99, 0.999, 0.0005, 0.5, 2]
+  finger_coupling:
+    source: "chosen: the equality of the two finger slides (the 2F-85's linkage), hard: 2 ms (2 dt), impedance
+      0.99..0.9999 within 0.5 mm; MuJoCo's default (20 ms, 0.9..0.95) let one pad pass into the head under
+      the grip force"
+    solref: [0.002, 1]
+    solimp: [0.99, 0.9999, 0.0005, 0.5, 2]
   fixture:
     source: "chosen: a 40 x 40 x 40 mm block on the table, 140 mm from the hole away from Frank (towards Frank the
       right elbow, joint 4, reaches its 2.57 rad limit before the pre-grasp), with a 12 mm square through-bore: the 8 mm shaft hangs in it with 2 mm play per side, the
