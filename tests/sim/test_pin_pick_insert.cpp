@@ -88,7 +88,8 @@ RunReport run(Scenario s) {
   return r;
 }
 
-// The controller's own model: every pin in, the RMSE below twice what was measured (0.10 / 0.05 / 0.17 cm).
+// The controller's own model: every pin in, the RMSE below about twice what was measured (0.10 / 0.055 /
+// 0.17 cm).
 TEST(PinPickInsert, TenOfTenOnTheIdealPlant) {
   Scenario s = test::loadRepoScenario("pin_pick_insert");
   applyPlantPreset(s.plant, PlantPreset::kIdeal);
@@ -99,17 +100,18 @@ TEST(PinPickInsert, TenOfTenOnTheIdealPlant) {
   EXPECT_LT(r.value("rmse_cm_x"), 0.2);
   EXPECT_LT(r.value("rmse_cm_y"), 0.1);
   EXPECT_LT(r.value("rmse_cm_z"), 0.35);
-  EXPECT_LT(r.value("max_contact_force_n"), 60.0);  // measured 22 N
+  EXPECT_LT(r.value("max_contact_force_n"), 60.0);  // measured 26 N
 }
 
-// The scenario as written (the realistic plant, seed 1): measured 8 of 10 (the two failures: the spiral stalls
-// in stiction on the block's top), RMSE 0.16 / 0.11 / 0.34 cm, 34 N.
+// The scenario as written (the realistic plant, seed 1): measured 10 of 10 (3 by the spiral search), RMSE
+// 0.15 / 0.11 / 0.33 cm, 49 N.
 TEST(PinPickInsert, OnTheRealisticPlant) {
   const Scenario s = test::loadRepoScenario("pin_pick_insert");
   ASSERT_EQ(s.plant.preset, "realistic");
   ASSERT_EQ(s.repetitions, 10);
   const RunReport r = run(s);
-  EXPECT_GE(r.value("success_rate"), 0.7);
+  EXPECT_EQ(r.value("success_rate"), 1.0);
+  EXPECT_GT(r.value("min_insertion_depth_mm"), 5.0);
   EXPECT_LT(r.value("rmse_cm_x"), 0.41);  // below the paper's real-robot figures
   EXPECT_LT(r.value("rmse_cm_y"), 0.53);
   EXPECT_LT(r.value("rmse_cm_z"), 1.20);
