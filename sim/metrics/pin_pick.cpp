@@ -1,11 +1,11 @@
 // Pick and insert (target pin_pick_insert): the paper's Table I and outcome for the experiment as the paper
 // ran it. RMSE of the commanded tool position FK(q*) against the measured FK(q), per axis, over the window
-// that starts rmse_window_start after the lift-off (the grasp done, the pin leaving its fixture) and lasts
-// rmse_window_length (the paper's 24 s), pooled over the runs. An insertion succeeds when the tip is
-// success_depth_mm below the real hole's top as the gripper opens (after that the released pin drops in by
-// its weight, which says nothing about the arm); contact force: the hole block on the pin only (the pads'
-// squeeze and the fixture are not the insertion's), until the gripper opens (the released pin's landing on the
-// block is not the arm's force either).
+// that starts rmse_window_start after the lift-off (the grasp done, the pin leaving its fixture; a run that
+// never lifted: after its start) and lasts rmse_window_length (the paper's 24 s), pooled over the runs. An
+// insertion succeeds when the tip is success_depth_mm below the real hole's top as the gripper opens (after
+// that the released pin drops in by its weight, which says nothing about the arm); contact force: the hole
+// block on the pin only (the pads' squeeze and the fixture are not the insertion's), until the gripper opens
+// (the released pin's landing on the block is not the arm's force either).
 #include <iomanip>
 #include <sstream>
 
@@ -18,12 +18,13 @@ void pinPickMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes) 
   if (!s.has_pin_pick || run.pick == nullptr) return;
   const int ai = run.armIndex(s.pin.arm);
   const double lift = run.pick->liftOffTime();
-  const double w0 = lift + s.rmse_window_start, w1 = w0 + s.rmse_window_length;  // [s]
-  Eigen::Vector3d e2 = Eigen::Vector3d::Zero();                                  // Σ per axis [cm²]
+  // A run that never lifted (a fault, a latched collision) keeps a window, from its start: its error counts.
+  const double w0 = std::max(lift, 0.0) + s.rmse_window_start, w1 = w0 + s.rmse_window_length;  // [s]
+  Eigen::Vector3d e2 = Eigen::Vector3d::Zero();                                                 // Σ per axis [cm²]
   double n = 0, last = 0.0;
   for (const Sample& r : run.samples) {
     last = r.t;
-    if (lift < 0.0 || r.t < w0 || r.t > w1) continue;
+    if (r.t < w0 || r.t > w1) continue;
     const Eigen::Vector3d e = (r.arm[ai].p - r.arm[ai].p_des) * 100.0;  // [cm]
     e2 += e.cwiseAbs2();
     n += 1;
@@ -50,7 +51,7 @@ void pinPickMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes) 
   if (run.grasped == 1)
     note << ", tip off the planned grasp by (" << run.grasp_offset.x() * 1e3 << ", " << run.grasp_offset.y() * 1e3
          << ", " << run.grasp_offset.z() * 1e3 << ") mm";
-  if (lift >= 0.0 && w1 > last + 1e-9) note << ", RMSE WINDOW CUT: the run ends at " << last << " s, before " << w1;
+  if (w1 > last + 1e-9) note << ", RMSE WINDOW CUT: the run ends at " << last << " s, before " << w1;
   notes.push_back(note.str());
 }
 
