@@ -150,6 +150,18 @@ PlantArm bindArm(mjModel* m, const PlantOptions& o, const ArmDescription& desc, 
       a.spring_damping[j] = m->tendon_damping[t];
     }
   }
+  // The gripper's driver: position actuators `<arm>_gripper…` on the fingers' slide joints (frank_pick.xml).
+  const std::string gripper = desc.name + "_gripper";
+  for (int g = 0; g < m->nu; ++g) {
+    const char* name = mj_id2name(m, mjOBJ_ACTUATOR, g);
+    if (name == nullptr || std::string(name).rfind(gripper, 0) != 0) continue;
+    const int jid = m->actuator_trnid[2 * g];
+    if (m->actuator_trntype[g] != mjTRN_JOINT || m->jnt_type[jid] != mjJNT_SLIDE || !m->actuator_ctrllimited[g])
+      throw SimError(std::string("MJCF actuator '") + name + "': expected a ctrl-limited actuator on a slide joint");
+    a.gripper_actuators.push_back(g);
+    a.gripper_qpos_adr.push_back(m->jnt_qposadr[jid]);
+    a.gripper_ctrl_max = m->actuator_ctrlrange[2 * g + 1];
+  }
   a.u = a.tau_f = a.tau_link = a.dq_prev = a.f_lin = a.c_lin = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
   a.u_cmd = a.u_next = a.torque_offset = a.torque_drift = a.anchor = a.q_enc = a.dq_filt = a.tau_load = a.u;
   if (o.elastic_joints) a.rotor_q = a.rotor_dq = a.u;

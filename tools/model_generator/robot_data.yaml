@@ -272,3 +272,49 @@ keyframe:
   outboard_bonus: 0.3
   outboard_min: 0.1             # m
   decimals: 12                  # rad, rounding of the written angles (see keyframe.py)
+
+pick:
+  # models/frank_pick.xml: the pin picked from a fixture by the right 2F-85 (pick.py; made up for this project).
+  pin_material:
+    source: "chosen: the pin is solid steel (7850 kg/m^3); its mass follows from the volume of head, shaft and
+      chamfer: 0.170 kg (the 29 x 29 x 24 mm head alone is 0.158 kg)"
+    density: 7850.0
+  fingers:
+    source: "chosen: Robotiq 2F-85 (gen3_parameters.md §6: 85 mm stroke, 20-235 N grip force): half_stroke = 85 mm / 2;
+      grip force 60 N per pad (a low-to-middle driver setting: with pad friction 1.0 the two pads hold 120 N
+      along the pin, several times the largest insertion force, and its 1.7 N weight many times over); kp so
+      that the closed target 14.5 mm inside the head's face asks for 290 N, i.e. the force limit acts, not the
+      spring; each finger the mass of one 2F-85 finger linkage, 0.0612 kg (gen3_parameters.md §6.2 [MM], the
+      realistic plant's distributed gripper), damping critical for kp on it (2 sqrt(kp m) = 70 N s/m)"
+    half_stroke: 0.0425
+    grip_force: 60.0
+    kp: 20000.0
+    damping: 70.0
+    mass: 0.0612
+    inertia: 1.0e-05
+  impratio:
+    source: "chosen: MuJoCo's ratio of frictional to normal constraint impedance in frank_pick.xml (frank.xml keeps
+      MuJoCo's 1): with 1 the pin crept 3 mm up through the pads while the insertion pressed it on the block
+      for 10 s at ~20 N, against 120 N of static friction; 10 (MuJoCo's documented remedy for slip in grasps
+      with elliptic cones) keeps the grasp still"
+    value: 10
+  grip_contact:
+    source: "chosen: pads on the steel head: friction 1.0 (rubber pad on steel) and the pin/hole contact's hard
+      solref / solimp (2 ms, 0.99..0.999 within 0.5 mm)"
+    friction: [1.0, 0.005, 0.0001]
+    solref: [0.002, 1]
+    solimp: [0.99, 0.999, 0.0005, 0.5, 2]
+  finger_coupling:
+    source: "chosen: the equality of the two finger slides (the 2F-85's linkage), hard: 2 ms (2 dt), impedance
+      0.99..0.9999 within 0.5 mm; MuJoCo's default (20 ms, 0.9..0.95) let one pad pass into the head under
+      the grip force"
+    solref: [0.002, 1]
+    solimp: [0.99, 0.9999, 0.0005, 0.5, 2]
+  fixture:
+    source: "chosen: a 40 x 40 x 40 mm block on the table, 140 mm from the hole away from Frank (towards Frank the
+      right elbow, joint 4, reaches its 2.57 rad limit before the pre-grasp), with a 12 mm square through-bore: the 8 mm shaft hangs in it with 2 mm play per side, the
+      head rests on the top face, the tip 9.8 mm above the table"
+    xy: [0.46, -0.42]
+    half_height: 0.02
+    block_half: 0.02
+    bore_half: 0.006
