@@ -14,7 +14,7 @@ controller:
   # re-measured with it.
   options: {observer: {rest_hold: true}}
 plant:
-  preset: realistic       # model mismatch, elastic joints, latency, sensor errors, stiction (sim/README.md)
+  preset: stick_slip       # the calibrated plant with stick/slip friction, a stress case (sim/README.md)
   model: models/frank.xml
   torque_noise_std: 0.02
 initial: {keyframe: home}

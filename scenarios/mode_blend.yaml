@@ -28,4 +28,4 @@ schedule:
   - {t: 3.0, profile: combined, ramp: 0.5, label: combined}
   - {t: 6.0, profile: task, ramp: 0.5, label: task}
   - {t: 9.0, profile: joint, ramp: 0.5, label: joint_again}
-metrics: [max_torque_step_nm, rate_limited_cycles, max_tool_jump_mm, max_tool_error_change_mm, rmse_mm_joint, rmse_mm_combined, rmse_mm_task, rmse_mm_joint_again]
+metrics: [max_torque_step_nm, max_tool_jump_mm, max_tool_error_change_mm, rmse_mm_joint, rmse_mm_combined, rmse_mm_task, rmse_mm_joint_again]

@@ -49,8 +49,11 @@ void parsePlant(const Ctx& c, const YAML::Node& p, PlantOptions& o) {
   c.allowKeys(p, "plant", optionKeys(table));
   if (p["preset"]) {
     const std::string name = c.text(p["preset"], "plant.preset");
-    if (name != "ideal" && name != "realistic")
-      c.fail(p["preset"], "plant.preset", "expected ideal or realistic, got '" + name + "'");
+    try {
+      plantPresetFromString(name);
+    } catch (const SimError&) {
+      c.fail(p["preset"], "plant.preset", "expected one of " + plantPresetNames() + ", got '" + name + "'");
+    }
     o.preset = name;
   }
   applyPlantPreset(o, plantPresetFromString(o.preset));

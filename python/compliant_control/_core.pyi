@@ -441,6 +441,21 @@ class ControllerOptions:
     @joint_stiffness.setter
     def joint_stiffness(self, value: numpy.ndarray) -> None: ...
     @property
+    def joint_stiffness_adaptation(self) -> bool:
+        """correct that K_s online when a joint rings (needs motor_angle_from_torque)"""
+    @joint_stiffness_adaptation.setter
+    def joint_stiffness_adaptation(self, value: bool) -> None: ...
+    @property
+    def joint_stiffness_max(self) -> float:
+        """upper bound of the adapted K_s [N·m/rad]; range [1, 1e+07]"""
+    @joint_stiffness_max.setter
+    def joint_stiffness_max(self, value: float) -> None: ...
+    @property
+    def joint_stiffness_min(self) -> float:
+        """lower bound of the adapted K_s [N·m/rad]; range [1, 1e+07]"""
+    @joint_stiffness_min.setter
+    def joint_stiffness_min(self, value: float) -> None: ...
+    @property
     def limits(self) -> PowerForceLimits:
         """PowerForceLimits (every limit off by default)"""
     @limits.setter
@@ -475,6 +490,11 @@ class ControllerOptions:
         """estimate the motor angle θ = q + K_s⁻¹·τ_link for a robot that reports only q"""
     @motor_angle_from_torque.setter
     def motor_angle_from_torque(self, value: bool) -> None: ...
+    @property
+    def motor_velocity_filter_hz(self) -> float:
+        """low-pass of the K_s⁻¹·τ̇_link part of θ̇ (inf: none, 0: θ̇ = q̇) [Hz]; range [0, inf]"""
+    @motor_velocity_filter_hz.setter
+    def motor_velocity_filter_hz(self, value: float) -> None: ...
     @property
     def nominal_period(self) -> float:
         """expected control period [s]; range [1e-05, 0.1]"""

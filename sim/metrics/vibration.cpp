@@ -9,7 +9,7 @@
 //
 // rate_limited_cycles: how many cycles the torque-rate limiter shaped an arm's command, summed over arms and
 // runs. The limiter is a guard: a command that needs it in free motion is the defect (issue 19, issue 20):
-// rate_limited_free_cycles counts those of them in which nothing touched the arms (the plant's contacts).
+// rate_limited_free_cycles counts those of them in free motion (nothing touched the arms for 0.1 s).
 // stiffness_moves: how often the controllers' joint-stiffness estimate moved (joint_stiffness_adaptation),
 // with the estimate each arm ended with in the notes.
 #include <cmath>
@@ -23,7 +23,8 @@ namespace compliant {
 namespace {
 
 constexpr double kCutoffHz = 10.0;
-constexpr double kEdgeS = 0.5;  // left out at either end [s]
+constexpr double kEdgeS = 0.5;      // left out at either end [s]
+constexpr double kFreeAfter = 0.1;  // [s] after a contact before the motion counts as free again
 
 struct Biquad {
   double b0, b1, b2, a1, a2;  // y = b0 x + b1 x1 + b2 x2 − a1 y1 − a2 y2
@@ -67,13 +68,14 @@ void filtFilt(const Biquad& f, std::vector<double>& x) {
 }  // namespace
 
 void vibrationMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes) {
-  double rate_limited = 0.0, free = 0.0;
+  double rate_limited = 0.0, free = 0.0, last_touch = -1e9;
   for (const Sample& r : run.samples) {
     rate_limited += r.rate_limited;
-    // Free motion: nothing touches the pin or the obstacle and no disturbance pushes (the plant's truth).
-    const bool touched =
-        r.contact.squaredNorm() > 0.0 || r.applied.squaredNorm() > 0.0 || r.obstacle.squaredNorm() > 0.0;
-    if (!touched) free += r.rate_limited;
+    // Free motion: for kFreeAfter s nothing has touched the pin or the obstacle and no disturbance has pushed
+    // (the plant's truth; the command still answers a contact for a few cycles after it ends).
+    if (r.contact.squaredNorm() > 0.0 || r.applied.squaredNorm() > 0.0 || r.obstacle.squaredNorm() > 0.0)
+      last_touch = r.t;
+    if (r.t - last_touch > kFreeAfter) free += r.rate_limited;
   }
   out.add("rate_limited_cycles", OverRuns::kSum, rate_limited);
   out.add("rate_limited_free_cycles", OverRuns::kSum, free);

@@ -145,8 +145,16 @@ TEST_F(Gen3Controller, SwitchingModesWhileMovingMakesNoTorqueStep) {
   EXPECT_GT(without_ramp, 1.0) << "switching at once must show a step, or this test measures nothing";
 }
 
+// RigidArmPlant's τ_J is the link torque of a rigid joint, with no rotor between: the motor angle the shipped
+// config estimates across a spring is the link angle here only without that estimate (the restart is what
+// this tests; the shipped config on rigid joints is tests/sim/test_stiffness_sweep.cpp's).
+ControllerOptions withoutSpringEstimate(ControllerOptions o) {
+  o.motor_angle_from_torque = o.flexible_joint_offset = o.joint_stiffness_adaptation = false;
+  return o;
+}
+
 TEST_F(Gen3Controller, RestartAfterMovingTheArmStartsFromGravityCompensation) {
-  CompliantController controller = make("combined");
+  CompliantController controller = make("combined", withoutSpringEstimate(arm.options));
   test::RigidArmPlant p = plant(kGen3Home);
   JointState state(7);
   JointTarget target(7);
@@ -339,7 +347,7 @@ TEST_F(Gen3Controller, WhenTheDriverAddsGravityTheObserverStillSeesIt) {
 }
 
 TEST_F(Gen3Controller, GravityCompensationSwitchesOffAndOnWithoutAStep) {
-  ControllerOptions options = arm.options;
+  ControllerOptions options = withoutSpringEstimate(arm.options);  // τ_J = 0 below: g is the whole command
   options.observer_enabled = false;
   options.torque_rate_limit = std::numeric_limits<double>::infinity();  // the ramp alone must do it
   CompliantController controller = make("combined", options);

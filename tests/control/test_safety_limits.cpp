@@ -125,6 +125,7 @@ TEST_F(SafetyLimitsTest, EnergyTankBoundsWhatAGainRiseInjectsAndRefillsFromDampi
   auto springEnergy = [&](double capacity, double& tank_left) {
     ControllerOptions o = arm.options;
     o.observer_enabled = false;
+    o.flexible_joint_offset = false;  // the spring's error is then q − q*, as the energy below sums it
     o.max_stiffening_power = kInf;
     o.limits.energy_tank_capacity = capacity;
     CompliantController c(arm.model, o, soft);

@@ -1,6 +1,6 @@
 // The momentum observer (control/momentum_observer.hpp) on the MuJoCo Frank plant, both arms held at home by
 // the CompliantController of config/frank.yaml. Properties, on the ideal (rigid) plant and on the realistic
-// one (elastic joints, model mismatch, sensor offsets and drift, latency, jitter; motor_angle_from_torque on):
+// one (elastic joints, model mismatch, sensor offsets and drift, latency, jitter), the shipped config on both:
 //   - a constant 15 N at the tool: at steady state r matches Jᵀ·F (the controller's model, tool Jacobian) and
 //     the tool wrench estimate F̂ matches F, each within 10 % (realistic: the change from the rest residual,
 //     which carries the sensor offsets and the gravity mismatch; the raw values are printed);
@@ -62,10 +62,7 @@ struct Rig {
     s = frank->read();
     for (std::size_t i = 0; i < 2; ++i) {
       const ArmSetup& a = setup.arms[i];
-      ControllerOptions o = a.options;
-      // The motor angle θ = q + K_s⁻¹·τ_J is right on elastic joints only (sim/README.md).
-      o.motor_angle_from_torque = realistic;
-      o.flexible_joint_offset = realistic;
+      const ControllerOptions& o = a.options;  // the shipped config on either plant: nothing tells it which
       controllers.push_back(std::make_unique<CompliantController>(a.model, o, a.profile(a.initial_profile)));
       MomentumObserverOptions mo;
       mo.gain = Eigen::VectorXd::Constant(7, kGain);

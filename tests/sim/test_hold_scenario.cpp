@@ -13,7 +13,7 @@ namespace {
 
 TEST(HoldScenario, AHeldArmNeitherCreepsNorSlipsOnStickSlipFriction) {
   const Scenario s = test::loadRepoScenario("hold");
-  ASSERT_EQ(s.plant.preset, "realistic");
+  ASSERT_EQ(s.plant.preset, "stick_slip");  // the stress preset: the calibrated plant with stick/slip friction
   // The plant this is about: stick/slip friction and a drifting torque sensor, or the test proves nothing.
   ASSERT_TRUE(s.plant.stiction && s.plant.elastic_joints);
   ASSERT_GT(s.plant.torque_drift_std, 0.0);

@@ -210,7 +210,9 @@ TEST(PlantRealistic, StictionHoldsBelowBreakawayWithoutCreep) {
   po.stiction = true;
   double total = 0.0;
   const double stuck = creep(po, 0, below, 1.5, &total);
-  EXPECT_GT(std::abs(smooth), 0.1);                         // the smooth tanh model slides (F > F_c)
+  // The smooth model (Stribeck: F_c rising to F_s near rest, through a tanh) has no static friction: it creeps
+  // where F(v) = 3.6 N·m, v = v_s·atanh(0.8) ≈ 5.5 mrad/s.
+  EXPECT_GT(std::abs(smooth), 3e-3);
   EXPECT_LT(std::abs(stuck), 1e-9);                         // stuck: no creep over the last 1.1 s
   EXPECT_LT(std::abs(total), 1.1 * po.presliding);          // only the bristle's pre-sliding deflection
   EXPECT_GT(std::abs(creep(po, 0, 1.3 * 4.5, 0.6)), 0.01);  // above breakaway it moves
@@ -362,7 +364,11 @@ TEST(PlantRealistic, PresetsSetEveryEffectAndIdealIsTheDefault) {
   const PlantOptions ideal = o;
   applyPlantPreset(o, PlantPreset::kRealistic);
   EXPECT_TRUE(o.elastic_joints);
-  EXPECT_TRUE(o.stiction);
+  EXPECT_FALSE(o.stiction);  // calibrated: smooth friction; stick/slip is a stress preset
+  EXPECT_EQ(o.joint_stiffness_low, 4000.0);
+  EXPECT_EQ(o.joint_stiffness_high, 64000.0);
+  EXPECT_GT(o.joint_spring_damping_ratio, 0.0);
+  EXPECT_GT(o.breakaway_ratio, 1.0);
   EXPECT_EQ(o.latency_cycles, 1);
   EXPECT_GT(o.period_jitter, 0.0);
   EXPECT_GT(o.lost_cycle_rate, 0.0);
@@ -380,6 +386,21 @@ TEST(PlantRealistic, PresetsSetEveryEffectAndIdealIsTheDefault) {
   EXPECT_EQ(o.lost_cycle_rate, ideal.lost_cycle_rate);
   EXPECT_EQ(o.mass_variation, ideal.mass_variation);
   EXPECT_THROW(plantPresetFromString("sceptical"), SimError);
+  // The stress presets: the calibrated plant with one effect made harsh; "stress" has all three.
+  PlantOptions soft, stick, offsets, all;
+  applyPlantPreset(soft, PlantPreset::kSoftSprings);
+  applyPlantPreset(stick, PlantPreset::kStickSlip);
+  applyPlantPreset(offsets, PlantPreset::kLargeOffsets);
+  applyPlantPreset(all, PlantPreset::kStress);
+  EXPECT_EQ(soft.joint_stiffness_high, 0.0);  // the MJCF's 4000 / 3500 ± 25 %, its light D_s
+  EXPECT_EQ(soft.joint_spring_damping_ratio, 0.0);
+  EXPECT_FALSE(soft.stiction);
+  EXPECT_TRUE(stick.stiction);
+  EXPECT_EQ(stick.joint_stiffness_high, 64000.0);
+  EXPECT_GT(offsets.torque_offset_std, o.torque_offset_std);
+  EXPECT_TRUE(all.stiction && all.joint_stiffness_high == 0.0);
+  for (const char* name : {"ideal", "realistic", "soft_springs", "stick_slip", "large_offsets", "stress"})
+    EXPECT_NO_THROW(plantPresetFromString(name)) << name;
 }
 
 TEST(PlantRealistic, ScenarioKeysOverrideThePreset) {
@@ -395,7 +416,7 @@ TEST(PlantRealistic, ScenarioKeysOverrideThePreset) {
   EXPECT_EQ(s.plant.latency_cycles, 0);
   EXPECT_DOUBLE_EQ(s.plant.period_jitter, 20e-6);
   EXPECT_DOUBLE_EQ(s.plant.com_offset, 0.005);
-  EXPECT_TRUE(s.plant.stiction);
+  EXPECT_FALSE(s.plant.stiction);
   {
     std::ofstream f(path);
     f << "name: t\nduration: 0.1\nplant:\n  preset: ideal\n  elastic_joints: true\n  stiction: true\n";

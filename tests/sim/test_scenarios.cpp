@@ -30,7 +30,9 @@ RunReport run(const Scenario& s) {
 RunReport run(const std::string& name, int repetitions = 0) {
   Scenario s = test::loadRepoScenario(name);
   EXPECT_EQ(s.plant.preset, "realistic");
-  EXPECT_TRUE(s.plant.elastic_joints && s.plant.stiction && s.plant.latency_cycles == 1);
+  // The calibrated plant: elastic joints of a drawn K_s, smooth friction, a command a cycle late.
+  EXPECT_TRUE(s.plant.elastic_joints && s.plant.joint_stiffness_high > 0.0 && !s.plant.stiction &&
+              s.plant.latency_cycles == 1);
   if (repetitions > 0) s.repetitions = repetitions;
   return run(s);
 }
@@ -182,26 +184,28 @@ TEST(Scenario, HumanPushWithoutDeclaredContactIsAFalsePositive) {
 }
 
 // The ideal plant (`plant.preset: ideal`: the controller's own model, rigid joints, exact gravity, no latency,
-// white sensor noise): the controllers run without the motor-angle estimate, which needs a joint spring.
+// white sensor noise): the shipped config as it is — nothing tells it the joints have no spring.
 TEST(Scenario, PinInsertionOnTheIdealPlant) {
   Scenario s = test::loadRepoScenario("pin_insertion");
   applyPlantPreset(s.plant, PlantPreset::kIdeal);
   s.plant.preset = "ideal";
   s.repetitions = 3;
   const RunReport r = run(s);
-  EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(),
-                          [](const std::string& n) { return n.find("rigid plant") != std::string::npos; }));
   expectEveryPinInserted(r);
+  EXPECT_EQ(r.value("rate_limited_free_cycles"), 0.0);
   EXPECT_LE(r.value("rmse_cm_z"), 1.20 / 2);
   EXPECT_LT(r.value("max_contact_force_n"), 60.0);
 }
 
-// On the elastic joints the observer fed the link angle (the paper's configuration, and the shipped configs
-// before issue 10) rings at 20-26 Hz; the motor angle from the torque sensor does not (3 s of the sweep).
-TEST(Scenario, TheLinkAngleRingsTheRealisticPlantsSpringsTheMotorAngleDoesNot) {
+// On soft, lightly damped joint springs (the soft_springs stress preset: K_s 4000 / 3500 ± 25 %, D_s 1.6 / 1.11)
+// the observer fed the link angle (the paper's configuration, and the shipped configs before issue 10) rings
+// at 20-26 Hz; the motor angle from the torque sensor does not (3 s of the sweep).
+TEST(Scenario, TheLinkAngleRingsSoftSpringsTheMotorAngleDoesNot) {
   double fast[2] = {0.0, 0.0};
   for (int motor = 0; motor < 2; ++motor) {
     Scenario s = test::loadRepoScenario("tracking");
+    applyPlantPreset(s.plant, PlantPreset::kSoftSprings);
+    s.plant.preset = "soft_springs";
     s.motor_angle_from_torque = motor;
     s.duration = 3.0;
     RunnerOptions o;
