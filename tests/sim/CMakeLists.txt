@@ -61,3 +61,7 @@ compliant_add_test(test_stream_stop_plant
 compliant_add_test(test_pin_pick_insert
   SOURCES test_pin_pick_insert.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   DEPS compliant::sim LABELS scenario)
+# One shipped config on every joint stiffness from 2000 N·m/rad to rigid (issue 20 item 4).
+compliant_add_test(test_stiffness_sweep
+  SOURCES test_stiffness_sweep.cpp
+  DEPS compliant::sim LABELS scenario)

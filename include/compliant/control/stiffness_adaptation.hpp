@@ -10,12 +10,13 @@
 // side) around each band's centre, its RMS (a first-order low-pass of the square, kRmsTau):
 //   low band  (kLowHz)  RMS above kLowThreshold  for kSustain s  → K̂ ← K̂ / 2  (at least min)
 //   high band (kHighHz) RMS above kHighThreshold for kSustain s  → K̂ ← K̂ · 2  (at most max)
-// then nothing for kHoldOff s while the joint settles. The thresholds sit well clear of what motion and
-// contact put into the bands, measured over tracking, pin insertion and pushes on plants from K_s 4000 to
-// rigid (the largest RMS held for 0.1 s: 0.34 N·m in the low band, 0.36 N·m in the high band, a rigid plant's
-// contact chatter) and below what ringing puts there (≥ 3.5 N·m low on the ringing proximal joints, 0.9–1.6
-// N·m high). K̂ glides to a new value geometrically (a factor 2 per kGlide s): θ and the K̂⁻¹·g offset move
-// smoothly.
+// then nothing for kHoldOff s while the joint settles. The low threshold sits well clear of what motion and
+// contact put into its band (the largest RMS held for 0.1 s over tracking and pin insertion, K_s 4000 to
+// rigid: 0.34 N·m) and below what a soft joint's ringing puts there (≥ 3.5 N·m on the proximal joints). The
+// high one is lower than a rigid plant's contact chatter (0.36 N·m): a needless rise there costs nothing, as
+// a joint stiffer than K̂ stays quiet up to ~16·K̂, and it catches the stiff joints' ringing early (0.9–1.6
+// N·m on J1–J2 at K_s 256 000, before any cycle hits the torque-rate limit). K̂ glides to a new value
+// geometrically (a factor 2 per kGlide s), so θ and the K̂⁻¹·g offset move smoothly.
 //
 // Real-time safe after construction: update() does not allocate, lock or throw.
 #pragma once
@@ -28,7 +29,7 @@ namespace compliant {
 class StiffnessAdaptation {
  public:
   static constexpr double kLowHz = 18.0, kLowThreshold = 1.5;     // [Hz], [N·m]
-  static constexpr double kHighHz = 160.0, kHighThreshold = 0.5;  // [Hz], [N·m]
+  static constexpr double kHighHz = 160.0, kHighThreshold = 0.3;  // [Hz], [N·m]
   static constexpr double kRmsTau = 0.03;                         // [s]
   static constexpr double kSustain = 0.03;                        // [s]
   static constexpr double kHoldOff = 0.15;                        // [s]
