@@ -126,8 +126,10 @@ ControllerOverrides monitorOnly(const Scenario& s, const VariantSpec* variant) {
   m.key = s.controller.key;
   YAML::Node block;
   if (s.controller.collision.IsMap()) block = s.controller.collision;
-  if (s.controller.options.IsMap() && s.controller.options["collision"].IsMap())
-    block = s.controller.options["collision"];
+  if (s.controller.options.IsMap()) {
+    const YAML::Node in_options = s.controller.options["collision"];  // undefined when absent
+    if (in_options.IsDefined() && in_options.IsMap()) block = in_options;
+  }
   if (variant != nullptr && variant->controller.collision.IsMap()) block = variant->controller.collision;
   if (!block.IsMap()) return m;
   m.collision = YAML::Clone(block);

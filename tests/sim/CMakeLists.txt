@@ -65,3 +65,7 @@ compliant_add_test(test_pin_pick_insert
 compliant_add_test(test_stiffness_sweep
   SOURCES test_stiffness_sweep.cpp
   DEPS compliant::sim LABELS scenario)
+# The paper's controller as published: no override reaches it, a detector only watches (issue 20 item 2).
+compliant_add_test(test_baseline_as_published
+  SOURCES test_baseline_as_published.cpp
+  DEPS compliant::sim LABELS scenario)
