@@ -1,5 +1,5 @@
 # compliant_control — top-level entry points.
-#   make demo       set up a fresh Debian 12 machine, build, run the simulated Frank pin insertion
+#   make demo       set up a fresh Debian 12 machine, build, run the simulated Frank's pick and insertion
 #   make test       set up, lint, build, run the tests: Release (every label but "timing"), ASan+UBSan over the
 #                   real-time core and the ROS adapter, ThreadSanitizer over runtime/
 #   make test-full  make test, plus the wall-clock figures (label "timing") and the ROS integration test with
@@ -104,14 +104,15 @@ bench: deps
 	$(MAKE) build BENCH=ON
 	./$(BUILD)/compliant_bench --benchmark_counters_tabular=true
 
-# The main job: the simulated Frank inserts the pin ten times on each of DEMO_SEEDS realistic robots, with our
-# controller and with the paper's (config/paper_code.yaml), and once on the ideal plant; prints the RMSE table
-# beside the paper's real-robot figures. Plots of one run: compliant_sim run pin_insertion --out DIR.
-DEMO_SEEDS ?= 8
+# The main job, the paper's experiment: the simulated Frank picks the pin from its fixture, carries it and
+# inserts it, ten times on each of DEMO_SEEDS realistic robots, with our controller and with the paper's run as
+# published (config/paper_code.yaml), and once on the ideal plant; prints the 24 s RMSE table beside the
+# paper's real-robot figures. Plots of one run: compliant_sim run pin_pick_insert --out DIR.
+DEMO_SEEDS ?= 5
 demo: deps
 	$(MAKE) build
-	sim/compare.sh $(BUILD) out/demo $(DEMO_SEEDS) pin_insertion
-	/usr/bin/python3 tools/demo_table.py out/demo
+	sim/compare.sh $(BUILD) out/demo $(DEMO_SEEDS) pin_pick_insert
+	/usr/bin/python3 tools/demo_table.py out/demo pin_pick_insert
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(ASAN_FULL_BUILD) $(TSAN_BUILD)

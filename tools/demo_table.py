@@ -1,11 +1,13 @@
 #!/usr/bin/python3
-"""Prints the pin-insertion table of `make demo` next to the paper's (Mitchell et al. 2025, Table I).
+"""Prints the table of `make demo` next to the paper's real-robot figures (Mitchell et al. 2025, Table I).
 
-usage: demo_table.py DIR      (DIR as sim/compare.sh writes it: ours/, paper/, ideal/pin_insertion/metrics.json)
+usage: demo_table.py DIR [SCENARIO]   (DIR as sim/compare.sh writes it: ours/, paper/, ideal/SCENARIO/metrics.json;
+                                       SCENARIO pin_pick_insert, the paper's experiment, or pin_insertion)
 ours: the shipped config on the realistic plant (mean / worst over the seeds); paper: the paper's published
-controller (config/paper_code.yaml) on the same robots; ideal: ours on the controller's own model.
-Prints whether ours meets issue 10's targets (every pin in on every robot, RMSE mean <= half the paper's);
-exit status 1 only when there is nothing to show (the scenario tests in `make test` assert the targets).
+controller run as published (config/paper_code.yaml) on the same robots; ideal: ours on the controller's own
+model. Prints whether the paper's controller is within x1.5 of its real RMSE (the simulator believable for
+this task) and whether ours meets its target (every pin in on every robot, RMSE mean <= half the paper's
+real figures); exit status 1 only when there is nothing to show (the scenario tests assert the targets).
 """
 import json
 import os
@@ -14,9 +16,9 @@ import sys
 PAPER_CM = {"x": 0.41, "y": 0.53, "z": 1.20}
 
 
-def load(out, column):
+def load(out, column, scenario):
     try:
-        with open(os.path.join(out, column, "pin_insertion", "metrics.json")) as f:
+        with open(os.path.join(out, column, scenario, "metrics.json")) as f:
             return json.load(f)
     except OSError:
         return None
@@ -31,17 +33,20 @@ def cell(m, key, fmt="%.3f"):
 
 
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 3):
         print(__doc__)
         return 2
     out = sys.argv[1]
-    ours, paper, ideal = load(out, "ours"), load(out, "paper"), load(out, "ideal")
+    scenario = sys.argv[2] if len(sys.argv) == 3 else "pin_pick_insert"
+    ours, paper, ideal = (load(out, c, scenario) for c in ("ours", "paper", "ideal"))
     if ours is None:
-        print("no %s/ours/pin_insertion/metrics.json" % out)
+        print("no %s/ours/%s/metrics.json" % (out, scenario))
         return 1
     seeds = int(ours.get("seeds", 1))
     print()
-    print("Pin insertion, 10 repetitions per robot; realistic plant: mean / worst over %d simulated robots" % seeds)
+    title = "Pick, carry and insert the pin (the paper's experiment)" if scenario == "pin_pick_insert" else \
+        "Pin insertion from the gripper"
+    print("%s, 10 repetitions per robot; realistic plant: mean / worst over %d simulated robots" % (title, seeds))
     row = "  %-26s %-12s %-22s %-22s %-10s"
     print(row % ("", "paper, real", "paper's ctrl, realistic", "ours, realistic", "ours, ideal"))
     ok = ours.get("success_rate_worst", ours.get("success_rate")) == 1.0
@@ -57,7 +62,12 @@ def main():
         print(row % (label, "-", cell(paper, key, "%.3g"), cell(ours, key, "%.3g"), cell(ideal, key, "%.3g")))
     print("  target (ours): every pin in on every robot, RMSE mean <= half the paper's (0.205 / 0.265 / 0.60 cm): %s"
           % ("met" if ok else "MISSED"))
-    print("Per-robot files: %s/ours/pin_insertion/seed_<k>/ (metrics.json, log.csv, notes.txt)" % out)
+    if paper is not None:
+        ratios = [paper.get("rmse_cm_" + a, 0.0) / PAPER_CM[a] for a in "xyz"]
+        within = all(2.0 / 3.0 <= r <= 1.5 for r in ratios)
+        print("  the paper's controller against its real RMSE: x %.2f, y %.2f, z %.2f of it (believable within x1.5: %s)"
+              % (ratios[0], ratios[1], ratios[2], "yes" if within else "no"))
+    print("Per-robot files: %s/ours/%s/seed_<k>/ (metrics.json, log.csv, notes.txt)" % (out, scenario))
     return 0
 
 
