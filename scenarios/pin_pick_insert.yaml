@@ -24,7 +24,7 @@ controller:
       rest: {joint: [2, 2, 2, 2, 1.5, 1.5, 1.5], force: 6, torque: 2}
       moving: {joint: [3, 3, 3, 3, 2, 2, 2], force: 10, torque: 3}
 plant:
-  preset: realistic       # model mismatch, elastic joints, latency, sensor errors, stiction (sim/README.md)
+  preset: realistic       # the calibrated plant: model mismatch, elastic joints, latency, sensor errors (sim/README.md)
   model: models/frank_pick.xml
   friction_scale: 1.0
   torque_noise_std: 0.02  # N·m, joint torque sensor noise
