@@ -45,5 +45,4 @@ std::vector<std::string> registeredBackends();
 std::unique_ptr<HardwareInterface> makeBackend(const std::string& name, const ros::NodeHandle& params,
                                                const std::vector<ArmDescription>& arms);
 
-
 }  // namespace compliant::ros_bridge
