@@ -113,7 +113,7 @@ enum class PlantPreset { kIdeal, kRealistic, kSoftSprings, kStickSlip, kLargeOff
 PlantPreset plantPresetFromString(const std::string& name);
 std::string plantPresetNames();  // "ideal, realistic, ..." for messages and usage lines
 // ζ_s of the calibrated plant's joint springs (sim/README.md "The realistic plant": why this value).
-inline constexpr double kCalibratedSpringDampingRatio = 0.05;
+inline constexpr double kCalibratedSpringDampingRatio = 0.1;
 // kIdeal: the realistic-effect fields back to their ideal defaults (flexible_joints false).
 // kRealistic: every effect on with its documented default (sim/README.md), flexible joints included.
 // Leaves model paths, period, seeds, noise σ and the mismatch knobs of the ideal plant (payloads,
