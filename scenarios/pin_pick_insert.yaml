@@ -51,6 +51,11 @@ pin_pick:
   # 29 mm head is 0.13 mm: below the position error, so not drawn).
   tag_sigma_mm: 1.0
   tag_seed: 11
+  # While it holds the pin (0.170 kg, 1.67 N, which the controller's model lacks) the detector's thresholds are
+  # widened by half, declared like a contact: at the rest set's 6 N the pin's weight plus a robot's model and
+  # sensor error latched false positives on 4 of 20 realistic robots (tool force 6.0-6.3 N, joint 1 2.0 N·m,
+  # as the carry came to rest above the hole). A latch there still counts as a false positive.
+  holding_contact_scale: 1.5
 pin_insertion:
   settle_time: 0.5
   hover_mm: 5.0

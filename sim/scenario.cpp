@@ -207,7 +207,7 @@ void parsePin(const Ctx& c, const YAML::Node& p, PinInsertionSpec& s) {
 void parsePick(const Ctx& c, const YAML::Node& p, PinPickSpec& s) {
   c.allowKeys(p, "pin_pick",
               {"pin_body", "fixture_body", "grasp_depth_mm", "pregrasp_mm", "lift_mm", "above_hole_mm", "retract_mm",
-               "speed", "slow_speed", "open_time", "grip_time", "release_time", "open_mm", "tag_sigma_mm", "tag_seed"});
+               "speed", "slow_speed", "open_time", "grip_time", "release_time", "open_mm", "tag_sigma_mm", "tag_seed", "holding_contact_scale"});
   struct Field {
     const char* key;
     double PinPickSpec::*value;
@@ -226,6 +226,7 @@ void parsePick(const Ctx& c, const YAML::Node& p, PinPickSpec& s) {
       {"release_time", &PinPickSpec::release_time, 0.0, 60},
       {"open_mm", &PinPickSpec::open_mm, 0.0, 200},
       {"tag_sigma_mm", &PinPickSpec::tag_sigma_mm, 0.0, 20},
+      {"holding_contact_scale", &PinPickSpec::holding_contact_scale, 1.0, 10},
   };
   for (const Field& f : kFields) {
     if (p[f.key]) s.*f.value = c.number(p[f.key], std::string("pin_pick.") + f.key, f.lo, f.hi);

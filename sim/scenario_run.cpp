@@ -239,9 +239,13 @@ void ScenarioRun::Impl::drivePick() {
   const auto ai = static_cast<std::size_t>(pin_arm);
   plant->setGripper(ai, pick->gripperCommand());
   const bool expect = pick->contactExpected();
-  if (s.pin.contact_scale > 0.0 && expect != pin_contact_declared) {
-    arms[ai].controller->setContactScale(expect ? s.pin.contact_scale : 1.0);
+  const int phase = pick->phase();
+  const bool holding = phase >= PinPickInsertSource::kLift && phase < PinPickInsertSource::kRetract;
+  const double scale = expect ? s.pin.contact_scale : holding ? s.pick.holding_contact_scale : 1.0;
+  if (s.pin.contact_scale > 0.0 && scale != pick_contact_scale) {
+    arms[ai].controller->setContactScale(scale);
     pin_contact_declared = expect;
+    pick_contact_scale = scale;
   }
   const double tip_z = plant->sitePosition(tip_site).z();
   if (grasped < 0 && pick->phase() == PinPickInsertSource::kCarry) {

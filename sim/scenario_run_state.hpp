@@ -108,6 +108,7 @@ struct ScenarioRun::Impl {
   int pin_arm = -1, tip_site = -1, pin_body = -1;
   double real_hole_z = 0.0;           // world [m]
   bool pin_contact_declared = false;  // pin_insertion.contact_scale applied
+  double pick_contact_scale = 1.0;    // the contact scale the pick last set (declared contact, holding, none)
   // Pick and insert (target pin_pick_insert): the source (owned by its arm) and the plant's truth; it shares
   // pin_arm, tip_site, pin_body, real_hole_z, max_depth and max_force with the pin insertion.
   PinPickInsertSource* pick = nullptr;

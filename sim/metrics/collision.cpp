@@ -35,7 +35,9 @@ void falsePositiveMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& n
   bool was[2] = {false, false};
   for (const Sample& r : run.samples) {
     for (std::size_t i = 0; i < run.recordedArms(); ++i) {
-      const bool undeclared = r.contact_scale[i] == 1.0 && r.t < t_contact;
+      // Declared contact switches detection off (scale ∞); a finite scale (widened thresholds while holding a
+      // part) is still free motion, and a latch there is a false positive.
+      const bool undeclared = std::isfinite(r.contact_scale[i]) && r.t < t_contact;
       if (undeclared) {
         residual = std::max(residual, r.residual[i]);
         wrench = std::max(wrench, r.wrench[i]);

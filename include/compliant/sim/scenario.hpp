@@ -127,6 +127,10 @@ struct PinPickSpec {
   double release_time = 1.0;     // [s] from the open command to the retract
   double open_mm = 85.0;         // gripper opening commanded to open (the 2F-85's full stroke)
   double tag_sigma_mm = 1.0;     // tag position error, per axis, of the pin's and the hole's estimate
+  // While the gripper holds the pin outside declared contact: the collision thresholds × this, declared like
+  // a contact (setContactScale). The pin is a payload the controller's model lacks; its weight is in the
+  // residual. 1: none.
+  double holding_contact_scale = 1.0;
   std::uint32_t tag_seed = 11;
 };
 
