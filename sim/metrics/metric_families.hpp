@@ -33,6 +33,8 @@ using MetricFamily = void (*)(const ScenarioRun::Impl& run, MetricSet& out, Note
 
 void trackingMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void pinInsertionMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
+// rmse_cm_x/y/z: commanded vs measured tool position of arm `ai` over the samples in [w0, w1] [s], pooled.
+void addWindowRmseCm(const ScenarioRun::Impl& run, int ai, double w0, double w1, MetricSet& out);
 void pinPickMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void pushMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);
 void blendingMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes);

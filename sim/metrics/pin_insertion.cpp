@@ -7,12 +7,8 @@
 
 namespace compliant {
 
-void pinInsertionMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes) {
-  const Scenario& s = run.s;
-  if (!s.has_pin_insertion) return;
-  const int ai = run.armIndex(s.pin.arm);
-  const double w0 = s.rmse_window_start, w1 = w0 + s.rmse_window_length;  // [s]
-  Eigen::Vector3d e2 = Eigen::Vector3d::Zero();                           // Σ per axis [cm²]
+void addWindowRmseCm(const ScenarioRun::Impl& run, int ai, double w0, double w1, MetricSet& out) {
+  Eigen::Vector3d e2 = Eigen::Vector3d::Zero();  // Σ per axis [cm²]
   double n = 0;
   for (const Sample& r : run.samples) {
     if (r.t < w0 || r.t > w1) continue;
@@ -23,6 +19,13 @@ void pinInsertionMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& no
   out.addSquares("rmse_cm_x", e2.x(), n);
   out.addSquares("rmse_cm_y", e2.y(), n);
   out.addSquares("rmse_cm_z", e2.z(), n);
+}
+
+void pinInsertionMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes) {
+  const Scenario& s = run.s;
+  if (!s.has_pin_insertion) return;
+  const int ai = run.armIndex(s.pin.arm);
+  addWindowRmseCm(run, ai, s.rmse_window_start, s.rmse_window_start + s.rmse_window_length, out);
 
   const double depth = run.samples.empty() ? 0.0 : run.samples.back().tip_depth;  // [m]
   const bool success = depth > s.pin.success_depth_mm * 1e-3;

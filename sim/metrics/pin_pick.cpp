@@ -20,19 +20,8 @@ void pinPickMetrics(const ScenarioRun::Impl& run, MetricSet& out, Notes& notes) 
   const double lift = run.pick->liftOffTime();
   // A run that never lifted (a fault, a latched collision) keeps a window, from its start: its error counts.
   const double w0 = std::max(lift, 0.0) + s.rmse_window_start, w1 = w0 + s.rmse_window_length;  // [s]
-  Eigen::Vector3d e2 = Eigen::Vector3d::Zero();                                                 // Σ per axis [cm²]
-  double n = 0, last = 0.0;
-  for (const Sample& r : run.samples) {
-    last = r.t;
-    if (r.t < w0 || r.t > w1) continue;
-    const Eigen::Vector3d e = (r.arm[ai].p - r.arm[ai].p_des) * 100.0;  // [cm]
-    e2 += e.cwiseAbs2();
-    n += 1;
-  }
-  out.addSquares("rmse_cm_x", e2.x(), n);
-  out.addSquares("rmse_cm_y", e2.y(), n);
-  out.addSquares("rmse_cm_z", e2.z(), n);
-
+  addWindowRmseCm(run, ai, w0, w1, out);
+  const double last = run.samples.empty() ? 0.0 : run.samples.back().t;
   const double depth = std::max(0.0, run.depth_at_release);  // [m]
   const bool success = depth > s.pin.success_depth_mm * 1e-3;
   out.add("success_rate", OverRuns::kMean, Worse::kLower, success ? 1.0 : 0.0);
