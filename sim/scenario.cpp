@@ -207,7 +207,8 @@ void parsePin(const Ctx& c, const YAML::Node& p, PinInsertionSpec& s) {
 void parsePick(const Ctx& c, const YAML::Node& p, PinPickSpec& s) {
   c.allowKeys(p, "pin_pick",
               {"pin_body", "fixture_body", "grasp_depth_mm", "pregrasp_mm", "lift_mm", "above_hole_mm", "retract_mm",
-               "speed", "slow_speed", "open_time", "grip_time", "release_time", "open_mm", "tag_sigma_mm", "tag_seed", "holding_contact_scale"});
+               "speed", "slow_speed", "open_time", "grip_time", "release_time", "open_mm", "tag_sigma_mm", "tag_seed",
+               "holding_contact_scale"});
   struct Field {
     const char* key;
     double PinPickSpec::*value;
