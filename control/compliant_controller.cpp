@@ -53,7 +53,8 @@ CompliantController::CompliantController(const RobotModel& model, ControllerOpti
   const auto n = static_cast<Eigen::Index>(model.dof());
   if (options_.collision.enabled) collision_.emplace(model, options_.collision, options_.max_period);
   if (options_.damping_design.enabled) damping_design_.emplace(model, options_.damping_design, options_.rotor_inertia);
-  if (options_.joint_stiffness_adaptation)
+  // The correction is of the motor-angle estimate's K_s: without the estimate there is nothing to correct.
+  if (options_.joint_stiffness_adaptation && options_.motor_angle_from_torque)
     stiffness_.emplace(options_.joint_stiffness, options_.joint_stiffness_min, options_.joint_stiffness_max,
                        options_.nominal_period);
   joint_stiffness_ = options_.joint_stiffness;

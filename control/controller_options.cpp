@@ -118,9 +118,6 @@ ControllerOptions completeOptions(ControllerOptions o, const RobotModel& model) 
     requireSize(o.joint_stiffness, n, "joint_stiffness");
     requirePositive(o.joint_stiffness, "joint_stiffness");
   }
-  if (o.joint_stiffness_adaptation && !o.motor_angle_from_torque)
-    throw InvalidArgument(
-        "joint_stiffness_adaptation: needs motor_angle_from_torque (it corrects that estimate's K_s)");
   if (!(o.motor_velocity_filter_hz >= 0.0))
     throw InvalidArgument("motor_velocity_filter_hz: expected >= 0 (inf: unfiltered)");
   if (o.torque_sensor_sign != 1.0 && o.torque_sensor_sign != -1.0) {

@@ -73,7 +73,7 @@ OptionTable<ControllerOptions> makeControllerTable() {
                 "low-pass of the K_s⁻¹·τ̇_link part of θ̇ (inf: none, 0: θ̇ = q̇)")
           .in("law"),
       option<O>("joint_stiffness_adaptation", &O::joint_stiffness_adaptation,
-                "correct that K_s online when a joint rings (needs motor_angle_from_torque)")
+                "correct that K_s online when a joint rings (acts only with motor_angle_from_torque)")
           .in("law"),
       option<O>("joint_stiffness_min", &O::joint_stiffness_min, "N·m/rad", 1, 1e7, "lower bound of the adapted K_s")
           .in("law"),

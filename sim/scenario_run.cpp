@@ -109,8 +109,7 @@ void ScenarioRun::Impl::applyScenarioOptions(ControllerOptions& opt) const {
   if (s.torque_rate_limit > 0.0) opt.torque_rate_limit = s.torque_rate_limit;
   if (s.null_space_set) opt.null_space_projection = s.null_space_projection;
   if (s.motor_angle_from_torque >= 0) opt.motor_angle_from_torque = s.motor_angle_from_torque == 1;
-  if (!opt.motor_angle_from_torque) opt.joint_stiffness_adaptation = false;  // it corrects that estimate
-  if (s.motor_angle_from_torque == 1) opt.flexible_joint_offset = true;      // the option needs the K_s⁻¹·g offset
+  if (s.motor_angle_from_torque == 1) opt.flexible_joint_offset = true;  // the option needs the K_s⁻¹·g offset
   if (variant && !variant->collision_reaction.empty()) {
     const std::string& r = variant->collision_reaction;
     opt.collision.reaction = r == "ignore"    ? CollisionReaction::kIgnore

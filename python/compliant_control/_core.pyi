@@ -442,7 +442,7 @@ class ControllerOptions:
     def joint_stiffness(self, value: numpy.ndarray) -> None: ...
     @property
     def joint_stiffness_adaptation(self) -> bool:
-        """correct that K_s online when a joint rings (needs motor_angle_from_torque)"""
+        """correct that K_s online when a joint rings (acts only with motor_angle_from_torque)"""
     @joint_stiffness_adaptation.setter
     def joint_stiffness_adaptation(self, value: bool) -> None: ...
     @property

@@ -149,7 +149,7 @@ TEST_F(Gen3Controller, SwitchingModesWhileMovingMakesNoTorqueStep) {
 // config estimates across a spring is the link angle here only without that estimate (the restart is what
 // this tests; the shipped config on rigid joints is tests/sim/test_stiffness_sweep.cpp's).
 ControllerOptions withoutSpringEstimate(ControllerOptions o) {
-  o.motor_angle_from_torque = o.flexible_joint_offset = o.joint_stiffness_adaptation = false;
+  o.motor_angle_from_torque = o.flexible_joint_offset = false;
   return o;
 }
 

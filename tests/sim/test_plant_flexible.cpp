@@ -256,11 +256,7 @@ TEST(PlantFlexible, ControllerWithTheFlexibleOffsetHoldsTheArmsStill) {
 // tracking RMS [rad] over the same window.
 std::pair<double, double> sweepOnFlexiblePlant(bool motor_angle_from_torque) {
   ControlledFrank rig(
-      true, "combined",
-      [](ControllerOptions& o, bool on) {
-        o.flexible_joint_offset = o.motor_angle_from_torque = on;
-        o.joint_stiffness_adaptation = on && o.joint_stiffness_adaptation;  // it corrects that estimate
-      },
+      true, "combined", [](ControllerOptions& o, bool on) { o.flexible_joint_offset = o.motor_angle_from_torque = on; },
       motor_angle_from_torque);
   MujocoPlant& p = *rig.f.plant;
   std::vector<JointState>& s = rig.s;

@@ -60,7 +60,7 @@ struct ControllerOptions {
   // so the unfiltered rate feeds the command's own derivative back (docs/flexible_joints.md).
   double motor_velocity_filter_hz = std::numeric_limits<double>::infinity();
   // K̂ of that estimate corrected online from how the joints ring, within [min, max], starting from
-  // joint_stiffness (stiffness_adaptation.hpp); needs motor_angle_from_torque.
+  // joint_stiffness (stiffness_adaptation.hpp); acts only with motor_angle_from_torque.
   bool joint_stiffness_adaptation = false;
   double joint_stiffness_min = 1000.0;    // [N·m/rad]
   double joint_stiffness_max = 512000.0;  // [N·m/rad]
